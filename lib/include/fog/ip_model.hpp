@@ -1,0 +1,200 @@
+// fog/ip_model.hpp -- the forced inverted pendulum, Eqs. (19)-(22), and its closed-form flow.
+//
+// Generic over the scalar type S (double, Dual<S>, Boost.Interval, MPFI, mpfr_float): every
+// operation goes through Math<S>, and nothing here branches on an S value, so the same code
+// yields a point value in double and an enclosure in interval arithmetic.
+//
+//   theta'  = omega
+//   omega'  = k^2 theta + A (sin(W1 t + phi) + 1) - B (sin(W2 t) + 1)
+//   k^2 = g/l,  A = tau_l/(m l^2),  B = tau_r sin(theta_h)/(m l),  W_i = 2 pi f_i.
+//
+// Closed form (MODEL.md), with the forcing clock offset t0 (0 for the step map's clock):
+//   p(t)     = -c/k^2 - A/(k^2+W1^2) sin(W1 (t0+t) + phi) + B/(k^2+W2^2) sin(W2 (t0+t)),  c = A - B
+//   theta(t) = a cosh(k t) + b sinh(k t) + p(t),  a = theta0 - p(0),  b = (omega0 - p'(0))/k
+//   omega(t) = k (a sinh(k t) + b cosh(k t)) + p'(t)
+#pragma once
+
+#include "fog/params.hpp"
+#include "fog/scalar.hpp"
+
+namespace fog {
+
+/// The raw physical parameters as scalars of type S. Interval users may replace any entry by
+/// a parameter box (e.g. tau_l = [4.99, 5.01]) before building IPConstants.
+template <class S>
+struct IPRaw {
+  S g, l, m, theta_reset, theta_h, f1, f2, tau_l, tau_r, phi;
+};
+
+/// Convert validated parameters to scalars of type S (enclosures for interval types).
+template <class S>
+IPRaw<S> ip_raw(const IPParams& p) {
+  using M = Math<S>;
+  IPRaw<S> r;
+  r.g = M::from_value(p.g);
+  r.l = M::from_value(p.l);
+  r.m = M::from_value(p.m);
+  r.theta_reset = M::from_value(p.theta_reset);
+  r.theta_h = (p.hip_rule == HipAngleRule::fixed) ? M::from_value(p.theta_h)
+                                                  : S(-(r.theta_reset + r.theta_reset));
+  r.f1 = M::from_value(p.f1);
+  r.f2 = M::from_value(p.f2);
+  r.tau_l = M::from_value(p.tau_l);
+  r.tau_r = M::from_value(p.tau_r);
+  r.phi = M::from_value(p.phi);
+  return r;
+}
+
+/// Derived constants of the IP, computed once per parameter set.
+template <class S>
+struct IPConstants {
+  S k, k2;          ///< k = sqrt(g/l), k2 = g/l
+  S A, B, c;        ///< forcing amplitudes (rad/s^2), c = A - B
+  S W1, W2, phi;    ///< angular frequencies and phase
+  S D1, D2;         ///< k^2 + W1^2, k^2 + W2^2
+  S theta_reset;    ///< heel-strike angle (< 0)
+  S theta_h, cos_th, sin_th;
+};
+
+template <class S>
+IPConstants<S> ip_constants(const IPRaw<S>& r) {
+  using M = Math<S>;
+  IPConstants<S> c;
+  c.k2 = r.g / r.l;
+  c.k = M::sqrt(c.k2);
+  c.theta_h = r.theta_h;
+  M::sincos(r.theta_h, c.sin_th, c.cos_th);
+  c.A = r.tau_l / (r.m * r.l * r.l);
+  c.B = r.tau_r * c.sin_th / (r.m * r.l);
+  c.c = c.A - c.B;
+  S two_pi = M::pi() * M::from_int(2);
+  c.W1 = two_pi * r.f1;
+  c.W2 = two_pi * r.f2;
+  c.phi = r.phi;
+  c.D1 = c.k2 + c.W1 * c.W1;
+  c.D2 = c.k2 + c.W2 * c.W2;
+  c.theta_reset = r.theta_reset;
+  return c;
+}
+
+template <class S>
+IPConstants<S> ip_constants(const IPParams& p) {
+  return ip_constants(ip_raw<S>(p));
+}
+
+/// Value of the forcing Gamma(t) = A (sin(W1 t + phi) + 1) - B (sin(W2 t) + 1) at clock time t.
+template <class S>
+S ip_forcing(const IPConstants<S>& c, const S& t) {
+  using M = Math<S>;
+  S one = M::from_int(1);
+  return c.A * (M::sin(c.W1 * t + c.phi) + one) - c.B * (M::sin(c.W2 * t) + one);
+}
+
+/// Particular solution p and its derivatives at clock time tau = t0 + t.
+template <class S>
+struct Particular {
+  S p, dp, ddp;                 ///< p, p', p''
+  S s1, c1, s2, c2;             ///< sin/cos(W1 tau + phi), sin/cos(W2 tau)
+};
+
+template <class S>
+Particular<S> ip_particular(const IPConstants<S>& c, const S& tau) {
+  using M = Math<S>;
+  Particular<S> q;
+  M::sincos(c.W1 * tau + c.phi, q.s1, q.c1);
+  M::sincos(c.W2 * tau, q.s2, q.c2);
+  S a1 = c.A / c.D1, b2 = c.B / c.D2;
+  q.p = -c.c / c.k2 - a1 * q.s1 + b2 * q.s2;
+  q.dp = -a1 * c.W1 * q.c1 + b2 * c.W2 * q.c2;
+  q.ddp = a1 * c.W1 * c.W1 * q.s1 - b2 * c.W2 * c.W2 * q.s2;
+  return q;
+}
+
+/// State of the flow at time t after the start of a segment.
+template <class S>
+struct FlowState {
+  S theta, omega, alpha;  ///< angle, angular velocity, angular acceleration omega'
+  S ch, sh;               ///< cosh(k t), sinh(k t) (reused by derivative formulas)
+};
+
+/// The closed-form flow of one segment from (theta0, omega0) at clock time t0.
+template <class S>
+struct IPFlow {
+  IPConstants<S> c;
+  S theta0, omega0, t0;
+  S a, b;  ///< homogeneous coefficients
+  Particular<S> p0;
+
+  IPFlow(const IPConstants<S>& cst, const S& th0, const S& om0, const S& clock0)
+      : c(cst), theta0(th0), omega0(om0), t0(clock0) {
+    p0 = ip_particular(c, t0);
+    a = theta0 - p0.p;
+    b = (omega0 - p0.dp) / c.k;
+  }
+
+  FlowState<S> at(const S& t) const {
+    using M = Math<S>;
+    FlowState<S> s;
+    M::sinhcosh(c.k * t, s.sh, s.ch);
+    Particular<S> q = ip_particular(c, t0 + t);
+    S hom = a * s.ch + b * s.sh;           // homogeneous part of theta
+    S dhom = c.k * (a * s.sh + b * s.ch);  // its derivative
+    s.theta = hom + q.p;
+    s.omega = dhom + q.dp;
+    s.alpha = c.k2 * hom + q.ddp;
+    return s;
+  }
+
+  // ---- partial derivatives of (theta, omega) at time t ----
+  /// d/d omega0: (sinh(kt)/k, cosh(kt)).
+  static void d_omega0(const IPConstants<S>& c, const FlowState<S>& s, S& dtheta, S& domega) {
+    dtheta = s.sh / c.k;
+    domega = s.ch;
+  }
+  /// d/d theta0: (cosh(kt), k sinh(kt)).
+  static void d_theta0(const IPConstants<S>& c, const FlowState<S>& s, S& dtheta, S& domega) {
+    dtheta = s.ch;
+    domega = c.k * s.sh;
+  }
+  /// d/dA, d/dB, d/dphi at fixed k, W, theta0, omega0 (the forcing enters only through p).
+  void d_forcing(const S& t, const FlowState<S>& s, S& th_A, S& om_A, S& th_B, S& om_B, S& th_phi,
+                 S& om_phi) const {
+    Particular<S> q = ip_particular(c, t0 + t);
+    S one = Math<S>::from_int(1);
+    auto combine = [&](const S& P0, const S& dP0, const S& Pt, const S& dPt, S& th, S& om) {
+      th = -P0 * s.ch - dP0 * s.sh / c.k + Pt;
+      om = -P0 * c.k * s.sh - dP0 * s.ch + dPt;
+    };
+    combine(-one / c.k2 - p0.s1 / c.D1, -c.W1 * p0.c1 / c.D1, -one / c.k2 - q.s1 / c.D1,
+            -c.W1 * q.c1 / c.D1, th_A, om_A);
+    combine(one / c.k2 + p0.s2 / c.D2, c.W2 * p0.c2 / c.D2, one / c.k2 + q.s2 / c.D2,
+            c.W2 * q.c2 / c.D2, th_B, om_B);
+    combine(-c.A * p0.c1 / c.D1, c.A * c.W1 * p0.s1 / c.D1, -c.A * q.c1 / c.D1,
+            c.A * c.W1 * q.s1 / c.D1, th_phi, om_phi);
+  }
+};
+
+/// The step map's implicit-function quantities at a known reset time T (generic; in interval
+/// arithmetic with an enclosure of T these are enclosures):
+///   f(w)   = omega(T) cos(theta_h)
+///   T'(w)  = -(dtheta/dw)/omega(T) = -sinh(kT)/(k omega(T))
+///   f'(w)  = cos(theta_h) [cosh(kT) + alpha(T) T'(w)]
+template <class S>
+struct MapJet {
+  S T, f, dT_dw, df_dw;
+  FlowState<S> at_T;
+};
+
+template <class S>
+MapJet<S> ip_map_jet(const IPConstants<S>& c, const S& w, const S& T) {
+  IPFlow<S> fl(c, -c.theta_reset, w, Math<S>::from_int(0));
+  MapJet<S> j;
+  j.T = T;
+  j.at_T = fl.at(T);
+  j.f = j.at_T.omega * c.cos_th;
+  j.dT_dw = -j.at_T.sh / (c.k * j.at_T.omega);
+  j.df_dw = c.cos_th * (j.at_T.ch + j.at_T.alpha * j.dT_dw);
+  return j;
+}
+
+}  // namespace fog

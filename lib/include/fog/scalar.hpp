@@ -1,0 +1,111 @@
+// fog/scalar.hpp -- the one interface through which model code does arithmetic.
+//
+// Model code (flow, map, derivatives, biped vector field) is written once as templates over a
+// scalar type S and calls transcendental functions and constants only through `Math<S>`. This
+// header gives the double specialisation (exploration, libm: fast, not rigorous) and a forward-mode
+// dual number. The rigorous specialisations (Boost.Interval over double with MPFR-rounded
+// transcendentals; MPFI multiprecision intervals) live in fog/rigorous/interval.hpp, and the
+// multiprecision point type (mpfr_float) in fog/rigorous/multiprecision.hpp.
+#pragma once
+
+#include <cmath>
+
+#include "fog/value.hpp"
+
+namespace fog {
+
+template <class S>
+struct Math;  // specialised per scalar type
+
+template <>
+struct Math<double> {
+  static constexpr bool rigorous = false;
+  static double from_value(const Value& v) { return v.approx(); }
+  static double from_int(long n) { return static_cast<double>(n); }
+  static double pi() { return 3.141592653589793238462643383279502884; }
+  static double exp(double x) { return std::exp(x); }
+  static double sin(double x) { return std::sin(x); }
+  static double cos(double x) { return std::cos(x); }
+  static double sinh(double x) { return std::sinh(x); }
+  static double cosh(double x) { return std::cosh(x); }
+  static double sqrt(double x) { return std::sqrt(x); }
+  static double abs(double x) { return std::fabs(x); }
+  static void sincos(double x, double& s, double& c) {
+    s = std::sin(x);
+    c = std::cos(x);
+  }
+  static void sinhcosh(double x, double& s, double& c) {
+    double e = std::exp(x), ei = 1.0 / e;
+    s = 0.5 * (e - ei);
+    c = 0.5 * (e + ei);
+    if (std::fabs(x) < 1e-3) s = std::sinh(x);  // avoid cancellation near 0
+  }
+};
+
+/// Forward-mode dual number a + b eps (eps^2 = 0) over any scalar S with a Math<S>.
+/// Plugged into the generic model code it gives exact derivatives with respect to any one
+/// parameter, in double or in interval arithmetic (then the derivative is an enclosure).
+template <class S>
+struct Dual {
+  S v, d;
+  Dual() : v(0), d(0) {}
+  Dual(const S& value) : v(value), d(0) {}  // NOLINT: constants are duals with d = 0
+  Dual(const S& value, const S& deriv) : v(value), d(deriv) {}
+  Dual(int n) : v(n), d(0) {}  // NOLINT
+  friend Dual operator+(const Dual& a, const Dual& b) { return {a.v + b.v, a.d + b.d}; }
+  friend Dual operator-(const Dual& a, const Dual& b) { return {a.v - b.v, a.d - b.d}; }
+  friend Dual operator-(const Dual& a) { return {-a.v, -a.d}; }
+  friend Dual operator*(const Dual& a, const Dual& b) { return {a.v * b.v, a.d * b.v + a.v * b.d}; }
+  friend Dual operator/(const Dual& a, const Dual& b) {
+    S q = a.v / b.v;
+    return {q, (a.d - q * b.d) / b.v};
+  }
+  Dual& operator+=(const Dual& o) { return *this = *this + o; }
+  Dual& operator-=(const Dual& o) { return *this = *this - o; }
+  Dual& operator*=(const Dual& o) { return *this = *this * o; }
+  Dual& operator/=(const Dual& o) { return *this = *this / o; }
+};
+
+template <class S>
+struct Math<Dual<S>> {
+  using D = Dual<S>;
+  using M = Math<S>;
+  static constexpr bool rigorous = M::rigorous;
+  static D from_value(const Value& v) { return D(M::from_value(v)); }
+  static D from_int(long n) { return D(M::from_int(n)); }
+  static D pi() { return D(M::pi()); }
+  static D exp(const D& x) {
+    S e = M::exp(x.v);
+    return {e, e * x.d};
+  }
+  static D sin(const D& x) {
+    S s, c;
+    M::sincos(x.v, s, c);
+    return {s, c * x.d};
+  }
+  static D cos(const D& x) {
+    S s, c;
+    M::sincos(x.v, s, c);
+    return {c, -s * x.d};
+  }
+  static D sinh(const D& x) { return {M::sinh(x.v), M::cosh(x.v) * x.d}; }
+  static D cosh(const D& x) { return {M::cosh(x.v), M::sinh(x.v) * x.d}; }
+  static D sqrt(const D& x) {
+    S r = M::sqrt(x.v);
+    return {r, x.d / (r + r)};
+  }
+  static void sincos(const D& x, D& s, D& c) {
+    S sv, cv;
+    M::sincos(x.v, sv, cv);
+    s = D(sv, cv * x.d);
+    c = D(cv, -sv * x.d);
+  }
+  static void sinhcosh(const D& x, D& s, D& c) {
+    S sv, cv;
+    M::sinhcosh(x.v, sv, cv);
+    s = D(sv, cv * x.d);
+    c = D(cv, sv * x.d);
+  }
+};
+
+}  // namespace fog

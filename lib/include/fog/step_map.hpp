@@ -1,0 +1,68 @@
+// fog/step_map.hpp -- the IP step map in double precision (exploration code, not rigorous).
+//
+// A step starts at theta0 = -theta_reset with omega0 = w < 0 at clock time 0. The reset time
+// T(w) is the FIRST t > 0 with theta(t) = theta_reset while omega < 0 on [0, T]; the step
+// freezes if omega reaches 0 first (MODEL.md, "Freezing"). The first crossing is found by
+// marching a fine time grid (cell width h) with incremental recurrences for exp and sin/cos,
+// splitting each cell at the extremum of omega (root of omega' = alpha) so that omega is
+// monotone on every piece, then polishing the root with a bracketed (safeguarded) Newton
+// iteration. The paper's bare Newton (Eq. 39) can converge to a later root; this cannot,
+// up to the assumption that omega' changes sign at most once per cell (h = 0.02 s by default,
+// 50x shorter than the forcing period). The rigorous counterpart, which proves the first
+// crossing, is fog::rigorous::verified_step.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fog/ip_model.hpp"
+
+namespace fog {
+
+enum class StepStatus {
+  step,      ///< heel strike at T, next velocity w_next
+  freeze,    ///< omega reached 0 at t_freeze before theta reached theta_reset
+  no_event,  ///< neither happened within t_max (the search horizon)
+};
+std::string to_string(StepStatus s);
+
+struct StepOptions {
+  double t_max = 30.0;   ///< search horizon, s
+  double h = 0.02;       ///< grid cell width, s
+  int max_newton = 80;   ///< iteration bound of each root polish (bisection fallback inside)
+};
+
+struct StepResult {
+  StepStatus status = StepStatus::no_event;
+  double T = 0;         ///< reset time (status == step)
+  double w_next = 0;    ///< f(w) = omega(T) cos(theta_h) (status == step)
+  double dT_dw = 0;     ///< T'(w) (status == step)
+  double df_dw = 0;     ///< f'(w) (status == step)
+  double t_freeze = 0;  ///< time at which omega = 0 (status == freeze)
+  double theta_freeze = 0;  ///< theta at t_freeze (> theta_reset)
+  int evaluations = 0;  ///< full closed-form evaluations used by root polishing
+  bool root_iteration_limit = false;  ///< a polish hit max_newton (result still bracketed)
+};
+
+/// One step of the map in double precision. Precondition: w finite and < 0 (throws ParamError).
+StepResult step(const IPConstants<double>& c, double w, const StepOptions& opt = {});
+
+enum class OrbitEnd { completed, freeze, no_event };
+std::string to_string(OrbitEnd e);
+
+struct Orbit {
+  std::vector<double> w;      ///< w_0 .. w_n (n steps taken)
+  std::vector<double> T;      ///< reset time of each step taken
+  std::vector<double> df_dw;  ///< f'(w_i) of each step taken
+  OrbitEnd end = OrbitEnd::completed;
+  double t_freeze = 0;        ///< time into the last (freezing) step, if end == freeze
+  double walking_time() const;  ///< sum of T: time of the last heel strike
+};
+
+/// Iterate the map n times from w0, stopping early at a freeze (a first-class outcome).
+Orbit iterate(const IPConstants<double>& c, double w0, int n, const StepOptions& opt = {});
+
+/// Throws ParamError unless w is finite and < 0.
+void check_initial_velocity(double w, const char* name = "w");
+
+}  // namespace fog

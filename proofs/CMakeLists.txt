@@ -1,0 +1,15 @@
+# One executable per theorem: proofs/prove-<name>.cpp becomes build/bin/prove-<name>.
+# Proof executables link fog_rigorous and fog_model only, never the exploration code.
+# Candidates reach them as data (a guess file, a box), not as trusted numbers.
+file(GLOB FOG_PROOFS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/prove-*.cpp)
+foreach(src ${FOG_PROOFS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE fog_rigorous CLI11::CLI11)
+endforeach()
+file(GLOB FOG_CHECKERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/check-*.cpp)
+foreach(src ${FOG_CHECKERS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE fog_rigorous CLI11::CLI11)
+endforeach()

@@ -1,0 +1,20 @@
+# GoogleTest suites: every tests/test_*.cpp is its own executable, registered with CTest.
+# Set FOG_TEST_MULTIPLIER=k in the environment to run k times more random cases.
+include(GoogleTest)
+file(GLOB FOG_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${FOG_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE fog_explore fog_rigorous GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE FOG_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+                                             FOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endforeach()
+# Script-driven tests (CLI exit codes, checkpoint/resume, ...): tests/cli/*.sh
+file(GLOB FOG_SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(sh ${FOG_SCRIPT_TESTS})
+  get_filename_component(name ${sh} NAME_WE)
+  add_test(NAME cli_${name} COMMAND bash ${sh} ${CMAKE_BINARY_DIR}/bin)
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli)
+endforeach()
