@@ -42,6 +42,7 @@ struct StepResult {
   double theta_freeze = 0;  ///< theta at t_freeze (> theta_reset)
   int evaluations = 0;  ///< full closed-form evaluations used by root polishing
   bool root_iteration_limit = false;  ///< a polish hit max_newton (result still bracketed)
+  bool overflow = false;  ///< status no_event because exp(k t) overflowed before any event
 };
 
 /// One step of the map in double precision. Precondition: w finite and < 0 (throws ParamError).

@@ -143,6 +143,11 @@ StepResult step(const IPConstants<double>& c, double w, const StepOptions& opt) 
       s1 = ns1; c1 = nc1; s2 = ns2; c2 = nc2;
       cur = seg.from(0.5 * (E - Ei), 0.5 * (E + Ei), s1, c1, s2, c2);
     }
+    if (!std::isfinite(cur.theta) || !std::isfinite(cur.omega) || !std::isfinite(cur.alpha)) {
+      r.status = StepStatus::no_event;  // overflow of exp(k t): horizon too long for these parameters
+      r.overflow = true;
+      return r;
+    }
 
     // Split the cell at an interior maximum of omega (alpha from + to -), so that omega is
     // monotone on each piece; a maximum >= 0 inside the cell is a freeze without a sign change
