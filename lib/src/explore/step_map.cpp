@@ -1,5 +1,7 @@
 #include "fog/step_map.hpp"
 
+#include "fog/io.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -25,7 +27,7 @@ std::string to_string(OrbitEnd e) {
 
 void check_initial_velocity(double w, const char* name) {
   if (!std::isfinite(w) || !(w < 0.0))
-    throw ParamError(name, "finite and < 0 rad/s (walking forward)", std::isfinite(w) ? std::to_string(w) : "non-finite");
+    throw ParamError(name, "finite and < 0 rad/s (walking forward)", std::isfinite(w) ? fmt_double(w) : "non-finite");
 }
 
 namespace {
@@ -154,7 +156,15 @@ StepResult step(const IPConstants<double>& c, double w, const StepOptions& opt) 
     // of omega at the cell ends.
     double pieces[3] = {t_prev, t, t};
     int np = 1;
-    if (prev.alpha > 0 && cur.alpha < 0) {
+    // Only worth locating when the tangent-line bound on the maximum (exact upper bound when
+    // omega is concave on the cell, which it is near such a maximum) does not exclude 0.
+    bool interior_max = prev.alpha > 0 && cur.alpha < 0;
+    if (interior_max) {
+      double tl = (cur.omega - prev.omega + prev.alpha * t_prev - cur.alpha * t) / (prev.alpha - cur.alpha);
+      double bound = prev.omega + prev.alpha * (tl - t_prev);
+      interior_max = !(bound < 0.0);
+    }
+    if (interior_max) {
       double tm = polish(alpha_fn, t_prev, t, prev.alpha, opt.max_newton, r.evaluations, r.root_iteration_limit);
       pieces[1] = tm;
       pieces[2] = t;
@@ -176,13 +186,16 @@ StepResult step(const IPConstants<double>& c, double w, const StepOptions& opt) 
         // theta strictly decreasing on [lo, t_end] (omega < 0 there): unique first crossing
         double T = polish(theta_fn, lo, t_end, left.theta - th_r, opt.max_newton, r.evaluations,
                           r.root_iteration_limit);
-        MapJet<double> j = ip_map_jet(c, w, T);
+        // f, T', f' by the implicit-function formulas of ip_map_jet, from one evaluation at T
+        Point pT = seg.at(T);
+        double shT, chT;
+        Math<double>::sinhcosh(c.k * T, shT, chT);
         ++r.evaluations;
         r.status = StepStatus::step;
         r.T = T;
-        r.w_next = j.f;
-        r.dT_dw = j.dT_dw;
-        r.df_dw = j.df_dw;
+        r.w_next = pT.omega * c.cos_th;
+        r.dT_dw = -shT / (c.k * pT.omega);
+        r.df_dw = c.cos_th * (chT + pT.alpha * r.dT_dw);
         return r;
       }
       if (freezes) {
