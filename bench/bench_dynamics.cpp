@@ -1,0 +1,74 @@
+// bench_dynamics -- Google Benchmark of the Fig. 9 orbit diagram (fog/dynamics_runs.hpp).
+//   BM_Fig9Slice      : the slice of the 2000-value phi grid that bench/baseline_scipy.py also
+//                       computes (indices 125, 375, ..., 1875: 8 values x 500 iterations), one thread
+//   BM_Fig9Full/1     : the whole diagram (2000 phi values x 500 iterations, CSV rows), 1 thread
+//   BM_Fig9Full/0     : the same on all cores (output identical)
+//   BM_StepTabulated / BM_StepReference: one map step, tabulated stepper vs fog::step
+// The ratio against the scipy baseline is printed by bench/run_dynamics_bench.sh.
+#include <benchmark/benchmark.h>
+
+#include "fog/dynamics_runs.hpp"
+#include "fog/sweep.hpp"
+
+namespace {
+
+fog::dyn::BifurcationConfig fig9() { return fog::dyn::BifurcationConfig{}; }
+
+void BM_Fig9Slice(benchmark::State& st) {
+  auto cfg = fig9();
+  long steps = 0;
+  for (auto _ : st) {
+    for (long i = 125; i < cfg.steps; i += 250) {
+      auto a = fog::dyn::bifurcation_point(cfg, i);
+      steps += a.steps_taken;
+      benchmark::DoNotOptimize(a.points.data());
+    }
+  }
+  st.counters["map_steps_per_iter"] = benchmark::Counter(static_cast<double>(steps) / st.iterations());
+}
+BENCHMARK(BM_Fig9Slice)->Unit(benchmark::kMillisecond);
+
+void BM_Fig9Full(benchmark::State& st) {
+  auto cfg = fig9();
+  fog::sweep::SweepSpec s = fog::dyn::bifurcation_spec(cfg, "bench");
+  s.progress = false;
+  s.threads = static_cast<int>(st.range(0));
+  size_t bytes = 0;
+  for (auto _ : st) {
+    std::string out = fog::sweep::run_sweep_to_string(s);
+    bytes = out.size();
+    benchmark::DoNotOptimize(out.data());
+  }
+  st.counters["csv_bytes"] = static_cast<double>(bytes);
+  st.counters["threads"] = fog::sweep::resolve_threads(s.threads);
+}
+BENCHMARK(BM_Fig9Full)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+
+void BM_StepTabulated(benchmark::State& st) {
+  fog::IPParams p;
+  p.phi = "-1.4";
+  auto c = fog::ip_constants<double>(p);
+  fog::dyn::TabulatedStepper s(c);
+  double w = -0.41;
+  for (auto _ : st) {
+    auto r = s.step(w);
+    benchmark::DoNotOptimize(r.w_next);
+  }
+}
+BENCHMARK(BM_StepTabulated);
+
+void BM_StepReference(benchmark::State& st) {
+  fog::IPParams p;
+  p.phi = "-1.4";
+  auto c = fog::ip_constants<double>(p);
+  double w = -0.41;
+  for (auto _ : st) {
+    auto r = fog::step(c, w);
+    benchmark::DoNotOptimize(r.w_next);
+  }
+}
+BENCHMARK(BM_StepReference);
+
+}  // namespace
+
+BENCHMARK_MAIN();

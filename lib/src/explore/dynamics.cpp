@@ -1,0 +1,855 @@
+#include "fog/dynamics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "fog/io.hpp"
+
+namespace fog::dyn {
+
+// ------------------------------------------------------------------------------------------
+// Parameters
+// ------------------------------------------------------------------------------------------
+
+Param parse_param(const std::string& s0) {
+  std::string s = s0;
+  std::replace(s.begin(), s.end(), '-', '_');
+  if (s == "tau_l") return Param::tau_l;
+  if (s == "tau_r") return Param::tau_r;
+  if (s == "phi") return Param::phi;
+  if (s == "theta_reset") return Param::theta_reset;
+  if (s == "g") return Param::g;
+  if (s == "l") return Param::l;
+  if (s == "m") return Param::m;
+  if (s == "f1") return Param::f1;
+  if (s == "f2") return Param::f2;
+  throw ParamError("param", "one of {tau_l, tau_r, phi, theta_reset, g, l, m, f1, f2}", s0);
+}
+
+std::string to_string(Param q) {
+  switch (q) {
+    case Param::tau_l: return "tau_l";
+    case Param::tau_r: return "tau_r";
+    case Param::phi: return "phi";
+    case Param::theta_reset: return "theta_reset";
+    case Param::g: return "g";
+    case Param::l: return "l";
+    case Param::m: return "m";
+    case Param::f1: return "f1";
+    case Param::f2: return "f2";
+  }
+  return "?";
+}
+
+std::string param_units(Param q) {
+  switch (q) {
+    case Param::tau_l: return "N m";
+    case Param::tau_r: return "N";
+    case Param::phi: return "rad";
+    case Param::theta_reset: return "rad";
+    case Param::g: return "m/s^2";
+    case Param::l: return "m";
+    case Param::m: return "kg";
+    case Param::f1:
+    case Param::f2: return "Hz";
+  }
+  return "";
+}
+
+void set_param(IPParams& p, Param q, double x) {
+  Value v = Value::from_double(x);
+  switch (q) {
+    case Param::tau_l: p.tau_l = v; break;
+    case Param::tau_r: p.tau_r = v; break;
+    case Param::phi: p.phi = v; break;
+    case Param::theta_reset: p.theta_reset = v; break;
+    case Param::g: p.g = v; break;
+    case Param::l: p.l = v; break;
+    case Param::m: p.m = v; break;
+    case Param::f1: p.f1 = v; break;
+    case Param::f2: p.f2 = v; break;
+  }
+}
+
+double get_param(const IPParams& p, Param q) {
+  switch (q) {
+    case Param::tau_l: return p.tau_l.approx();
+    case Param::tau_r: return p.tau_r.approx();
+    case Param::phi: return p.phi.approx();
+    case Param::theta_reset: return p.theta_reset.approx();
+    case Param::g: return p.g.approx();
+    case Param::l: return p.l.approx();
+    case Param::m: return p.m.approx();
+    case Param::f1: return p.f1.approx();
+    case Param::f2: return p.f2.approx();
+  }
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------------
+// Tabulated stepper
+// ------------------------------------------------------------------------------------------
+
+std::string to_string(Stepper s) { return s == Stepper::tabulated ? "tabulated" : "reference"; }
+Stepper parse_stepper(const std::string& s) {
+  if (s == "tabulated") return Stepper::tabulated;
+  if (s == "reference") return Stepper::reference;
+  throw ParamError("stepper", "one of {tabulated, reference}", s);
+}
+
+TabulatedStepper::TabulatedStepper(const IPConstants<double>& c, const StepOptions& opt) : c_(c), opt_(opt) {
+  a1_ = c_.A / c_.D1;
+  b2_ = c_.B / c_.D2;
+  pconst_ = -c_.c / c_.k2;
+  double p0 = pconst_ - a1_ * std::sin(c_.phi);
+  dp0_ = -a1_ * c_.W1 * std::cos(c_.phi) + b2_ * c_.W2;
+  a_ = -c_.theta_reset - p0;
+  n_cells_ = static_cast<int>(std::ceil(opt_.t_max / opt_.h));
+  rows_.reserve(64);
+}
+
+const TabulatedStepper::Row& TabulatedStepper::row(int i) {
+  while (static_cast<int>(rows_.size()) <= i) {
+    double t = static_cast<double>(rows_.size()) * opt_.h;
+    Row r;
+    Math<double>::sinhcosh(c_.k * t, r.sh, r.ch);
+    double s1 = std::sin(c_.W1 * t + c_.phi), c1 = std::cos(c_.W1 * t + c_.phi);
+    double s2 = std::sin(c_.W2 * t), c2 = std::cos(c_.W2 * t);
+    double W1 = c_.W1, W2 = c_.W2;
+    r.p = pconst_ - a1_ * s1 + b2_ * s2;
+    r.dp = -a1_ * W1 * c1 + b2_ * W2 * c2;
+    r.ddp = a1_ * W1 * W1 * s1 - b2_ * W2 * W2 * s2;
+    r.dddp = a1_ * W1 * W1 * W1 * c1 - b2_ * W2 * W2 * W2 * c2;
+    rows_.push_back(r);
+  }
+  return rows_[static_cast<size_t>(i)];
+}
+
+void TabulatedStepper::at_full(double t, double b, double& theta, double& omega, double& alpha, double& sh,
+                               double& ch) const {
+  Math<double>::sinhcosh(c_.k * t, sh, ch);
+  double s1 = std::sin(c_.W1 * t + c_.phi), c1 = std::cos(c_.W1 * t + c_.phi);
+  double s2 = std::sin(c_.W2 * t), c2 = std::cos(c_.W2 * t);
+  double hom = a_ * ch + b * sh, dhom = c_.k * (a_ * sh + b * ch);
+  double W1 = c_.W1, W2 = c_.W2;
+  theta = hom + pconst_ - a1_ * s1 + b2_ * s2;
+  omega = dhom - a1_ * W1 * c1 + b2_ * W2 * c2;
+  alpha = c_.k2 * hom + a1_ * W1 * W1 * s1 - b2_ * W2 * W2 * s2;
+}
+
+void TabulatedStepper::at(double t, double b, double& theta, double& omega, double& alpha, double& jerk) const {
+  double sh, ch;
+  Math<double>::sinhcosh(c_.k * t, sh, ch);
+  double s1 = std::sin(c_.W1 * t + c_.phi), c1 = std::cos(c_.W1 * t + c_.phi);
+  double s2 = std::sin(c_.W2 * t), c2 = std::cos(c_.W2 * t);
+  double hom = a_ * ch + b * sh, dhom = c_.k * (a_ * sh + b * ch);
+  double W1 = c_.W1, W2 = c_.W2;
+  theta = hom + pconst_ - a1_ * s1 + b2_ * s2;
+  omega = dhom - a1_ * W1 * c1 + b2_ * W2 * c2;
+  alpha = c_.k2 * hom + a1_ * W1 * W1 * s1 - b2_ * W2 * W2 * s2;
+  jerk = c_.k2 * dhom + a1_ * W1 * W1 * W1 * c1 - b2_ * W2 * W2 * W2 * c2;
+}
+
+namespace {
+// Bracketed Newton from the secant guess: g(lo), g(hi) of opposite signs; returns a root in [lo, hi].
+template <class F>
+double polish_root(F&& g_dg, double lo, double hi, double glo, double ghi, int max_it, int& evals, bool& limit) {
+  if (glo == 0.0) return lo;
+  if (ghi == 0.0) return hi;
+  const double eps = std::numeric_limits<double>::epsilon();
+  double x = lo + (hi - lo) * glo / (glo - ghi);
+  if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+  for (int it = 0; it < max_it; ++it) {
+    double g, dg;
+    g_dg(x, g, dg);
+    ++evals;
+    if (g == 0.0) return x;
+    if ((g > 0) == (glo > 0)) lo = x; else hi = x;
+    double xn = (dg != 0.0 && std::isfinite(dg)) ? x - g / dg : 0.5 * (lo + hi);
+    if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
+    if (std::fabs(xn - x) <= 2 * eps * std::fabs(x) || hi - lo <= 4 * eps * std::fabs(x)) return xn;
+    x = xn;
+  }
+  limit = true;
+  return 0.5 * (lo + hi);
+}
+}  // namespace
+
+StepResult TabulatedStepper::step(double w) {
+  check_initial_velocity(w);
+  StepResult r;
+  const double th_r = c_.theta_reset;
+  const double b = (w - dp0_) / c_.k;
+  const double k = c_.k, k2 = c_.k2;
+  struct P {
+    double theta, omega, alpha, jerk;
+  };
+  auto cell = [&](int i) {
+    const Row& q = row(i);
+    double hom = a_ * q.ch + b * q.sh, dhom = k * (a_ * q.sh + b * q.ch);
+    return P{hom + q.p, dhom + q.dp, k2 * hom + q.ddp, k2 * dhom + q.dddp};
+  };
+  auto full = [&](double t) {
+    P p;
+    at(t, b, p.theta, p.omega, p.alpha, p.jerk);
+    return p;
+  };
+  auto omega_fn = [&](double t, double& g, double& dg) {
+    double th, om, al, j;
+    at(t, b, th, om, al, j);
+    g = om;
+    dg = al;
+  };
+  auto alpha_fn = [&](double t, double& g, double& dg) {
+    double th, om, al, j;
+    at(t, b, th, om, al, j);
+    g = al;
+    dg = j;
+  };
+  const double h = opt_.h;
+  P prev = cell(0);
+  double t_prev = 0.0;
+  for (int i = 1; i <= n_cells_; ++i) {
+    double t = i * h;
+    P cur = cell(i);
+    double pieces[3] = {t_prev, t, t};
+    int np = 1;
+    // An interior maximum of omega (alpha from + to -) matters only if omega could get near 0
+    // inside the cell: skip the split when max(omega ends) + 2 h (max|alpha| + h max|jerk|) < 0
+    // (then omega < 0 on the whole cell and theta is monotone there; the first crossing and
+    // freeze decisions are those of the split cell).
+    bool split = false;
+    if (prev.alpha > 0 && cur.alpha < 0) {
+      double amax = std::max(std::fabs(prev.alpha), std::fabs(cur.alpha)) +
+                    h * std::max(std::fabs(prev.jerk), std::fabs(cur.jerk));
+      split = !(std::max(prev.omega, cur.omega) + 2 * h * amax < 0);
+    }
+    if (split) {
+      pieces[1] = polish_root(alpha_fn, t_prev, t, prev.alpha, cur.alpha, opt_.max_newton, r.evaluations,
+                              r.root_iteration_limit);
+      np = 2;
+    }
+    P left = prev;
+    for (int kk = 0; kk < np; ++kk) {
+      double lo = pieces[kk], hi = pieces[kk + 1];
+      P right = (kk + 1 == np) ? cur : full(hi);
+      double t_end = hi;
+      bool freezes = false;
+      if (right.omega >= 0.0) {
+        t_end = polish_root(omega_fn, lo, hi, left.omega, right.omega, opt_.max_newton, r.evaluations,
+                            r.root_iteration_limit);
+        freezes = true;
+      }
+      P end = freezes ? full(t_end) : right;
+      if (end.theta <= th_r) {
+        // theta strictly decreasing on [lo, t_end]: unique first crossing. Initial guess: root
+        // of the cubic Hermite interpolant of theta (values and slopes omega at both ends),
+        // then bracketed Newton on the closed form (typically 2 evaluations).
+        double lo_t = lo, hi_t = t_end, glo = left.theta - th_r, ghi = end.theta - th_r;
+        double L = hi_t - lo_t;
+        double x0;
+        {
+          double s0 = glo / (glo - ghi);
+          if (!(s0 > 0 && s0 < 1)) s0 = 0.5;
+          for (int it = 0; it < 6; ++it) {  // Newton on the Hermite cubic in s in [0, 1]
+            double s2 = s0 * s0, s3 = s2 * s0;
+            double H = (2 * s3 - 3 * s2 + 1) * glo + (s3 - 2 * s2 + s0) * L * left.omega + (-2 * s3 + 3 * s2) * ghi +
+                       (s3 - s2) * L * end.omega;
+            double dH = (6 * s2 - 6 * s0) * glo + (3 * s2 - 4 * s0 + 1) * L * left.omega + (-6 * s2 + 6 * s0) * ghi +
+                        (3 * s2 - 2 * s0) * L * end.omega;
+            double sn = (dH != 0) ? s0 - H / dH : 0.5;
+            if (!(sn > 0 && sn < 1)) break;
+            s0 = sn;
+          }
+          x0 = lo_t + s0 * L;
+        }
+        const double eps = std::numeric_limits<double>::epsilon();
+        double x = x0, th = 0, om = 0, al = 0, sh = 0, ch = 0, dx = 0, T = x0;
+        bool done = false;
+        for (int it = 0; it < opt_.max_newton; ++it) {
+          at_full(x, b, th, om, al, sh, ch);
+          ++r.evaluations;
+          double g = th - th_r;
+          if (g == 0) {
+            T = x;
+            dx = 0;
+            done = true;
+            break;
+          }
+          if ((g > 0) == (glo > 0)) lo_t = x; else hi_t = x;
+          double xn = (om != 0 && std::isfinite(om)) ? x - g / om : 0.5 * (lo_t + hi_t);
+          if (!(xn > lo_t && xn < hi_t)) xn = 0.5 * (lo_t + hi_t);
+          dx = xn - x;
+          if (std::fabs(dx) <= 4 * eps * std::fabs(x) || hi_t - lo_t <= 4 * eps * std::fabs(x)) {
+            T = xn;
+            done = true;
+            break;
+          }
+          x = xn;
+        }
+        if (!done) {
+          r.root_iteration_limit = true;
+          T = 0.5 * (lo_t + hi_t);
+          at_full(T, b, th, om, al, sh, ch);
+          dx = 0;
+        }
+        // values at T from the last evaluation at x = T - dx (|dx| <= a few ulps): first order
+        double omT = om + al * dx, shT = sh + k * ch * dx, chT = ch + k * sh * dx;
+        r.status = StepStatus::step;
+        r.T = T;
+        r.w_next = omT * c_.cos_th;
+        r.dT_dw = -shT / (k * omT);
+        r.df_dw = c_.cos_th * (chT + al * r.dT_dw);
+        return r;
+      }
+      if (freezes) {
+        r.status = StepStatus::freeze;
+        r.t_freeze = t_end;
+        r.theta_freeze = end.theta;
+        return r;
+      }
+      left = right;
+    }
+    prev = cur;
+    t_prev = t;
+  }
+  r.status = StepStatus::no_event;
+  return r;
+}
+
+// ------------------------------------------------------------------------------------------
+// Orbit diagram
+// ------------------------------------------------------------------------------------------
+
+std::string to_string(Regime r) {
+  switch (r) {
+    case Regime::periodic: return "periodic";
+    case Regime::chaotic: return "chaotic";
+    case Regime::undetected: return "undetected";
+    case Regime::freezing: return "freezing";
+    case Regime::no_event: return "no_event";
+  }
+  return "?";
+}
+
+void DiagramOptions::validate() const {
+  check_initial_velocity(w0, "w0");
+  if (iterations < 1 || iterations > 100000000) throw ParamError("iterations", "[1, 1e8]", std::to_string(iterations));
+  if (keep < 1 || keep > iterations)
+    throw ParamError("keep", "[1, iterations = " + std::to_string(iterations) + "]", std::to_string(keep));
+  if (max_period < 1 || 2 * max_period > keep)
+    throw ParamError("max-period", "[1, keep/2 = " + std::to_string(keep / 2) + "]", std::to_string(max_period));
+  if (!(period_tol > 0 && period_tol < 1)) throw ParamError("period-tol", "(0, 1)", fmt_double(period_tol));
+  if (lyap_steps < 1 || lyap_steps > iterations)
+    throw ParamError("lyap-steps", "[1, iterations]", std::to_string(lyap_steps));
+  if (!std::isfinite(lyap_chaos_min)) throw ParamError("lyap-chaos-min", "finite", "non-finite");
+  if (!(step.t_max > 0 && step.t_max <= 1000)) throw ParamError("t-max", "(0, 1000] s", fmt_double(step.t_max));
+  if (!(step.h >= 1e-5 && step.h <= 0.1)) throw ParamError("cell", "[1e-5, 0.1] s", fmt_double(step.h));
+}
+
+int detect_period(const std::vector<double>& w, int max_period, double tol, double* residual, int* best_period) {
+  const int L = static_cast<int>(w.size());
+  double best = std::numeric_limits<double>::infinity();
+  int bestp = 0;
+  for (int p = 1; p <= max_period && 2 * p <= L; ++p) {
+    double r = 0;
+    for (int i = 0; i + p < L; ++i) r = std::max(r, std::fabs(w[i + p] - w[i]) / (1.0 + std::fabs(w[i])));
+    if (r < best) {
+      best = r;
+      bestp = p;
+    }
+    if (r <= tol) {
+      if (residual) *residual = r;
+      if (best_period) *best_period = p;
+      return p;
+    }
+  }
+  if (residual) *residual = std::isfinite(best) ? best : 0.0;
+  if (best_period) *best_period = bestp;
+  return 0;
+}
+
+Attractor attractor(const IPConstants<double>& c, const DiagramOptions& opt) {
+  Attractor a;
+  std::vector<double> w;
+  w.reserve(opt.keep);
+  double lsum = 0;
+  int lcount = 0;
+  double x = opt.w0;
+  const int n = opt.iterations;
+  const int keep_from = n - opt.keep + 1;  // iterates w_k, k >= keep_from, are kept (w_n is the last)
+  const int lyap_from = n - opt.lyap_steps;
+  TabulatedStepper st(c, opt.step);
+  for (int i = 0; i < n; ++i) {
+    StepResult r = opt.stepper == Stepper::tabulated ? st.step(x) : step(c, x, opt.step);
+    if (r.root_iteration_limit) a.root_iteration_limit = true;
+    if (r.status != StepStatus::step) {
+      a.steps_taken = i;
+      a.points = {x};
+      if (r.status == StepStatus::freeze) {
+        a.period = -1;
+        a.freeze_step = i + 1;
+        a.regime = Regime::freezing;
+      } else {
+        a.period = 0;
+        a.regime = Regime::no_event;
+      }
+      return a;
+    }
+    if (i >= lyap_from) {
+      lsum += std::log(std::max(std::fabs(r.df_dw), 1e-300));
+      ++lcount;
+    }
+    x = r.w_next;
+    if (i + 1 >= keep_from) w.push_back(x);
+    if (!(x < 0)) {  // cannot happen for cos(theta_h) > 0; treat as a freeze
+      a.steps_taken = i + 1;
+      a.points = {x};
+      a.period = -1;
+      a.freeze_step = i + 2;
+      a.regime = Regime::freezing;
+      return a;
+    }
+  }
+  a.steps_taken = n;
+  a.lyapunov = lcount ? lsum / lcount : 0.0;
+  a.lyapunov_defined = lcount > 0;
+  a.period = detect_period(w, opt.max_period, opt.period_tol, &a.residual, &a.best_period);
+  a.points = std::move(w);
+  if (a.period > 0)
+    a.regime = Regime::periodic;
+  else
+    a.regime = (a.lyapunov > opt.lyap_chaos_min) ? Regime::chaotic : Regime::undetected;
+  return a;
+}
+
+std::vector<RegimeRun> regime_runs(const std::vector<double>& q, const std::vector<Attractor>& a) {
+  std::vector<RegimeRun> runs;
+  for (size_t i = 0; i < q.size() && i < a.size(); ++i) {
+    if (runs.empty() || runs.back().regime != a[i].regime) {
+      runs.push_back({a[i].regime, q[i], q[i], 0, a[i].period, a[i].period});
+    }
+    RegimeRun& r = runs.back();
+    r.to = q[i];
+    ++r.count;
+    r.min_period = std::min(r.min_period, a[i].period);
+    r.max_period = std::max(r.max_period, a[i].period);
+  }
+  return runs;
+}
+
+// ------------------------------------------------------------------------------------------
+// Map iterates
+// ------------------------------------------------------------------------------------------
+
+ParamJet make_param_jet(const IPParams& p, Param q) {
+  using D = Dual<double>;
+  IPRaw<D> raw = ip_raw<D>(p);
+  switch (q) {
+    case Param::tau_l: raw.tau_l.d = 1; break;
+    case Param::tau_r: raw.tau_r.d = 1; break;
+    case Param::phi: raw.phi.d = 1; break;
+    case Param::theta_reset:
+      raw.theta_reset.d = 1;
+      if (p.hip_rule != HipAngleRule::fixed) raw.theta_h = -(raw.theta_reset + raw.theta_reset);
+      break;
+    case Param::g: raw.g.d = 1; break;
+    case Param::l: raw.l.d = 1; break;
+    case Param::m: raw.m.d = 1; break;
+    case Param::f1: raw.f1.d = 1; break;
+    case Param::f2: raw.f2.d = 1; break;
+  }
+  return {q, ip_constants(raw)};
+}
+
+double step_dparam(const ParamJet& j, double w, double T) {
+  using D = Dual<double>;
+  MapJet<D> mj = ip_map_jet(j.cd, D(w), D(T));
+  double omega = mj.at_T.omega.v, alpha = mj.at_T.alpha.v;
+  // theta(T(q); q) = theta_reset(q)  =>  dT/dq = -(d_q theta - d_q theta_reset) / omega(T)
+  double dT = -(mj.at_T.theta.d - j.cd.theta_reset.d) / omega;
+  return mj.f.d + j.cd.cos_th.v * alpha * dT;
+}
+
+Iterate map_iterate(TabulatedStepper& st, double w, int n, const ParamJet* jet) {
+  Iterate it;
+  it.orbit.reserve(n + 1);
+  it.orbit.push_back(w);
+  double x = w, dx = 1, dq = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!(x < 0)) {
+      it.freeze_at = i + 1;
+      return it;
+    }
+    StepResult r = st.step(x);
+    if (r.status == StepStatus::freeze) {
+      it.freeze_at = i + 1;
+      return it;
+    }
+    if (r.status != StepStatus::step) {
+      it.no_event = true;
+      return it;
+    }
+    if (jet) dq = r.df_dw * dq + step_dparam(*jet, x, r.T);
+    dx *= r.df_dw;
+    x = r.w_next;
+    it.orbit.push_back(x);
+  }
+  it.defined = true;
+  it.x = x;
+  it.dx = dx;
+  it.dq = dq;
+  return it;
+}
+
+Iterate map_iterate(const IPConstants<double>& c, double w, int n, const StepOptions& so, const ParamJet* jet) {
+  TabulatedStepper st(c, so);
+  return map_iterate(st, w, n, jet);
+}
+
+namespace {
+
+int least_period(TabulatedStepper& st, double w, int n) {
+  Iterate it = map_iterate(st, w, n);
+  if (!it.defined) return n;
+  for (int p = 1; p < n; ++p)
+    if (n % p == 0 && std::fabs(it.orbit[p] - w) <= 1e-7 * (1 + std::fabs(w))) return p;
+  return n;
+}
+
+// Root of g(w) = f^n(w) - w in [a, b] with g(a) g(b) <= 0 (Illinois regula falsi, bisection
+// safeguarded). Returns false if f^n is undefined somewhere on the way or the limit is a jump.
+bool refine_root(TabulatedStepper& st, int n, double a, double ga, double b, double gb, double& root) {
+  if (ga == 0) {
+    root = a;
+    return true;
+  }
+  if (gb == 0) {
+    root = b;
+    return true;
+  }
+  int side = 0;
+  for (int it = 0; it < 200; ++it) {
+    double m = (a * gb - b * ga) / (gb - ga);
+    if (!(m > a && m < b) || it % 3 == 2) m = 0.5 * (a + b);
+    Iterate e = map_iterate(st, m, n);
+    if (!e.defined) return false;
+    double gm = e.x - m;
+    if (gm == 0) {
+      root = m;
+      return true;
+    }
+    if ((gm > 0) == (ga > 0)) {
+      a = m;
+      ga = gm;
+      if (side == -1) gb *= 0.5;
+      side = -1;
+    } else {
+      b = m;
+      gb = gm;
+      if (side == 1) ga *= 0.5;
+      side = 1;
+    }
+    if (b - a <= 4e-16 * std::fabs(a)) break;
+  }
+  root = (std::fabs(ga) < std::fabs(gb)) ? a : b;
+  Iterate e = map_iterate(st, root, n);
+  if (!e.defined) return false;
+  // a continuous sign change ends with a tiny residual; a jump of f^n does not
+  return std::fabs(e.x - root) <= 1e-9 * (1 + std::fabs(root));
+}
+
+}  // namespace
+
+std::vector<Crossing> diagonal_crossings(const IPConstants<double>& c, int n, const std::vector<double>& w_grid,
+                                         const StepOptions& so) {
+  std::vector<Crossing> out;
+  const size_t N = w_grid.size();
+  std::vector<double> g(N, 0);
+  std::vector<char> def(N, 0);
+  TabulatedStepper st(c, so);
+  for (size_t i = 0; i < N; ++i) {
+    if (!(w_grid[i] < 0)) continue;
+    Iterate e = map_iterate(st, w_grid[i], n);
+    if (e.defined) {
+      def[i] = 1;
+      g[i] = e.x - w_grid[i];
+    }
+  }
+  for (size_t i = 0; i + 1 < N; ++i) {
+    if (!def[i] || !def[i + 1]) continue;
+    bool change = (g[i] == 0) || (g[i] < 0) != (g[i + 1] < 0);
+    if (!change || g[i + 1] == 0) continue;  // a zero at i+1 is handled as the left end of the next pair
+    double a = w_grid[i], b = w_grid[i + 1], ga = g[i], gb = g[i + 1];
+    if (a > b) {
+      std::swap(a, b);
+      std::swap(ga, gb);
+    }
+    double r;
+    if (!refine_root(st, n, a, ga, b, gb, r)) continue;
+    Iterate e = map_iterate(st, r, n);
+    Crossing x;
+    x.n = n;
+    x.w = r;
+    x.multiplier = e.dx;
+    x.stable = std::fabs(e.dx) < 1;
+    x.residual = std::fabs(e.x - r);
+    x.min_period = least_period(st, r, n);
+    out.push_back(x);
+  }
+  std::sort(out.begin(), out.end(), [](const Crossing& a, const Crossing& b) { return a.w < b.w; });
+  return out;
+}
+
+// ------------------------------------------------------------------------------------------
+// Continuation
+// ------------------------------------------------------------------------------------------
+
+std::string to_string(EventType e) {
+  switch (e) {
+    case EventType::fold: return "fold";
+    case EventType::flip: return "flip";
+    case EventType::end_box: return "end_box";
+    case EventType::end_undefined: return "end_undefined";
+    case EventType::end_closed: return "end_closed";
+    case EventType::end_max_points: return "end_max_points";
+    case EventType::end_no_convergence: return "end_no_convergence";
+  }
+  return "?";
+}
+
+void ContinuationOptions::validate() const {
+  if (n < 1 || n > 64) throw ParamError("n", "[1, 64]", std::to_string(n));
+  if (!(q_max > q_min)) throw ParamError("q-max", "> q-min = " + fmt_double(q_min), fmt_double(q_max));
+  if (!(x_max > x_min) || !(x_max < 0)) throw ParamError("x-max", "(x-min, 0)", fmt_double(x_max));
+  if (seed_q < 1 || seed_q > 10000) throw ParamError("seed-q", "[1, 10000]", std::to_string(seed_q));
+  if (seed_x < 2 || seed_x > 1000000) throw ParamError("seed-x", "[2, 1e6]", std::to_string(seed_x));
+  if (!(ds_min > 0 && ds_min <= ds && ds <= ds_max && ds_max <= 0.5))
+    throw ParamError("ds", "0 < ds-min <= ds <= ds-max <= 0.5", fmt_double(ds));
+  if (max_points < 2 || max_points > 10000000) throw ParamError("max-points", "[2, 1e7]", std::to_string(max_points));
+  if (max_newton < 1 || max_newton > 100) throw ParamError("max-newton", "[1, 100]", std::to_string(max_newton));
+  if (!(tol > 0 && tol < 1e-3)) throw ParamError("tol", "(0, 1e-3)", fmt_double(tol));
+}
+
+namespace {
+
+struct Tracer {
+  const IPParams& base;
+  const ContinuationOptions& o;
+  double Lq, Lx;
+
+  struct Eval {
+    bool defined = false;
+    double F = 0, a = 0, b = 0;  // scaled residual and its gradient (d/ds_q, d/ds_x)
+    double mult = 0;
+  };
+  Tracer(const IPParams& p, const ContinuationOptions& opt) : base(p), o(opt) {
+    Lq = o.q_max - o.q_min;
+    Lx = o.x_max - o.x_min;
+  }
+  double q_of(double sq) const { return o.q_min + sq * Lq; }
+  double x_of(double sx) const { return o.x_min + sx * Lx; }
+
+  Eval eval(double sq, double sx) const {
+    Eval e;
+    double q = q_of(sq), x = x_of(sx);
+    if (!(x < 0) || !std::isfinite(q)) return e;
+    IPParams p = base;
+    set_param(p, o.q, q);
+    try {
+      p.validate();
+    } catch (const ParamError&) {
+      return e;
+    }
+    auto c = ip_constants<double>(p);
+    ParamJet j = make_param_jet(p, o.q);
+    Iterate it = map_iterate(c, x, o.n, o.step, &j);
+    if (!it.defined) return e;
+    e.defined = true;
+    e.F = (it.x - x) / Lx;
+    e.a = it.dq * Lq / Lx;
+    e.b = it.dx - 1.0;
+    e.mult = it.dx;
+    return e;
+  }
+
+  int min_period(double q, double x) const {
+    IPParams p = base;
+    set_param(p, o.q, q);
+    TabulatedStepper st(ip_constants<double>(p), o.step);
+    return least_period(st, x, o.n);
+  }
+
+  CurvePoint point(double sq, double sx, double mult) const {
+    CurvePoint cp;
+    cp.q = q_of(sq);
+    cp.x = x_of(sx);
+    cp.multiplier = mult;
+    cp.stable = std::fabs(mult) < 1;
+    cp.min_period = min_period(cp.q, cp.x);
+    return cp;
+  }
+
+  // Traces from a converged point (sq, sx) in direction dir; appends points after the seed.
+  void trace(double sq, double sx, const Eval& e0, int dir, std::vector<CurvePoint>& pts,
+             std::vector<CurveEvent>& ev) const {
+    auto tangent = [](const Eval& e, double& tq, double& tx) {
+      double nrm = std::hypot(e.a, e.b);
+      tq = -e.b / nrm;
+      tx = e.a / nrm;
+    };
+    double tq, tx;
+    tangent(e0, tq, tx);
+    tq *= dir;
+    tx *= dir;
+    double uq = sq, ux = sx, mult = e0.mult;
+    const double sq0 = sq, sx0 = sx;
+    double ds = o.ds;
+    EventType last_fail = EventType::end_no_convergence;
+    int count = 0;
+    while (true) {
+      if (count >= o.max_points) {
+        ev.push_back({EventType::end_max_points, q_of(uq), x_of(ux), mult});
+        return;
+      }
+      double pq = uq + ds * tq, px = ux + ds * tx;
+      double vq = pq, vx = px;
+      bool ok = false;
+      Eval e;
+      int iters = 0;
+      for (int k = 0; k < o.max_newton; ++k) {
+        e = eval(vq, vx);
+        ++iters;
+        if (!e.defined) {
+          last_fail = EventType::end_undefined;
+          break;
+        }
+        double r1 = e.F, r2 = tq * (vq - uq) + tx * (vx - ux) - ds;
+        double det = e.a * tx - e.b * tq;
+        if (!(std::fabs(det) > 1e-300)) {
+          last_fail = EventType::end_no_convergence;
+          break;
+        }
+        double dq = (r1 * tx - e.b * r2) / det;
+        double dx = (e.a * r2 - r1 * tq) / det;
+        vq -= dq;
+        vx -= dx;
+        if (std::hypot(dq, dx) < 1e-12 && std::fabs(e.F) * Lx < o.tol) {
+          e = eval(vq, vx);
+          ok = e.defined && std::fabs(e.F) * Lx < 10 * o.tol;
+          if (!ok) last_fail = e.defined ? EventType::end_no_convergence : EventType::end_undefined;
+          break;
+        }
+        if (std::hypot(vq - pq, vx - px) > 0.5 * ds) {  // drifting to another branch
+          last_fail = EventType::end_no_convergence;
+          break;
+        }
+      }
+      double nq = 0, nx = 0;
+      if (ok) {
+        tangent(e, nq, nx);
+        if (nq * tq + nx * tx < 0) {
+          nq = -nq;
+          nx = -nx;
+        }
+        if (nq * tq + nx * tx < 0.95) ok = false;  // turning too fast: smaller step
+        else last_fail = EventType::end_no_convergence;
+      }
+      if (!ok) {
+        ds *= 0.5;
+        if (ds < o.ds_min) {
+          ev.push_back({last_fail, q_of(uq), x_of(ux), mult});
+          return;
+        }
+        continue;
+      }
+      // events between (uq, ux) and (vq, vx)
+      if ((tq > 0) != (nq > 0) && tq != 0 && nq != 0) {
+        double s = tq / (tq - nq);
+        ev.push_back({EventType::fold, q_of(uq + s * (vq - uq)), x_of(ux + s * (vx - ux)), mult + s * (e.mult - mult)});
+      }
+      if ((mult + 1) * (e.mult + 1) < 0) {
+        double s = (mult + 1) / (mult - e.mult);
+        ev.push_back({EventType::flip, q_of(uq + s * (vq - uq)), x_of(ux + s * (vx - ux)), -1.0});
+      }
+      const double slack = 1e-9;
+      if (vq < -slack || vq > 1 + slack || vx < -slack || vx > 1 + slack) {
+        ev.push_back({EventType::end_box, q_of(uq), x_of(ux), mult});
+        return;
+      }
+      uq = vq;
+      ux = vx;
+      tq = nq;
+      tx = nx;
+      mult = e.mult;
+      pts.push_back(point(uq, ux, mult));
+      ++count;
+      if (count > 10 && std::hypot(uq - sq0, ux - sx0) < 0.75 * ds) {
+        ev.push_back({EventType::end_closed, q_of(uq), x_of(ux), mult});
+        return;
+      }
+      if (iters <= 3) ds = std::min(ds * 1.5, o.ds_max);
+    }
+  }
+};
+
+}  // namespace
+
+ContinuationResult continue_fixed_points(const IPParams& base, const ContinuationOptions& o) {
+  o.validate();
+  ContinuationResult res;
+  Tracer tr(base, o);
+  // 1) seeds: sign changes of f^n(x) - x along x at a few parameter values
+  std::vector<std::pair<double, double>> seeds;  // scaled (sq, sx)
+  std::vector<double> xs(o.seed_x);
+  for (int i = 0; i < o.seed_x; ++i) xs[i] = o.x_min + (o.x_max - o.x_min) * i / (o.seed_x - 1);
+  for (int k = 0; k < o.seed_q; ++k) {
+    double sq = (o.seed_q == 1) ? 0.5 : static_cast<double>(k) / (o.seed_q - 1);
+    IPParams p = base;
+    set_param(p, o.q, tr.q_of(sq));
+    try {
+      p.validate();
+    } catch (const ParamError&) {
+      continue;
+    }
+    auto c = ip_constants<double>(p);
+    for (const Crossing& x : diagonal_crossings(c, o.n, xs, o.step)) seeds.push_back({sq, (x.w - o.x_min) / tr.Lx});
+  }
+  res.seeds = static_cast<long>(seeds.size());
+  // 2) continuation from every seed not already on a traced curve
+  for (auto [sq, sx] : seeds) {
+    bool covered = false;
+    for (const Curve& cv : res.curves) {
+      for (const CurvePoint& p : cv.points) {
+        double dq = (p.q - tr.q_of(sq)) / tr.Lq, dx = (p.x - tr.x_of(sx)) / tr.Lx;
+        if (std::hypot(dq, dx) < 2 * o.ds_max) {
+          covered = true;
+          break;
+        }
+      }
+      if (covered) break;
+    }
+    if (covered) {
+      ++res.seeds_on_curves;
+      continue;
+    }
+    Tracer::Eval e0 = tr.eval(sq, sx);
+    if (!e0.defined) continue;
+    std::vector<CurvePoint> fwd, bwd;
+    std::vector<CurveEvent> efwd, ebwd;
+    tr.trace(sq, sx, e0, +1, fwd, efwd);
+    bool closed = !efwd.empty() && efwd.back().type == EventType::end_closed;
+    if (!closed) tr.trace(sq, sx, e0, -1, bwd, ebwd);
+    Curve cv;
+    for (auto it = bwd.rbegin(); it != bwd.rend(); ++it) cv.points.push_back(*it);
+    cv.points.push_back(tr.point(sq, sx, e0.mult));
+    for (auto& p : fwd) cv.points.push_back(p);
+    for (auto it = ebwd.rbegin(); it != ebwd.rend(); ++it) cv.events.push_back(*it);
+    for (auto& e : efwd) cv.events.push_back(e);
+    res.curves.push_back(std::move(cv));
+  }
+  return res;
+}
+
+}  // namespace fog::dyn

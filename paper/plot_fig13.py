@@ -1,0 +1,44 @@
+#!/usr/bin/env python3
+"""Figs. 13A-D (and the f^3 companion of Fig. 14): curves of f^n(x) = x in the (parameter, x)
+plane from the continuation CSVs only, coloured by stability (blue: |(f^n)'| < 1, red: unstable);
+folds (triangles) and flips (squares) marked. Usage: plot_fig13.py curves.csv [events.csv] [out.png]"""
+import sys
+import matplotlib
+matplotlib.use('Agg')
+import matplotlib.pyplot as plt
+from _dynamics_csv import read, num
+
+cp = sys.argv[1] if len(sys.argv) > 1 else 'fig13a_curves.csv'
+ep = sys.argv[2] if len(sys.argv) > 2 else cp.replace('_curves', '_events')
+out = sys.argv[3] if len(sys.argv) > 3 else cp.replace('_curves.csv', '.png')
+P, rows = read(cp)
+_, ev = read(ep)
+q = P.get('param', 'tau_l')
+units = {'tau_l': 'N m', 'tau_r': 'N', 'phi': 'rad', 'theta_reset': 'rad'}.get(q, '')
+fig, ax = plt.subplots(figsize=(7, 5))
+curves = sorted({int(r['curve']) for r in rows})
+for c in curves:
+    R = [r for r in rows if int(r['curve']) == c]
+    for a, b in zip(R[:-1], R[1:]):
+        st = a['stable'] == '1' and b['stable'] == '1'
+        ax.plot([num(a[q]), num(b[q])], [num(a['x']), num(b['x'])], color='b' if st else 'r',
+                lw=2 if st else 1, ls='-' if st else '--')
+for e in ev:
+    if e['event'] == 'fold':
+        ax.plot(num(e[q]), num(e['x']), 'k^', ms=7)
+    elif e['event'] == 'flip':
+        ax.plot(num(e[q]), num(e['x']), 'ks', ms=5, mfc='none')
+ax.plot([], [], 'b-', lw=2, label="stable, |(f^%s)'| < 1" % P.get('n', '1'))
+ax.plot([], [], 'r--', lw=1, label='unstable')
+ax.plot([], [], 'k^', label="fold ((f^n)' = 1)")
+ax.plot([], [], 'ks', mfc='none', label="flip ((f^n)' = -1)")
+ax.set_xlim(num(P['q_min']), num(P['q_max']))
+ax.set_ylim(num(P['x_min']), num(P['x_max']))
+ax.set_xlabel('%s (%s)' % (q, units))
+ax.set_ylabel(r'$x$ with $f^{%s}(x) = x$ (rad s$^{-1}$)' % P.get('n', '1'))
+others = ', '.join('%s = %s' % (k, P[k]) for k in ('tau_l', 'tau_r', 'phi', 'theta_reset') if P.get(k) not in (None, 'swept'))
+ax.set_title('f^%s(x) = x by continuation in %s (%s)' % (P.get('n', '1'), q, others), fontsize=9)
+ax.legend(fontsize=8, loc='best')
+fig.tight_layout()
+fig.savefig(out, dpi=140)
+print('wrote', out)
