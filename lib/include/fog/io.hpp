@@ -55,10 +55,11 @@ class Progress {
   long total_;
   double interval_;
   bool enabled_;
+  bool printed_final_ = false;
   std::chrono::steady_clock::time_point start_, last_;
 };
 
-/// Shortest decimal text that round-trips to the same double ("%.17g", trimmed).
+/// Shortest decimal text that round-trips to the same double (std::to_chars).
 std::string fmt_double(double x);
 
 }  // namespace fog

@@ -1,6 +1,7 @@
 #include "fog/io.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
@@ -71,7 +72,8 @@ Progress::Progress(std::string label, long total, double interval_s, bool enable
 }
 
 void Progress::update(long done) {
-  if (!enabled_) return;
+  if (!enabled_ || (done >= total_ && printed_final_)) return;
+  if (done >= total_) printed_final_ = true;
   auto now = std::chrono::steady_clock::now();
   double since = std::chrono::duration<double>(now - last_).count();
   if (since < interval_ && done < total_) return;
@@ -86,11 +88,8 @@ void Progress::finish() { update(total_); }
 
 std::string fmt_double(double x) {
   char buf[40];
-  for (int prec = 15; prec <= 17; ++prec) {
-    std::snprintf(buf, sizeof buf, "%.*g", prec, x);
-    if (std::strtod(buf, nullptr) == x) break;
-  }
-  return buf;
+  auto res = std::to_chars(buf, buf + sizeof buf, x);  // shortest text that round-trips
+  return std::string(buf, res.ptr);
 }
 
 }  // namespace fog
