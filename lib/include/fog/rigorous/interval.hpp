@@ -1,0 +1,404 @@
+// fog/rigorous/interval.hpp -- rigorous interval scalars for the generic model code.
+//
+// Two interval types, both usable as the scalar S of fog/ip_model.hpp (through fog::Math<S>):
+//
+//  * IntervalD  = boost::numeric::interval<double, Policies> with
+//      - rounding policy `rounded_arith_rn_eft` (this file): outward rounding for + - * / sqrt
+//        WITHOUT switching the FPU rounding mode. Each operation is computed once in the default
+//        round-to-nearest mode and its exact rounding error is recovered with an error-free
+//        transformation (TwoSum for + -, FMA residual for * / sqrt). From the sign of the error
+//        the correctly rounded RD / RU results follow exactly: RD(x) = s if err >= 0 else
+//        pred(s). Results are the same as Boost's rounded_arith_std with a switched rounding
+//        mode (the tests compare every operation with MPFR_RNDD / MPFR_RNDU), but they cannot be
+//        broken by the optimiser: GCC without -frounding-math assumes round-to-nearest and may
+//        CSE `x + y` across fesetround() calls or fold -((-x) - y) into x + y (Boost's default
+//        rounded_arith_opp), which silently turns [RD, RU] into [RN, RN]. Here the code is
+//        *correct* under exactly the assumption GCC makes (round-to-nearest, IEEE binary64, no
+//        -ffast-math; checked at compile time below). Measured with this GCC 12.2 (x86_64):
+//        Boost's default policy (save_state<rounded_arith_opp>) returns [0.1]+[0.2] with
+//        lo == hi at -O2 (constants folded), and save_state<rounded_arith_std> returns [1]/[3]
+//        with lo == hi at -O2 even WITH -frounding-math; both are correct at -O0. The tests
+//        (test_interval_arith) compare every operation with MPFR RNDD/RNDU. Tiny results (|r| < 2^-960, where the
+//        residual may itself underflow) and overflows are widened by one ulp / to the next
+//        representable bound, which is conservative.
+//      - checking policy `checking_reject` (this file): creating an empty interval or a NaN
+//        endpoint throws fog::rigorous::DomainError; NaN results of the rounded operations
+//        (0 * inf, inf - inf) also throw.
+//      - transcendentals exp, sinh, cosh, sin, cos through MPFR at 53 bits (interval.cpp):
+//        each endpoint is evaluated by a correctly rounded MPFR call whose ternary value tells
+//        on which side of the exact value the result lies, which yields exactly the RNDD and
+//        RNDU results (one MPFR call per endpoint instead of two); monotone pieces are used for
+//        exp / sinh (increasing) and cosh (minimum 1 at 0); for sin / cos every multiple j pi/2
+//        that may lie in the argument is found with a 128-bit MPFR enclosure of pi, and the
+//        extremum values +-1 are included. Arguments wider than 2 pi, or of magnitude > 1e17,
+//        give [-1, 1]. Boost.Interval's own transcendental functions are never used.
+//  * IntervalMP = boost::multiprecision::mpfi_float with et_off (MPFI: correctly rounded outward interval
+//    arithmetic and transcendentals at a variable precision; set it in bits with
+//    set_mp_precision_bits or the RAII ScopedMpPrecision; values keep the precision they were
+//    created with).
+//
+// `IV<I>` is a uniform traits layer for the algorithms (endpoints as conservative doubles,
+// midpoint, hull, intersection, certain comparisons, bisection, construction from doubles).
+// Hex-float I/O: hex(double) prints "%a", parse_hex reads it back exactly.
+#pragma once
+
+#include <cfloat>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include <boost/multiprecision/mpfi.hpp>
+#include <boost/numeric/interval.hpp>
+
+#include "fog/scalar.hpp"
+#include "fog/value.hpp"
+
+#if defined(__FAST_MATH__)
+#error "fog/rigorous/interval.hpp: -ffast-math breaks the error-free transformations (outward rounding)"
+#endif
+static_assert(std::numeric_limits<double>::is_iec559, "IEEE binary64 double required");
+
+namespace fog::rigorous {
+
+/// An interval operation outside its domain (empty interval, NaN, sqrt of a negative number...).
+class DomainError : public std::domain_error {
+ public:
+  using std::domain_error::domain_error;
+};
+
+namespace detail {
+
+inline double pred(double x) { return std::nextafter(x, -std::numeric_limits<double>::infinity()); }
+inline double succ(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
+/// Below this magnitude an FMA residual may be inexact (underflow): widen instead.
+constexpr double kTiny = 0x1p-960;
+constexpr double kMax = DBL_MAX;
+
+[[noreturn]] void throw_nan(const char* op);
+
+}  // namespace detail
+
+/// Boost.Interval rounding policy: outward rounding by error-free transformations in the default
+/// round-to-nearest mode (see the file comment). Stateless; no FPU mode changes.
+struct rounded_arith_rn_eft {
+  void init() {}
+
+  // ---- conversions ----
+  template <class U>
+  double conv_down(const U& v) {
+    if constexpr (std::is_floating_point_v<U>) {
+      if constexpr (sizeof(U) <= sizeof(double)) {
+        return static_cast<double>(v);
+      } else {
+        double d = static_cast<double>(v);
+        return (static_cast<U>(d) > v) ? detail::pred(d) : d;
+      }
+    } else {
+      static_assert(std::is_integral_v<U>, "conv_down: arithmetic types only");
+      double d = static_cast<double>(v);
+      return (static_cast<long double>(d) > static_cast<long double>(v)) ? detail::pred(d) : d;
+    }
+  }
+  template <class U>
+  double conv_up(const U& v) {
+    if constexpr (std::is_floating_point_v<U>) {
+      if constexpr (sizeof(U) <= sizeof(double)) {
+        return static_cast<double>(v);
+      } else {
+        double d = static_cast<double>(v);
+        return (static_cast<U>(d) < v) ? detail::succ(d) : d;
+      }
+    } else {
+      static_assert(std::is_integral_v<U>, "conv_up: arithmetic types only");
+      double d = static_cast<double>(v);
+      return (static_cast<long double>(d) < static_cast<long double>(v)) ? detail::succ(d) : d;
+    }
+  }
+
+  // ---- + - : TwoSum (Knuth), exact in round-to-nearest for finite operands ----
+  static double sum_err(double a, double b, double s) {
+    double bb = s - a;
+    return (a - (s - bb)) + (b - bb);
+  }
+  double add_down(double a, double b) {
+    double s = a + b;
+    if (!std::isfinite(s)) return nonfinite(a, b, s, false, "+");
+    return sum_err(a, b, s) < 0 ? detail::pred(s) : s;
+  }
+  double add_up(double a, double b) {
+    double s = a + b;
+    if (!std::isfinite(s)) return nonfinite(a, b, s, true, "+");
+    return sum_err(a, b, s) > 0 ? detail::succ(s) : s;
+  }
+  double sub_down(double a, double b) { return add_down(a, -b); }
+  double sub_up(double a, double b) { return add_up(a, -b); }
+
+  // ---- * : residual fma(a, b, -p) is exact unless the product is tiny ----
+  double mul_down(double a, double b) {
+    double p = a * b;
+    if (!std::isfinite(p)) return nonfinite(a, b, p, false, "*");
+    if (a == 0 || b == 0) return p;
+    if (std::fabs(p) < detail::kTiny) return detail::pred(p);
+    return std::fma(a, b, -p) < 0 ? detail::pred(p) : p;
+  }
+  double mul_up(double a, double b) {
+    double p = a * b;
+    if (!std::isfinite(p)) return nonfinite(a, b, p, true, "*");
+    if (a == 0 || b == 0) return p;
+    if (std::fabs(p) < detail::kTiny) return detail::succ(p);
+    return std::fma(a, b, -p) > 0 ? detail::succ(p) : p;
+  }
+
+  // ---- / : remainder r = a - q b = fma(-q, b, a) is exact (q, a not tiny); a/b = q + r/b ----
+  double div_down(double a, double b) {
+    double q = a / b;
+    if (!std::isfinite(q) || b == 0) return div_nonfinite(a, b, q, false);
+    if (a == 0) return q;
+    if (std::fabs(q) < detail::kTiny || std::fabs(a) < detail::kTiny) return detail::pred(q);
+    double r = std::fma(-q, b, a);
+    bool exact_below = (r > 0 && b < 0) || (r < 0 && b > 0);  // r/b < 0: a/b < q
+    return exact_below ? detail::pred(q) : q;
+  }
+  double div_up(double a, double b) {
+    double q = a / b;
+    if (!std::isfinite(q) || b == 0) return div_nonfinite(a, b, q, true);
+    if (a == 0) return q;
+    if (std::fabs(q) < detail::kTiny || std::fabs(a) < detail::kTiny) return detail::succ(q);
+    double r = std::fma(-q, b, a);
+    bool exact_above = (r > 0 && b > 0) || (r < 0 && b < 0);  // r/b > 0: a/b > q
+    return exact_above ? detail::succ(q) : q;
+  }
+
+  // ---- sqrt : residual x - s^2 ----
+  double sqrt_down(double x) {
+    if (x < 0 || std::isnan(x)) detail::throw_nan("sqrt");
+    double s = std::sqrt(x);
+    if (x == 0 || std::isinf(x)) return s;
+    if (x < detail::kTiny) return detail::pred(s) < 0 ? 0.0 : detail::pred(s);
+    return std::fma(-s, s, x) < 0 ? detail::pred(s) : s;
+  }
+  double sqrt_up(double x) {
+    if (x < 0 || std::isnan(x)) detail::throw_nan("sqrt");
+    double s = std::sqrt(x);
+    if (x == 0 || std::isinf(x)) return s;
+    if (x < detail::kTiny) return detail::succ(s);
+    return std::fma(-s, s, x) > 0 ? detail::succ(s) : s;
+  }
+
+  double median(double x, double y) { return 0.5 * x + 0.5 * y; }  // any point inside is fine
+  double int_down(double x) { return std::floor(x); }
+  double int_up(double x) { return std::ceil(x); }
+
+ private:
+  // s = a op b is +-inf or NaN.
+  static double nonfinite(double a, double b, double s, bool up, const char* op) {
+    if (std::isnan(s)) detail::throw_nan(op);
+    if (std::isinf(a) || std::isinf(b)) return s;  // exact infinite result
+    // overflow of a finite exact value: RD(+big) = DBL_MAX, RU(+big) = +inf, symmetric below
+    if (s > 0) return up ? s : detail::kMax;
+    return up ? -detail::kMax : s;
+  }
+  static double div_nonfinite(double a, double b, double q, bool up) {
+    if (std::isnan(q)) detail::throw_nan("/");
+    if (b == 0 || std::isinf(a) || std::isinf(b)) return q;  // IEEE value, as directed rounding gives
+    if (q > 0) return up ? q : detail::kMax;
+    return up ? -detail::kMax : q;
+  }
+};
+
+/// Boost.Interval checking policy: empty intervals and NaN endpoints throw DomainError.
+struct checking_reject : boost::numeric::interval_lib::checking_base<double> {
+  static double nan();
+  static double empty_lower();
+  static double empty_upper();
+};
+
+using IntervalPolicies = boost::numeric::interval_lib::policies<rounded_arith_rn_eft, checking_reject>;
+using IntervalD = boost::numeric::interval<double, IntervalPolicies>;
+/// mpfi_float with expression templates OFF: the generic model code passes `t0 + t` to
+/// templates deducing S, which an expression-template type would break.
+using IntervalMP =
+    boost::multiprecision::number<boost::multiprecision::mpfi_float_backend<0>, boost::multiprecision::et_off>;
+/// Multiprecision point type (mpfr_float, expression templates off), for reference computations.
+using MpPoint =
+    boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<0>, boost::multiprecision::et_off>;
+
+// ---- multiprecision precision control (bits) ----
+/// Set the default precision of IntervalMP (and MpPoint) values created from now on, in bits.
+/// The effective precision is the smallest Boost digits10 setting giving >= bits.
+void set_mp_precision_bits(unsigned bits);
+/// Precision in bits of IntervalMP values created now.
+unsigned mp_precision_bits();
+/// Precision in bits of one value.
+unsigned precision_bits(const IntervalMP& x);
+
+class ScopedMpPrecision {
+ public:
+  explicit ScopedMpPrecision(unsigned bits);
+  ~ScopedMpPrecision();
+  ScopedMpPrecision(const ScopedMpPrecision&) = delete;
+  ScopedMpPrecision& operator=(const ScopedMpPrecision&) = delete;
+
+ private:
+  unsigned saved_d10_i_, saved_d10_r_;
+};
+
+// ---- hex floats ----
+/// "%a" text of a double (exact), e.g. "-0x1.ae147ae147ae1p-2".
+std::string hex(double x);
+/// Parses a hex float exactly (decimal text is accepted too, rounded to nearest); throws std::invalid_argument unless the
+/// whole string is one finite number.
+double parse_hex(const std::string& s);
+
+// ---- IntervalD transcendentals (MPFR, interval.cpp) ----
+IntervalD exp(const IntervalD& x);
+IntervalD sinh(const IntervalD& x);
+IntervalD cosh(const IntervalD& x);
+IntervalD sin(const IntervalD& x);
+IntervalD cos(const IntervalD& x);
+void sincos(const IntervalD& x, IntervalD& s, IntervalD& c);
+void sinhcosh(const IntervalD& x, IntervalD& s, IntervalD& c);
+/// sqrt; throws DomainError unless x >= 0 is certain.
+IntervalD sqrt(const IntervalD& x);
+/// Encloses the exact real number of a Value (decimal text / multiple of pi / quotient).
+IntervalD enclose_d(const Value& v);
+/// [pi_lo, pi_hi] at 53 bits (cached).
+const IntervalD& pi_d();
+
+// ---- IntervalMP functions (MPFI, interval.cpp), results at the current default precision ----
+IntervalMP enclose_mp(const Value& v);
+IntervalMP pi_mp();
+IntervalMP exp(const IntervalMP& x);
+IntervalMP sinh(const IntervalMP& x);
+IntervalMP cosh(const IntervalMP& x);
+IntervalMP sin(const IntervalMP& x);
+IntervalMP cos(const IntervalMP& x);
+IntervalMP sqrt_mp(const IntervalMP& x);  ///< throws DomainError unless x >= 0 is certain
+IntervalMP abs_mp(const IntervalMP& x);
+
+// ---- traits layer ----
+template <class I>
+struct IV;
+
+template <>
+struct IV<IntervalD> {
+  using I = IntervalD;
+  static constexpr const char* name = "IntervalD";
+  static double lo_d(const I& x) { return x.lower(); }
+  static double hi_d(const I& x) { return x.upper(); }
+  static I mid(const I& x) { return I(boost::numeric::median(x)); }
+  static double width(const I& x) { return rounded_arith_rn_eft().sub_up(x.upper(), x.lower()); }
+  static double rad(const I& x) { return 0.5 * width(x); }
+  static I hull(const I& a, const I& b) { return boost::numeric::hull(a, b); }
+  static bool intersect(const I& a, const I& b, I& out) {
+    double l = std::max(a.lower(), b.lower()), u = std::min(a.upper(), b.upper());
+    if (!(l <= u)) return false;
+    out = I(l, u);
+    return true;
+  }
+  static bool subset(const I& a, const I& b) { return b.lower() <= a.lower() && a.upper() <= b.upper(); }
+  static bool interior(const I& a, const I& b) { return b.lower() < a.lower() && a.upper() < b.upper(); }
+  static bool certainly_lt(const I& a, const I& b) { return a.upper() < b.lower(); }
+  static bool certainly_gt(const I& a, const I& b) { return a.lower() > b.upper(); }
+  static bool certainly_neg(const I& a) { return a.upper() < 0; }
+  static bool certainly_pos(const I& a) { return a.lower() > 0; }
+  static bool possibly_zero(const I& a) { return a.lower() <= 0 && 0 <= a.upper(); }
+  static bool contains(const I& x, double d) { return x.lower() <= d && d <= x.upper(); }
+  static bool is_finite(const I& x) { return std::isfinite(x.lower()) && std::isfinite(x.upper()); }
+  static bool is_point(const I& x) { return x.lower() == x.upper(); }
+  static std::pair<I, I> split(const I& x) {
+    double m = boost::numeric::median(x);
+    if (!(m >= x.lower() && m <= x.upper())) m = x.lower();
+    return {I(x.lower(), m), I(m, x.upper())};
+  }
+  static I from_bounds(double lo, double hi) {
+    if (!(lo <= hi)) throw DomainError("interval bounds out of order or NaN");
+    return I(lo, hi);
+  }
+  static I make_point(double d) { return from_bounds(d, d); }
+  static I lower_point(const I& x) { return I(x.lower()); }
+  static I upper_point(const I& x) { return I(x.upper()); }
+  static std::string str(const I& x) { return "[" + hex(x.lower()) + ", " + hex(x.upper()) + "]"; }
+};
+
+template <>
+struct IV<IntervalMP> {
+  using I = IntervalMP;
+  static constexpr const char* name = "IntervalMP";
+  static mpfi_srcptr raw(const I& x) { return x.backend().data(); }
+  static mpfi_ptr raw(I& x) { return x.backend().data(); }
+  static double lo_d(const I& x) { return mpfr_get_d(&raw(x)->left, MPFR_RNDD); }
+  static double hi_d(const I& x) { return mpfr_get_d(&raw(x)->right, MPFR_RNDU); }
+  static I mid(const I& x);
+  static double width(const I& x);  ///< upper bound, as a double
+  static double rad(const I& x) { return 0.5 * width(x); }
+  static I hull(const I& a, const I& b);
+  static bool intersect(const I& a, const I& b, I& out);
+  static bool subset(const I& a, const I& b) { return mpfi_is_inside(raw(a), raw(b)) > 0; }
+  static bool interior(const I& a, const I& b) { return mpfi_is_strictly_inside(raw(a), raw(b)) > 0; }
+  static bool certainly_lt(const I& a, const I& b) { return mpfr_less_p(&raw(a)->right, &raw(b)->left) != 0; }
+  static bool certainly_gt(const I& a, const I& b) { return mpfr_greater_p(&raw(a)->left, &raw(b)->right) != 0; }
+  static bool certainly_neg(const I& a) { return mpfr_sgn(&raw(a)->right) < 0; }
+  static bool certainly_pos(const I& a) { return mpfr_sgn(&raw(a)->left) > 0; }
+  static bool possibly_zero(const I& a) { return mpfr_sgn(&raw(a)->left) <= 0 && mpfr_sgn(&raw(a)->right) >= 0; }
+  static bool contains(const I& x, double d) { return mpfi_is_inside_d(d, raw(x)) > 0; }
+  static bool is_finite(const I& x) { return mpfr_number_p(&raw(x)->left) && mpfr_number_p(&raw(x)->right); }
+  static bool is_point(const I& x) { return mpfr_equal_p(&raw(x)->left, &raw(x)->right) != 0; }
+  static std::pair<I, I> split(const I& x);
+  static I from_bounds(double lo, double hi);
+  static I make_point(double d) { return from_bounds(d, d); }
+  static I lower_point(const I& x);
+  static I upper_point(const I& x);
+  static std::string str(const I& x) { return "[" + hex(lo_d(x)) + ", " + hex(hi_d(x)) + "]"; }
+};
+
+}  // namespace fog::rigorous
+
+namespace fog {
+
+template <>
+struct Math<rigorous::IntervalD> {
+  using I = rigorous::IntervalD;
+  static constexpr bool rigorous = true;
+  static I from_value(const Value& v) { return rigorous::enclose_d(v); }
+  static I from_int(long n) { return I(n); }
+  static I pi() { return rigorous::pi_d(); }
+  static I exp(const I& x) { return rigorous::exp(x); }
+  static I sin(const I& x) { return rigorous::sin(x); }
+  static I cos(const I& x) { return rigorous::cos(x); }
+  static I sinh(const I& x) { return rigorous::sinh(x); }
+  static I cosh(const I& x) { return rigorous::cosh(x); }
+  static I sqrt(const I& x) { return rigorous::sqrt(x); }
+  static I abs(const I& x) { return boost::numeric::abs(x); }
+  static void sincos(const I& x, I& s, I& c) { rigorous::sincos(x, s, c); }
+  static void sinhcosh(const I& x, I& s, I& c) { rigorous::sinhcosh(x, s, c); }
+};
+
+template <>
+struct Math<rigorous::IntervalMP> {
+  using I = rigorous::IntervalMP;
+  static constexpr bool rigorous = true;
+  static I from_value(const Value& v) { return rigorous::enclose_mp(v); }
+  static I from_int(long n) { return I(n); }
+  static I pi() { return rigorous::pi_mp(); }
+  static I exp(const I& x) { return rigorous::exp(x); }
+  static I sin(const I& x) { return rigorous::sin(x); }
+  static I cos(const I& x) { return rigorous::cos(x); }
+  static I sinh(const I& x) { return rigorous::sinh(x); }
+  static I cosh(const I& x) { return rigorous::cosh(x); }
+  static I sqrt(const I& x) { return rigorous::sqrt_mp(x); }
+  static I abs(const I& x) { return rigorous::abs_mp(x); }
+  static void sincos(const I& x, I& s, I& c) {
+    s = rigorous::sin(x);
+    c = rigorous::cos(x);
+  }
+  static void sinhcosh(const I& x, I& s, I& c) {
+    s = rigorous::sinh(x);
+    c = rigorous::cosh(x);
+  }
+};
+
+}  // namespace fog

@@ -1,0 +1,81 @@
+// fog/rigorous/verified_step.hpp -- one step of the IP map, proven, for a box of w (and of the
+// parameters inside IPConstants<I>).
+//
+// Method (see verified_step.cpp): the closed-form flow is evaluated in interval arithmetic over
+// time cells [t_i, t_{i+1}] x the w box. The time axis is covered from 0 by adaptive cells on
+// which omega < 0 is proven; theta - theta_reset is evaluated at cell end points (it is strictly
+// decreasing in t wherever omega < 0, so a certain sign change between two end points brackets
+// the unique first crossing T(w) for every w in the box); the bracket is contracted by a
+// parametric interval Newton operator N(T) = m - g(m, W) / omega(T, W), whose result contains
+// T(w) for every w in W. f, T' and f' are then ip_map_jet evaluated on (T enclosure, W).
+// A freeze is proven when omega > 0 is certain at some time t* while theta > theta_reset is
+// certain on [0, t*] (for every w in the box).
+// Enclosure quality: the flow is evaluated with its homogeneous part in exponential form
+// (cp e^{kt} + cm e^{-kt}, far less dependency overestimation than a cosh + b sinh), cells use a
+// centred form when needed, and for a non-point w box T, f, T', f' are tightened by mean value
+// forms around the midpoint (T'', f'' by forward AD, Dual<I>, through ip_map_jet).
+// Cost: see docs/RIGOROUS_API.md (~0.25 ms per thin IntervalD step vs ~1 us for fog::step).
+#pragma once
+
+#include <string>
+
+#include "fog/ip_model.hpp"
+#include "fog/rigorous/interval.hpp"
+
+namespace fog::rigorous {
+
+enum class VStatus { verified, not_verified, freezes, domain_error };
+std::string to_string(VStatus s);
+
+struct VerifiedStepOptions {
+  int max_subdivisions = 4000;  ///< bound on the number of time cells evaluated (all kinds)
+  double t_max = 30;            ///< search horizon, s
+  double h_initial = 1.0 / 64;  ///< first time-cell width, s (cells are dyadic: exact doubles)
+  double h_max = 1.0 / 16;      ///< largest time-cell width, s
+  double h_min = 0x1p-40;       ///< smallest time-cell width before giving up, s
+  int max_newton = 60;          ///< bound on interval Newton iterations for T
+};
+
+template <class I>
+struct VerifiedStep {
+  VStatus status = VStatus::not_verified;
+  std::string reason;  ///< what was proven, or what could not be proven and a hint (split w...)
+  I T;                 ///< enclosure of the unique first crossing time T(w) (status verified)
+  I f;                 ///< enclosure of f(w) = omega(T) cos(theta_h) over the whole box
+  I df_dw;             ///< enclosure of f'(w)
+  I dT_dw;             ///< enclosure of T'(w)
+  I t_freeze_bound;    ///< status freezes: a time window [t_a, t*] containing, for every w, the
+                       ///< first zero of omega; omega < 0 and theta > theta_reset on [0, t_a],
+                       ///< theta > theta_reset on [t_a, t*], omega(t*) > 0
+  int cells = 0;              ///< time cells evaluated
+  int newton_iterations = 0;  ///< interval Newton iterations used for T
+};
+
+/// Proves one step of the map for every w in the box `w` (which must satisfy w < 0 with
+/// certainty, else status domain_error) and every parameter in the boxes inside `c`.
+/// Never throws for a bad box: DomainError inside the evaluation becomes status domain_error.
+template <class I>
+VerifiedStep<I> verified_step(const IPConstants<I>& c, const I& w, const VerifiedStepOptions& opt = {});
+
+extern template VerifiedStep<IntervalD> verified_step<IntervalD>(const IPConstants<IntervalD>&, const IntervalD&,
+                                                                 const VerifiedStepOptions&);
+extern template VerifiedStep<IntervalMP> verified_step<IntervalMP>(const IPConstants<IntervalMP>&,
+                                                                   const IntervalMP&, const VerifiedStepOptions&);
+
+/// Enclosure of the freezing boundary: given w_lo < w_hi < 0 (doubles) at which point-box
+/// verified steps prove different outcomes (a step at one end, a freeze at the other), bisects
+/// to [a, b] with b - a <= tol (or until max_probes / an undecided midpoint) such that the
+/// outcome is PROVEN at both a and b and differs: the boundary between verified steps and
+/// verified freezes lies in [a, b]. Status verified with the bracket, else not_verified + reason.
+struct FreezingBoundary {
+  VStatus status = VStatus::not_verified;
+  std::string reason;
+  double a = 0, b = 0;          ///< bracket of the boundary (a < b)
+  VStatus status_a{}, status_b{};  ///< outcomes proven at a and b (verified / freezes)
+  int probes = 0;
+};
+FreezingBoundary verify_freezing_boundary(const IPConstants<IntervalD>& c, double w_lo, double w_hi,
+                                          double tol = 1e-10, int max_probes = 80,
+                                          const VerifiedStepOptions& opt = {});
+
+}  // namespace fog::rigorous

@@ -1,0 +1,479 @@
+// Rigorous transcendental functions, exact constants and precision control for IntervalD and
+// IntervalMP. See fog/rigorous/interval.hpp for the method.
+#include "fog/rigorous/interval.hpp"
+
+#include <mpfr.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+
+namespace fog::rigorous {
+
+namespace detail {
+[[noreturn]] void throw_nan(const char* op) {
+  throw DomainError(std::string("interval operation '") + op + "' produced NaN (e.g. 0*inf, inf-inf, sqrt(<0))");
+}
+}  // namespace detail
+
+double checking_reject::nan() { throw DomainError("NaN interval endpoint"); }
+double checking_reject::empty_lower() { throw DomainError("empty interval (lower > upper or NaN endpoint)"); }
+double checking_reject::empty_upper() { throw DomainError("empty interval (lower > upper or NaN endpoint)"); }
+
+namespace {
+
+// Per-thread MPFR scratch variables (53-bit for function values, 128-bit for argument reduction
+// decisions, 256-bit for exact constants).
+struct Scratch {
+  mpfr_t x, y, z;           // 53 bits
+  mpfr_t q, p_lo, p_hi;     // 128 bits
+  Scratch() {
+    mpfr_inits2(53, x, y, z, static_cast<mpfr_ptr>(nullptr));
+    mpfr_inits2(128, q, p_lo, p_hi, static_cast<mpfr_ptr>(nullptr));
+    mpfr_const_pi(p_lo, MPFR_RNDD);
+    mpfr_const_pi(p_hi, MPFR_RNDU);
+  }
+  ~Scratch() {
+    mpfr_clears(x, y, z, static_cast<mpfr_ptr>(nullptr));
+    mpfr_clears(q, p_lo, p_hi, static_cast<mpfr_ptr>(nullptr));
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+};
+
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+// r holds a 53-bit MPFR value rounded to nearest from the exact value v, `sign` = sign of r - v
+// (MPFR ternary convention: > 0 means r > v). Returns [lo, hi] containing v, equal to
+// [RNDD(v), RNDU(v)] in the normal double range.
+void bounds_from(mpfr_srcptr r, int sign, double& lo, double& hi) {
+  double d = mpfr_get_d(r, MPFR_RNDN);
+  if (std::isfinite(d) && mpfr_cmp_d(r, d) == 0) {
+    if (sign > 0) {
+      hi = d;
+      lo = detail::pred(d);
+    } else if (sign < 0) {
+      lo = d;
+      hi = detail::succ(d);
+    } else {
+      lo = hi = d;
+    }
+    return;
+  }
+  // r is not a double (subnormal range or overflow): RD(r) < r and RU(r) > r are doubles, hence
+  // 53-bit numbers; none lies strictly between v and r (r is the 53-bit number nearest to v),
+  // so RD(r) <= v <= RU(r) whatever the side of r.
+  lo = mpfr_get_d(r, MPFR_RNDD);
+  hi = mpfr_get_d(r, MPFR_RNDU);
+  (void)sign;
+}
+
+// ternary of mpfr_sin_cos / mpfr_sinh_cosh: s + 4c, s,c in {0 exact, 1 larger, 2 smaller}
+int decode(int code) { return code == 0 ? 0 : (code == 1 ? 1 : -1); }
+
+struct Bounds {
+  double lo, hi;
+};
+
+// f(x) for a unary MPFR function at the double x.
+template <class F>
+Bounds eval1(F f, double x) {
+  Scratch& s = scratch();
+  mpfr_set_d(s.x, x, MPFR_RNDN);  // exact: 53 bits
+  int t = f(s.y, s.x, MPFR_RNDN);
+  Bounds b;
+  bounds_from(s.y, t, b.lo, b.hi);
+  return b;
+}
+
+void eval_sin_cos(double x, Bounds& sn, Bounds& cs) {
+  Scratch& s = scratch();
+  mpfr_set_d(s.x, x, MPFR_RNDN);
+  int t = mpfr_sin_cos(s.y, s.z, s.x, MPFR_RNDN);
+  bounds_from(s.y, decode(t & 3), sn.lo, sn.hi);
+  bounds_from(s.z, decode((t >> 2) & 3), cs.lo, cs.hi);
+}
+
+void eval_sinh_cosh(double x, Bounds& sh, Bounds& ch) {
+  Scratch& s = scratch();
+  mpfr_set_d(s.x, x, MPFR_RNDN);
+  int t = mpfr_sinh_cosh(s.y, s.z, s.x, MPFR_RNDN);
+  bounds_from(s.y, decode(t & 3), sh.lo, sh.hi);
+  bounds_from(s.z, decode((t >> 2) & 3), ch.lo, ch.hi);
+}
+
+void check_input(const IntervalD& x, const char* fn) {
+  if (std::isnan(x.lower()) || std::isnan(x.upper()))
+    throw DomainError(std::string(fn) + ": NaN argument");
+}
+
+// Integers j with j pi/2 possibly in [a, b]: j in [jlo, jhi]. Returns false when the interval
+// is too wide / too large for the analysis (the caller then returns [-1, 1]).
+bool half_pi_multiples(double a, double b, long& jlo, long& jhi) {
+  if (!(std::fabs(a) <= 1e17 && std::fabs(b) <= 1e17)) return false;
+  if (b - a >= 6.25) return false;  // width >= 2 pi (approximately: returning [-1,1] is always valid)
+  Scratch& s = scratch();
+  // lower bound of 2a/pi
+  mpfr_set_d(s.q, a, MPFR_RNDN);
+  mpfr_mul_2ui(s.q, s.q, 1, MPFR_RNDN);  // exact
+  mpfr_div(s.q, s.q, a >= 0 ? s.p_hi : s.p_lo, MPFR_RNDD);
+  jlo = mpfr_get_si(s.q, MPFR_RNDU);  // ceil
+  mpfr_set_d(s.q, b, MPFR_RNDN);
+  mpfr_mul_2ui(s.q, s.q, 1, MPFR_RNDN);
+  mpfr_div(s.q, s.q, b >= 0 ? s.p_lo : s.p_hi, MPFR_RNDU);
+  jhi = mpfr_get_si(s.q, MPFR_RNDD);  // floor
+  return jhi - jlo <= 8;
+}
+
+long mod4(long j) { return ((j % 4) + 4) % 4; }
+
+IntervalD make(double lo, double hi) { return IntervalD(lo, hi); }
+
+}  // namespace
+
+IntervalD exp(const IntervalD& x) {
+  check_input(x, "exp");
+  Bounds a = eval1(mpfr_exp, x.lower());
+  if (x.lower() == x.upper()) return make(a.lo, a.hi);
+  Bounds b = eval1(mpfr_exp, x.upper());
+  return make(a.lo, b.hi);
+}
+
+IntervalD sinh(const IntervalD& x) {
+  check_input(x, "sinh");
+  Bounds a = eval1(mpfr_sinh, x.lower());
+  if (x.lower() == x.upper()) return make(a.lo, a.hi);
+  Bounds b = eval1(mpfr_sinh, x.upper());
+  return make(a.lo, b.hi);
+}
+
+namespace {
+IntervalD cosh_from(const IntervalD& x, const Bounds& ca, const Bounds& cb) {
+  if (x.lower() >= 0) return make(ca.lo, cb.hi);
+  if (x.upper() <= 0) return make(cb.lo, ca.hi);
+  return make(1.0, std::max(ca.hi, cb.hi));
+}
+}  // namespace
+
+IntervalD cosh(const IntervalD& x) {
+  check_input(x, "cosh");
+  Bounds a = eval1(mpfr_cosh, x.lower());
+  if (x.lower() == x.upper()) return make(a.lo, a.hi);
+  Bounds b = eval1(mpfr_cosh, x.upper());
+  return cosh_from(x, a, b);
+}
+
+void sinhcosh(const IntervalD& x, IntervalD& s, IntervalD& c) {
+  check_input(x, "sinhcosh");
+  Bounds sa, ca;
+  eval_sinh_cosh(x.lower(), sa, ca);
+  if (x.lower() == x.upper()) {
+    s = make(sa.lo, sa.hi);
+    c = make(ca.lo, ca.hi);
+    return;
+  }
+  Bounds sb, cb;
+  eval_sinh_cosh(x.upper(), sb, cb);
+  s = make(sa.lo, sb.hi);
+  c = cosh_from(x, ca, cb);
+}
+
+namespace {
+// range of sin (is_sin) or cos over x, given endpoint bounds
+IntervalD trig_range(const IntervalD& x, bool is_sin, const Bounds& fa, const Bounds& fb) {
+  long jlo = 0, jhi = -1;
+  if (!half_pi_multiples(x.lower(), x.upper(), jlo, jhi)) return make(-1.0, 1.0);
+  double lo = std::min(fa.lo, fb.lo), hi = std::max(fa.hi, fb.hi);
+  for (long j = jlo; j <= jhi; ++j) {
+    long m = mod4(j);
+    if (is_sin) {
+      if (m == 1) hi = 1.0;
+      if (m == 3) lo = -1.0;
+    } else {
+      if (m == 0) hi = 1.0;
+      if (m == 2) lo = -1.0;
+    }
+  }
+  return make(std::max(lo, -1.0), std::min(hi, 1.0));
+}
+}  // namespace
+
+void sincos(const IntervalD& x, IntervalD& s, IntervalD& c) {
+  check_input(x, "sincos");
+  if (!(std::fabs(x.lower()) <= 1e17 && std::fabs(x.upper()) <= 1e17) || x.upper() - x.lower() >= 6.25) {
+    s = c = make(-1.0, 1.0);
+    return;
+  }
+  Bounds sa, ca;
+  eval_sin_cos(x.lower(), sa, ca);
+  if (x.lower() == x.upper()) {
+    s = make(sa.lo, sa.hi);
+    c = make(ca.lo, ca.hi);
+    return;
+  }
+  Bounds sb, cb;
+  eval_sin_cos(x.upper(), sb, cb);
+  s = trig_range(x, true, sa, sb);
+  c = trig_range(x, false, ca, cb);
+}
+
+IntervalD sin(const IntervalD& x) {
+  IntervalD s, c;
+  sincos(x, s, c);
+  return s;
+}
+
+IntervalD cos(const IntervalD& x) {
+  IntervalD s, c;
+  sincos(x, s, c);
+  return c;
+}
+
+IntervalD sqrt(const IntervalD& x) {
+  check_input(x, "sqrt");
+  if (x.lower() < 0) throw DomainError("sqrt of an interval that may be negative");
+  rounded_arith_rn_eft r;
+  return make(r.sqrt_down(x.lower()), r.sqrt_up(x.upper()));
+}
+
+namespace {
+// Encloses a Value with MPFR variables lo, hi (their precision decides the tightness).
+void enclose_value_fr(const Value& v, mpfr_ptr lo, mpfr_ptr hi) {
+  mpfr_prec_t p = mpfr_get_prec(lo);
+  mpfr_t nl, nh, dl, dh, pl, ph;
+  mpfr_inits2(p, nl, nh, dl, dh, pl, ph, static_cast<mpfr_ptr>(nullptr));
+  int e1 = mpfr_set_str(nl, v.num().c_str(), 0, MPFR_RNDD);
+  int e2 = mpfr_set_str(nh, v.num().c_str(), 0, MPFR_RNDU);
+  int e3 = mpfr_set_str(dl, v.den().c_str(), 0, MPFR_RNDD);
+  int e4 = mpfr_set_str(dh, v.den().c_str(), 0, MPFR_RNDU);
+  bool bad = e1 || e2 || e3 || e4 || mpfr_sgn(dl) <= 0 || mpfr_sgn(nl) < 0;
+  if (!bad) {
+    // all of num, den >= 0 (den > 0): lo = num_lo (* pi_lo) / den_hi, hi = num_hi (* pi_hi) / den_lo
+    if (v.has_pi()) {
+      mpfr_const_pi(pl, MPFR_RNDD);
+      mpfr_const_pi(ph, MPFR_RNDU);
+      mpfr_mul(nl, nl, pl, MPFR_RNDD);
+      mpfr_mul(nh, nh, ph, MPFR_RNDU);
+    }
+    mpfr_div(lo, nl, dh, MPFR_RNDD);
+    mpfr_div(hi, nh, dl, MPFR_RNDU);
+    if (v.negative()) {
+      mpfr_swap(lo, hi);
+      mpfr_neg(lo, lo, MPFR_RNDD);  // exact
+      mpfr_neg(hi, hi, MPFR_RNDU);
+    }
+  }
+  mpfr_clears(nl, nh, dl, dh, pl, ph, static_cast<mpfr_ptr>(nullptr));
+  if (bad) throw DomainError("cannot enclose the number '" + v.text() + "'");
+}
+}  // namespace
+
+IntervalD enclose_d(const Value& v) {
+  mpfr_t lo, hi;
+  mpfr_inits2(256, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  try {
+    enclose_value_fr(v, lo, hi);
+  } catch (...) {
+    mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
+    throw;
+  }
+  double l = mpfr_get_d(lo, MPFR_RNDD), h = mpfr_get_d(hi, MPFR_RNDU);
+  mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
+  if (!std::isfinite(l) || !std::isfinite(h)) throw DomainError("number out of the double range: '" + v.text() + "'");
+  return make(l, h);
+}
+
+const IntervalD& pi_d() {
+  static const IntervalD p = [] {
+    mpfr_t a;
+    mpfr_init2(a, 53);
+    mpfr_const_pi(a, MPFR_RNDD);
+    double l = mpfr_get_d(a, MPFR_RNDD);
+    mpfr_const_pi(a, MPFR_RNDU);
+    double h = mpfr_get_d(a, MPFR_RNDU);
+    mpfr_clear(a);
+    return IntervalD(l, h);
+  }();
+  return p;
+}
+
+// ---------------------------------------------------------------- IntervalMP
+
+namespace {
+mpfi_ptr raw(IntervalMP& x) { return x.backend().data(); }
+mpfi_srcptr raw(const IntervalMP& x) { return x.backend().data(); }
+
+void check_mp(const IntervalMP& x, const char* fn) {
+  if (mpfi_nan_p(raw(x)) || mpfi_is_empty(raw(x)))
+    throw DomainError(std::string(fn) + ": NaN or empty multiprecision interval");
+}
+IntervalMP checked(IntervalMP r, const char* fn) {
+  check_mp(r, fn);
+  return r;
+}
+
+unsigned d10_for_bits(unsigned bits) {
+  unsigned d10 = 1;
+  while (boost::multiprecision::detail::digits10_2_2(d10) < bits) ++d10;
+  return d10;
+}
+}  // namespace
+
+void set_mp_precision_bits(unsigned bits) {
+  if (bits < 24 || bits > 1u << 20) throw std::invalid_argument("precision must be in [24, 1048576] bits");
+  unsigned d10 = d10_for_bits(bits);
+  IntervalMP::default_precision(d10);
+  MpPoint::default_precision(d10);
+}
+
+unsigned mp_precision_bits() {
+  return static_cast<unsigned>(boost::multiprecision::detail::digits10_2_2(IntervalMP::default_precision()));
+}
+
+unsigned precision_bits(const IntervalMP& x) { return static_cast<unsigned>(mpfi_get_prec(raw(x))); }
+
+ScopedMpPrecision::ScopedMpPrecision(unsigned bits)
+    : saved_d10_i_(IntervalMP::default_precision()), saved_d10_r_(MpPoint::default_precision()) {
+  set_mp_precision_bits(bits);
+}
+ScopedMpPrecision::~ScopedMpPrecision() {
+  IntervalMP::default_precision(saved_d10_i_);
+  MpPoint::default_precision(saved_d10_r_);
+}
+
+IntervalMP enclose_mp(const Value& v) {
+  IntervalMP r;
+  mpfr_prec_t p = mpfi_get_prec(raw(r));
+  mpfr_t lo, hi;
+  mpfr_inits2(p, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  try {
+    enclose_value_fr(v, lo, hi);
+  } catch (...) {
+    mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
+    throw;
+  }
+  mpfi_interv_fr(raw(r), lo, hi);
+  mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
+  return checked(r, "from_value");
+}
+
+IntervalMP pi_mp() {
+  IntervalMP r;
+  mpfi_const_pi(raw(r));
+  return r;
+}
+
+#define FOG_MPFI_UNARY(NAME, FN)               \
+  IntervalMP NAME(const IntervalMP& x) {       \
+    check_mp(x, #NAME);                        \
+    IntervalMP r;                              \
+    FN(raw(r), raw(x));                        \
+    return checked(r, #NAME);                  \
+  }
+FOG_MPFI_UNARY(exp, mpfi_exp)
+FOG_MPFI_UNARY(sinh, mpfi_sinh)
+FOG_MPFI_UNARY(cosh, mpfi_cosh)
+FOG_MPFI_UNARY(sin, mpfi_sin)
+FOG_MPFI_UNARY(cos, mpfi_cos)
+FOG_MPFI_UNARY(abs_mp, mpfi_abs)
+#undef FOG_MPFI_UNARY
+
+IntervalMP sqrt_mp(const IntervalMP& x) {
+  check_mp(x, "sqrt");
+  if (mpfr_sgn(&raw(x)->left) < 0) throw DomainError("sqrt of an interval that may be negative");
+  IntervalMP r;
+  mpfi_sqrt(raw(r), raw(x));
+  return checked(r, "sqrt");
+}
+
+// ---- IV<IntervalMP> out-of-line members ----
+IntervalMP IV<IntervalMP>::mid(const IntervalMP& x) {
+  mpfr_t m;
+  mpfr_init2(m, mpfi_get_prec(raw(x)));
+  mpfi_mid(m, raw(x));
+  IntervalMP r;
+  mpfi_set_prec(raw(r), mpfi_get_prec(raw(x)));
+  mpfi_set_fr(raw(r), m);  // exact (same precision)
+  mpfr_clear(m);
+  return r;
+}
+
+double IV<IntervalMP>::width(const IntervalMP& x) {
+  mpfr_t d;
+  mpfr_init2(d, 64);
+  mpfr_sub(d, &raw(x)->right, &raw(x)->left, MPFR_RNDU);
+  double w = mpfr_get_d(d, MPFR_RNDU);
+  mpfr_clear(d);
+  return w;
+}
+
+IntervalMP IV<IntervalMP>::hull(const IntervalMP& a, const IntervalMP& b) {
+  IntervalMP r;
+  mpfi_set_prec(raw(r), std::max(mpfi_get_prec(raw(a)), mpfi_get_prec(raw(b))));
+  mpfi_union(raw(r), raw(a), raw(b));
+  return checked(r, "hull");
+}
+
+bool IV<IntervalMP>::intersect(const IntervalMP& a, const IntervalMP& b, IntervalMP& out) {
+  if (mpfr_greater_p(&raw(a)->left, &raw(b)->right) || mpfr_greater_p(&raw(b)->left, &raw(a)->right)) return false;
+  IntervalMP r;
+  mpfi_set_prec(raw(r), std::max(mpfi_get_prec(raw(a)), mpfi_get_prec(raw(b))));
+  mpfi_intersect(raw(r), raw(a), raw(b));
+  if (mpfi_is_empty(raw(r))) return false;
+  out = r;
+  return true;
+}
+
+std::pair<IntervalMP, IntervalMP> IV<IntervalMP>::split(const IntervalMP& x) {
+  IntervalMP a, b;
+  mpfi_set_prec(raw(a), mpfi_get_prec(raw(x)));
+  mpfi_set_prec(raw(b), mpfi_get_prec(raw(x)));
+  mpfi_bisect(raw(a), raw(b), raw(x));
+  return {a, b};
+}
+
+IntervalMP IV<IntervalMP>::from_bounds(double lo, double hi) {
+  if (!(lo <= hi)) throw DomainError("interval bounds out of order or NaN");
+  IntervalMP r;
+  if (mpfi_get_prec(raw(r)) < 53) mpfi_set_prec(raw(r), 53);
+  mpfi_interv_d(raw(r), lo, hi);  // exact at >= 53 bits
+  return r;
+}
+
+IntervalMP IV<IntervalMP>::lower_point(const IntervalMP& x) {
+  IntervalMP r;
+  mpfi_set_prec(raw(r), mpfi_get_prec(raw(x)));
+  mpfi_set_fr(raw(r), &raw(x)->left);
+  return r;
+}
+
+IntervalMP IV<IntervalMP>::upper_point(const IntervalMP& x) {
+  IntervalMP r;
+  mpfi_set_prec(raw(r), mpfi_get_prec(raw(x)));
+  mpfi_set_fr(raw(r), &raw(x)->right);
+  return r;
+}
+
+// ---------------------------------------------------------------- hex floats
+
+std::string hex(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%a", x);
+  return buf;
+}
+
+double parse_hex(const std::string& s) {
+  if (s.empty()) throw std::invalid_argument("empty number");
+  errno = 0;
+  char* end = nullptr;
+  double d = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0' || !std::isfinite(d))
+    throw std::invalid_argument("not a finite hex float: '" + s + "'");
+  return d;
+}
+
+}  // namespace fog::rigorous

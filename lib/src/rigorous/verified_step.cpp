@@ -1,0 +1,388 @@
+// Verified step of the IP map: see fog/rigorous/verified_step.hpp.
+//
+// Proof obligations and where they are discharged (for every w in W and parameters in the boxes):
+//  (a) omega < 0 on [0, t_b]: every marching cell [t_i, t_{i+1}] covering [0, t_b] has an
+//      interval enclosure of omega (closed-form flow over cell x W) with upper bound < 0.
+//  (b) g = theta - theta_reset > 0 at t_p and < 0 at t_b (point evaluations over W). With (a), g
+//      is strictly decreasing on [0, t_b], so for each w there is exactly one root T(w) in
+//      (t_p, t_b), no root in [0, t_p], and T(w) is the first crossing.
+//  (c) Interval Newton N(T) = m - g(m, W) / G', G' an enclosure of omega over T x W (certainly
+//      negative), keeps T(w) (mean value theorem at fixed w), so T stays an enclosure under
+//      T <- N(T) intersect T.
+//  (d) f, T', f' are the closed-form expressions of ip_map_jet evaluated on (T, W).
+// Freeze: g > 0 certain on [0, t_b] (cells and points), omega(t_b) > 0 certain: for every w,
+// omega has a zero in (t_a, t_b) while theta > theta_reset.
+// Cells have dyadic end points t = n 2^-40 <= 30 s: exactly representable, so no rounding of the
+// cell boundaries (the cover of [0, t_b] has no gaps).
+#include "fog/rigorous/verified_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace fog::rigorous {
+
+std::string to_string(VStatus s) {
+  switch (s) {
+    case VStatus::verified: return "verified";
+    case VStatus::not_verified: return "not_verified";
+    case VStatus::freezes: return "freezes";
+    case VStatus::domain_error: return "domain_error";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string fmt(const char* f, double x) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+
+// The closed-form flow of IPFlow::at, with the homogeneous part in exponential form:
+//   a cosh(kt) + b sinh(kt) = cp e^{kt} + cm e^{-kt},  cp = (a + b)/2,  cm = (a - b)/2
+// (same real function). Over a time interval this avoids the dependency overestimation of the
+// cosh / sinh form: on a step |a + b| << |a - b| (the growing mode nearly cancels), so the two
+// independently enclosed terms a cosh, b sinh overestimate by a factor ~ (|a|+|b|)/|a+b|.
+// e^{-kt} is enclosed by 1 / [e^{kt}] (exact range of a monotone function: one MPFR exp call
+// per end point). sinh, cosh (for the jet) are (E -+ 1/E)/2.
+template <class I>
+struct ExpFlow {
+  const IPFlow<I>& fl;
+  I cp, cm;
+  explicit ExpFlow(const IPFlow<I>& f) : fl(f) {
+    cp = (fl.a + fl.b) * 0.5;
+    cm = (fl.a - fl.b) * 0.5;
+  }
+  FlowState<I> at(const I& t) const {
+    const IPConstants<I>& c = fl.c;
+    FlowState<I> s;
+    I E = Math<I>::exp(c.k * t);
+    I Ei = Math<I>::from_int(1) / E;
+    I up = cp * E, dn = cm * Ei;
+    I hom = up + dn, dhom = c.k * (up - dn);
+    s.sh = (E - Ei) * 0.5;
+    s.ch = (E + Ei) * 0.5;
+    Particular<I> q = ip_particular(c, I(fl.t0 + t));
+    s.theta = hom + q.p;
+    s.omega = dhom + q.dp;
+    s.alpha = c.k2 * hom + q.ddp;
+    return s;
+  }
+};
+
+template <class I>
+VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOptions& opt) {
+  using V = IV<I>;
+  VerifiedStep<I> r;
+  r.T = r.f = r.df_dw = r.dT_dw = r.t_freeze_bound = Math<I>::from_int(0);
+  auto fail = [&](VStatus st, std::string why) {
+    r.status = st;
+    r.reason = std::move(why);
+    return r;
+  };
+  if (!(opt.max_subdivisions > 0 && std::isfinite(opt.t_max) && opt.t_max > 0 && opt.t_max <= 1e4 &&
+        opt.h_min > 0 && opt.h_min <= opt.h_initial && opt.h_initial <= opt.h_max && opt.h_max <= 1 &&
+        opt.max_newton > 0))
+    return fail(VStatus::domain_error, "invalid VerifiedStepOptions (need 0 < h_min <= h_initial <= h_max <= 1, "
+                                       "0 < t_max <= 1e4, max_subdivisions > 0, max_newton > 0)");
+  if (!V::is_finite(w) || !V::certainly_neg(w))
+    return fail(VStatus::domain_error, "w box " + V::str(w) + " must be finite and certainly < 0 (walking forward)");
+  for (const I* p : {&c.k, &c.k2, &c.A, &c.B, &c.c, &c.W1, &c.W2, &c.phi, &c.D1, &c.D2, &c.theta_reset,
+                     &c.cos_th, &c.sin_th})
+    if (!V::is_finite(*p)) return fail(VStatus::domain_error, "non-finite IP constant " + V::str(*p));
+  if (!V::certainly_pos(c.k)) return fail(VStatus::domain_error, "k = sqrt(g/l) must be certainly > 0");
+  if (!V::certainly_neg(c.theta_reset))
+    return fail(VStatus::domain_error, "theta_reset box " + V::str(c.theta_reset) + " must be certainly < 0");
+
+  const I zero = Math<I>::from_int(0);
+  IPFlow<I> flow(c, -c.theta_reset, w, zero);
+  ExpFlow<I> fl(flow);
+  auto g_of = [&](const FlowState<I>& s) -> I { return s.theta - c.theta_reset; };
+
+  // t = 0: omega(0) = w < 0, g(0) = -2 theta_reset > 0 (checked above), so the invariants hold.
+  double ta = 0, tp = 0;  // omega < 0 on [0, ta]; g > 0 on [0, tp]
+  double h = opt.h_initial;
+  bool have_om = false;   // hull of omega over the cells of [tp, ta]
+  I om_hull = zero;
+
+  for (;;) {
+    if (r.cells >= opt.max_subdivisions)
+      return fail(VStatus::not_verified, "subdivision limit (" + std::to_string(opt.max_subdivisions) +
+                                             " cells) reached at t = " + fmt("%.17g", ta) +
+                                             " s; raise max_subdivisions or split w");
+    if (ta >= opt.t_max)
+      return fail(VStatus::not_verified, "no heel strike or freeze proven within t_max = " + fmt("%g", opt.t_max) +
+                                             " s (omega < 0 proven on [0, t_max])");
+    double tb = ta + h;  // exact: dyadic
+    I cell = V::from_bounds(ta, tb);
+    // Cell enclosures: the natural interval extension intersected with the centred (mean value)
+    // form around the midpoint tm: omega(t) = omega(tm) + alpha(xi) (t - tm) and
+    // g(t) = g(tm) + omega(xi) (t - tm), xi in the cell (for each w). The centred form removes
+    // most of the dependency overestimation of a sinh(kt) + b cosh(kt) (cancelling modes).
+    // (The centred form costs one more evaluation: it is computed only when the natural
+    // extension alone does not prove omega < 0 and g > 0 on the cell.)
+    FlowState<I> s = fl.at(cell);
+    ++r.cells;
+    I gcell = g_of(s);
+    I tm = V::mid(cell);
+    FlowState<I> sm;
+    bool have_sm = false;
+    if (!(V::certainly_neg(s.omega) && V::certainly_pos(gcell))) {
+      sm = fl.at(tm);
+      have_sm = true;
+      ++r.cells;
+      I dt = cell - tm, tmp;
+      if (V::intersect(s.omega, sm.omega + s.alpha * dt, tmp)) s.omega = tmp;
+      if (V::intersect(gcell, g_of(sm) + s.omega * dt, tmp)) gcell = tmp;
+    }
+    if (V::certainly_neg(s.omega)) {
+      if (V::certainly_pos(gcell)) {
+        ta = tp = tb;
+        have_om = false;
+        h = std::min(2 * h, opt.h_max);
+        continue;
+      }
+      om_hull = have_om ? V::hull(om_hull, s.omega) : s.omega;
+      have_om = true;
+      FlowState<I> sb = fl.at(V::make_point(tb));
+      ++r.cells;
+      I gb = g_of(sb);
+      ta = tb;
+      if (V::certainly_pos(gb)) {
+        tp = tb;
+        have_om = false;
+        continue;
+      }
+      if (!V::certainly_neg(gb)) continue;  // the root set of the w box extends past tb
+      // ---- bracket [tp, tb]: refine T ----
+      I T = V::from_bounds(tp, tb);
+      for (int it = 0; it < opt.max_newton; ++it) {
+        I m = V::mid(T);
+        I gm = g_of(fl.at(m));
+        FlowState<I> sT = fl.at(T);
+        r.cells += 2;
+        I dg = om_hull;
+        if (V::certainly_neg(sT.omega)) {
+          I tmp;
+          if (V::intersect(sT.omega, om_hull, tmp)) dg = tmp;
+        }
+        I N = m - gm / dg;
+        I Tn;
+        ++r.newton_iterations;
+        if (!V::intersect(N, T, Tn))
+          return fail(VStatus::not_verified, "internal: interval Newton image disjoint from the bracket (T in " +
+                                                 V::str(T) + ")");
+        bool stalled = !(V::width(Tn) < 0.9 * V::width(T));
+        T = Tn;
+        if (stalled) break;
+      }
+      // The jet of ip_map_jet (f = cos_th omega(T), T' = -sinh(kT) / (k omega(T)),
+      // f' = cos_th [cosh(kT) + alpha(T) T']) on (T, W), with omega(T x W) intersected with the
+      // hull of the cell enclosures over [tp, tb] (proven < 0) and with its centred form.
+      MapJet<I> j;
+      j.T = T;
+      j.at_T = fl.at(T);
+      {
+        I tm = V::mid(T);
+        FlowState<I> smT = fl.at(tm);
+        r.cells += 2;
+        I om = j.at_T.omega, tmp;
+        if (V::intersect(om, om_hull, tmp)) om = tmp;
+        if (V::intersect(om, smT.omega + j.at_T.alpha * (T - tm), tmp)) om = tmp;
+        if (!V::certainly_neg(om))
+          return fail(VStatus::not_verified, "internal: omega(T) not proven < 0 at T = " + V::str(T));
+        j.at_T.omega = om;
+        j.f = om * c.cos_th;
+        j.dT_dw = -j.at_T.sh / (c.k * om);
+        j.df_dw = c.cos_th * (j.at_T.ch + j.at_T.alpha * j.dT_dw);
+      }
+      if (!V::is_finite(j.f) || !V::is_finite(j.df_dw) || !V::is_finite(j.dT_dw))
+        return fail(VStatus::not_verified, "non-finite jet enclosure at T = " + V::str(T));
+      r.T = T;
+      r.f = j.f;
+      r.dT_dw = j.dT_dw;
+      r.df_dw = j.df_dw;
+      r.status = VStatus::verified;
+      r.reason = "omega < 0 proven on [0, " + fmt("%.17g", tb) + "] s; theta - theta_reset > 0 at " +
+                 fmt("%.17g", tp) + " s and < 0 at " + fmt("%.17g", tb) +
+                 " s for the whole box: unique first crossing T in the enclosure";
+      return r;
+    }
+    // omega not certainly negative on [ta, tb]: freeze, or refine the cell
+    if (tp == ta) {
+      // look for a time t* in (ta, ta + 8h] with omega(t*) > 0 certain, then prove g > 0 on
+      // [ta, t*]. Looking beyond the cell matters: cells accepted near a zero of omega shrink
+      // geometrically (overestimation ~ h), so the cell end never passes the zero by itself.
+      // Probes: multiples of h, and the zero of omega extrapolated linearly from the midpoint
+      // (any double ts > ta will do: [ta, ts] is only used as one more cell).
+      double probes[8];
+      int np = 0;
+      double om_m = have_sm ? 0.5 * (V::lo_d(sm.omega) + V::hi_d(sm.omega)) : 0.0;
+      double al_m = have_sm ? 0.5 * (V::lo_d(sm.alpha) + V::hi_d(sm.alpha)) : 0.0;
+      double tmd = 0.5 * (ta + tb);
+      if (have_sm && al_m > 0 && om_m < 0 && std::isfinite(om_m / al_m)) {
+        double d = -om_m / al_m;
+        probes[np++] = tmd + 1.1 * d;
+        probes[np++] = tmd + 2 * d;
+      }
+      for (double mult : {0.5, 1.0, 2.0, 4.0, 8.0}) probes[np++] = ta + h * mult;
+      for (int ip = 0; ip < np; ++ip) {
+        double ts = probes[ip];
+        if (!(ts > ta) || !(ts <= ta + 1.0)) continue;
+        FlowState<I> sb = fl.at(V::make_point(ts));
+        ++r.cells;
+        if (!V::certainly_pos(sb.omega)) continue;
+        I sub = V::from_bounds(ta, ts);
+        I gsub = ts == tb ? gcell : g_of(fl.at(sub));
+        ++r.cells;
+        if (V::certainly_pos(gsub) && V::certainly_pos(g_of(sb))) {
+          r.status = VStatus::freezes;
+          r.t_freeze_bound = sub;
+          r.reason = "omega < 0 and theta > theta_reset proven on [0, " + fmt("%.17g", ta) +
+                     "] s, theta > theta_reset on [" + fmt("%.17g", ta) + ", " + fmt("%.17g", ts) + "] s and omega(" +
+                     fmt("%.17g", ts) + ") > 0 for the whole box: omega reaches 0 before theta reaches theta_reset";
+          return r;
+        }
+        break;
+      }
+    }
+    if (h * 0.5 >= opt.h_min) {
+      h *= 0.5;
+      continue;
+    }
+    // cannot decide: explain
+    FlowState<I> sa = fl.at(V::make_point(tb));
+    ++r.cells;
+    std::string where = " near t = " + fmt("%.17g", ta) + " s";
+    if (tp < ta)
+      return fail(VStatus::not_verified,
+                  "theta reaches theta_reset for part of the box (from t = " + fmt("%.17g", tp) +
+                      " s) but omega < 0 cannot be proven" + where +
+                      ": the w box straddles the freezing boundary (or is too wide): split w");
+    if (V::possibly_zero(sa.omega))
+      return fail(VStatus::not_verified, "the sign of omega is undecided over the box" + where + " (omega in " +
+                                             V::str(sa.omega) +
+                                             "): the w box straddles the freezing boundary (omega touches 0): split w");
+    return fail(VStatus::not_verified, "could not prove the sign of omega or of theta - theta_reset on a cell of width " +
+                                           fmt("%g", h) + where + ": split w");
+  }
+}
+
+}  // namespace
+
+// For a non-degenerate w box: T(W) in T(wm) + T'(W) (W - wm) and f(W) in f(wm) + f'(W) (W - wm)
+// (mean value theorem in w; f and T are C^1 on W because the step is verified on all of W).
+template <class I>
+VerifiedStep<I> impl_box(const IPConstants<I>& c, const I& w, const VerifiedStepOptions& opt) {
+  using V = IV<I>;
+  VerifiedStep<I> r = impl(c, w, opt);
+  if (r.status == VStatus::not_verified && !V::is_point(w)) {
+    // diagnose: are the two end points of the box proven to behave differently?
+    VerifiedStep<I> lo = impl(c, V::lower_point(w), opt), hi = impl(c, V::upper_point(w), opt);
+    r.cells += lo.cells + hi.cells;
+    auto decided = [](VStatus st) { return st == VStatus::verified || st == VStatus::freezes; };
+    if (decided(lo.status) && decided(hi.status) && lo.status != hi.status)
+      r.reason = "the w box straddles the freezing boundary (proven: w = " + hex(V::lo_d(w)) + " " +
+                 (lo.status == VStatus::verified ? "steps" : "freezes") + ", w = " + hex(V::hi_d(w)) + " " +
+                 (hi.status == VStatus::verified ? "steps" : "freezes") + "): split w. Detail: " + r.reason;
+    return r;
+  }
+  if (r.status != VStatus::verified || V::is_point(w)) return r;
+  I wm = V::mid(w);
+  VerifiedStep<I> pm = impl(c, wm, opt);
+  if (pm.status != VStatus::verified) return r;
+  I dw = w - wm, tmp;
+  if (V::intersect(r.T, pm.T + r.dT_dw * dw, tmp)) r.T = tmp;
+  if (V::intersect(r.f, pm.f + r.df_dw * dw, tmp)) r.f = tmp;
+  // Second derivatives by forward AD through the same closed-form jet: with T = Dual(T box,
+  // T' box) and w = Dual(W, 1), the .d parts of ip_map_jet enclose T''(w) and f''(w) on W
+  // (chain rule; T(w) in T, T'(w) in T' for every w). Then T'(W) in T'(wm) + T''(W)(W - wm),
+  // f'(W) in f'(wm) + f''(W)(W - wm).
+  {
+    using D = Dual<I>;
+    IPConstants<D> cd;
+    auto L = [](const I& x) { return D(x); };
+    cd.k = L(c.k), cd.k2 = L(c.k2), cd.A = L(c.A), cd.B = L(c.B), cd.c = L(c.c);
+    cd.W1 = L(c.W1), cd.W2 = L(c.W2), cd.phi = L(c.phi), cd.D1 = L(c.D1), cd.D2 = L(c.D2);
+    cd.theta_reset = L(c.theta_reset), cd.theta_h = L(c.theta_h), cd.cos_th = L(c.cos_th), cd.sin_th = L(c.sin_th);
+    MapJet<D> jd = ip_map_jet(cd, D(w, Math<I>::from_int(1)), D(r.T, r.dT_dw));
+    if (V::is_finite(jd.dT_dw.d) && V::intersect(r.dT_dw, pm.dT_dw + jd.dT_dw.d * dw, tmp)) r.dT_dw = tmp;
+    if (V::is_finite(jd.df_dw.d) && V::intersect(r.df_dw, pm.df_dw + jd.df_dw.d * dw, tmp)) r.df_dw = tmp;
+  }
+  r.cells += pm.cells;
+  r.newton_iterations += pm.newton_iterations;
+  return r;
+}
+
+template <class I>
+VerifiedStep<I> verified_step(const IPConstants<I>& c, const I& w, const VerifiedStepOptions& opt) {
+  try {
+    return impl_box(c, w, opt);
+  } catch (const DomainError& e) {
+    VerifiedStep<I> r;
+    r.status = VStatus::domain_error;
+    r.reason = std::string("domain error in the interval evaluation: ") + e.what();
+    return r;
+  } catch (const boost::multiprecision::interval_error& e) {
+    VerifiedStep<I> r;
+    r.status = VStatus::domain_error;
+    r.reason = std::string("domain error in the multiprecision evaluation: ") + e.what();
+    return r;
+  }
+}
+
+template VerifiedStep<IntervalD> verified_step<IntervalD>(const IPConstants<IntervalD>&, const IntervalD&,
+                                                          const VerifiedStepOptions&);
+template VerifiedStep<IntervalMP> verified_step<IntervalMP>(const IPConstants<IntervalMP>&, const IntervalMP&,
+                                                            const VerifiedStepOptions&);
+
+FreezingBoundary verify_freezing_boundary(const IPConstants<IntervalD>& c, double w_lo, double w_hi, double tol,
+                                          int max_probes, const VerifiedStepOptions& opt) {
+  FreezingBoundary fb;
+  if (!(std::isfinite(w_lo) && std::isfinite(w_hi) && w_lo < w_hi && w_hi < 0 && tol > 0 && max_probes > 2)) {
+    fb.status = VStatus::domain_error;
+    fb.reason = "need finite w_lo < w_hi < 0, tol > 0, max_probes > 2";
+    return fb;
+  }
+  auto probe = [&](double w) {
+    ++fb.probes;
+    return verified_step<IntervalD>(c, IntervalD(w), opt).status;
+  };
+  double a = w_lo, b = w_hi;
+  VStatus sa = probe(a), sb = probe(b);
+  auto decided = [](VStatus s) { return s == VStatus::verified || s == VStatus::freezes; };
+  if (!decided(sa) || !decided(sb) || sa == sb) {
+    fb.status = VStatus::not_verified;
+    fb.reason = "the end points must be proven with different outcomes (got " + to_string(sa) + " at w_lo, " +
+                to_string(sb) + " at w_hi)";
+    fb.a = a;
+    fb.b = b;
+    fb.status_a = sa;
+    fb.status_b = sb;
+    return fb;
+  }
+  while (b - a > tol && fb.probes < max_probes) {
+    double m = 0.5 * (a + b);
+    if (!(m > a && m < b)) break;
+    VStatus sm = probe(m);
+    if (sm == sa) {
+      a = m;
+    } else if (sm == sb) {
+      b = m;
+    } else {
+      break;  // undecided at m: keep the proven bracket [a, b]
+    }
+  }
+  fb.a = a;
+  fb.b = b;
+  fb.status_a = sa;
+  fb.status_b = sb;
+  fb.status = VStatus::verified;
+  fb.reason = "proven " + to_string(sa) + " at w = " + hex(a) + " and " + to_string(sb) + " at w = " + hex(b) +
+              ": the outcome changes in between";
+  return fb;
+}
+
+}  // namespace fog::rigorous

@@ -1,0 +1,235 @@
+// proofs/common/ip_flags.hpp -- shared command-line handling of the proof executables
+// (header-only; proofs must not link fog_explore or apps/fog, so this mirrors apps/fog/cli.hpp).
+//
+//   CLI::App app{"prove-xyz: ..."};
+//   fog::IPParams p;                       // defaults of MODEL.md
+//   fog::proofs::add_ip_flags(app, p);     // --g --l --m --theta-reset --f1 --f2 --tau-l --tau-r
+//                                          // --phi --hip-rule --theta-h --clock (same as `fog`)
+//   fog::proofs::IPBox box;                // optional parameter boxes: --tau-l-hi etc.
+//   fog::proofs::add_ip_box_flags(app, box);
+//   return fog::proofs::run(app, argc, argv, [&]() -> int { p.validate(); ... });
+//
+// run() maps errors to exit codes: bad flags / ParamError / std::invalid_argument -> 2 (one line
+// naming the parameter), fog::proofs::NotProven -> 1, anything else -> 3. A value given as text
+// is kept exactly (fog::Value): "0.1" is enclosed, never rounded; "-pi/2" is accepted.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "fog/ip_model.hpp"
+#include "fog/params.hpp"
+#include "fog/value.hpp"
+
+namespace fog::proofs {
+
+/// The computation ran but did not prove the claim (exit code 1).
+struct NotProven : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Adds a flag holding an exact Value (decimal, hex float, or multiple of pi such as -pi/2).
+inline CLI::Option* add_value_flag(CLI::App& app, const std::string& flag, Value& v, const std::string& help) {
+  std::string name = flag;
+  return app
+      .add_option_function<std::string>(
+          flag,
+          [&v, name](const std::string& s) {
+            try {
+              v = Value(s);
+            } catch (const std::invalid_argument& e) {
+              throw CLI::ValidationError(name, e.what());
+            }
+          },
+          help)
+      ->default_str(v.text())
+      ->type_name("NUM");
+}
+
+/// Optional Value flag (no default): set only when given.
+inline CLI::Option* add_optional_value_flag(CLI::App& app, const std::string& flag, std::optional<Value>& v,
+                                            const std::string& help) {
+  std::string name = flag;
+  return app
+      .add_option_function<std::string>(
+          flag,
+          [&v, name](const std::string& s) {
+            try {
+              v = Value(s);
+            } catch (const std::invalid_argument& e) {
+              throw CLI::ValidationError(name, e.what());
+            }
+          },
+          help)
+      ->type_name("NUM");
+}
+
+/// Every IP parameter flag of `fog` (same names, same meaning), bound to p (defaults kept).
+/// Call p.validate() after parsing (run() does not know which params you use).
+inline void add_ip_flags(CLI::App& app, IPParams& p) {
+  add_value_flag(app, "--g", p.g, "gravity g, m/s^2, in (0, 1000]");
+  add_value_flag(app, "--l", p.l, "leg length l, m, in (0, 100]");
+  add_value_flag(app, "--m", p.m, "body mass m, kg, in (0, 1e6] ([reading]: unstated in the paper)");
+  add_value_flag(app, "--theta-reset", p.theta_reset, "heel-strike angle theta_reset, rad, in [-1, 0)");
+  add_value_flag(app, "--f1", p.f1, "leading-leg torque frequency f1, Hz, in (0, 1000]");
+  add_value_flag(app, "--f2", p.f2, "push-off force frequency f2, Hz, in (0, 1000]");
+  add_value_flag(app, "--tau-l", p.tau_l, "leading-leg plantar-flexor torque amplitude tau_l, N m, in [0, 1e6]");
+  add_value_flag(app, "--tau-r", p.tau_r, "ankle push-off force amplitude tau_r, N, in [0, 1e6]");
+  add_value_flag(app, "--phi", p.phi, "phase phi of the leading-leg torque, rad (decimal or e.g. -pi/2)");
+  app.add_option_function<std::string>(
+         "--hip-rule", [&p](const std::string& s) { p.hip_rule = parse_hip_angle_rule(s); },
+         "theta_h rule: twice_step (2|theta_reset|) or fixed (--theta-h)")
+      ->default_str(to_string(p.hip_rule))
+      ->check(CLI::IsMember({"twice_step", "fixed", "actual_at_strike"}));
+  add_value_flag(app, "--theta-h", p.theta_h, "hip angle theta_h, rad, used with --hip-rule fixed, in [0, 1.5]");
+  app.add_option_function<std::string>(
+         "--clock", [&p](const std::string& s) { p.clock = parse_forcing_clock(s); },
+         "forcing clock: per_step (the map's; the only one a step proof uses) or global")
+      ->default_str(to_string(p.clock))
+      ->check(CLI::IsMember({"per_step", "global"}));
+}
+
+/// Convenience: parameters owned by the returned pointer.
+inline std::shared_ptr<IPParams> add_ip_flags(CLI::App& app) {
+  auto p = std::make_shared<IPParams>();
+  add_ip_flags(app, *p);
+  return p;
+}
+
+/// Optional parameter boxes: the parameter ranges over the hull of its value and `<name>-hi`.
+struct IPBox {
+  std::optional<Value> g_hi, l_hi, m_hi, theta_reset_hi, f1_hi, f2_hi, tau_l_hi, tau_r_hi, phi_hi;
+  bool any() const {
+    return g_hi || l_hi || m_hi || theta_reset_hi || f1_hi || f2_hi || tau_l_hi || tau_r_hi || phi_hi;
+  }
+  /// Validates each upper end like its parameter (and >= the lower end); throws ParamError.
+  void validate(const IPParams& p) const {
+    auto chk = [&](const std::optional<Value>& hi, const Value& lo, const char* name, Value IPParams::*field) {
+      if (!hi) return;
+      IPParams q = p;
+      q.*field = *hi;
+      q.validate();
+      if (hi->approx() < lo.approx())
+        throw ParamError(std::string(name) + "-hi", std::string(">= --") + name + " (" + lo.text() + ")", hi->text());
+    };
+    chk(g_hi, p.g, "g", &IPParams::g);
+    chk(l_hi, p.l, "l", &IPParams::l);
+    chk(m_hi, p.m, "m", &IPParams::m);
+    chk(theta_reset_hi, p.theta_reset, "theta-reset", &IPParams::theta_reset);
+    chk(f1_hi, p.f1, "f1", &IPParams::f1);
+    chk(f2_hi, p.f2, "f2", &IPParams::f2);
+    chk(tau_l_hi, p.tau_l, "tau-l", &IPParams::tau_l);
+    chk(tau_r_hi, p.tau_r, "tau-r", &IPParams::tau_r);
+    chk(phi_hi, p.phi, "phi", &IPParams::phi);
+  }
+};
+
+inline void add_ip_box_flags(CLI::App& app, IPBox& b) {
+  add_optional_value_flag(app, "--g-hi", b.g_hi, "upper end of a g box (default: g is a point)");
+  add_optional_value_flag(app, "--l-hi", b.l_hi, "upper end of an l box");
+  add_optional_value_flag(app, "--m-hi", b.m_hi, "upper end of an m box");
+  add_optional_value_flag(app, "--theta-reset-hi", b.theta_reset_hi, "upper end of a theta_reset box");
+  add_optional_value_flag(app, "--f1-hi", b.f1_hi, "upper end of an f1 box");
+  add_optional_value_flag(app, "--f2-hi", b.f2_hi, "upper end of an f2 box");
+  add_optional_value_flag(app, "--tau-l-hi", b.tau_l_hi, "upper end of a tau_l box");
+  add_optional_value_flag(app, "--tau-r-hi", b.tau_r_hi, "upper end of a tau_r box");
+  add_optional_value_flag(app, "--phi-hi", b.phi_hi, "upper end of a phi box");
+}
+
+/// IPRaw<I> with every boxed parameter replaced by the hull of the enclosures of both ends.
+/// `hull(a, b)` must return an I containing a and b (pass fog::rigorous::IV<I>::hull).
+template <class I, class Hull>
+IPRaw<I> ip_raw_box(const IPParams& p, const IPBox& b, Hull hull) {
+  using M = Math<I>;
+  IPRaw<I> r = ip_raw<I>(p);
+  auto widen = [&](I& x, const std::optional<Value>& hi) {
+    if (hi) x = hull(x, M::from_value(*hi));
+  };
+  widen(r.g, b.g_hi);
+  widen(r.l, b.l_hi);
+  widen(r.m, b.m_hi);
+  widen(r.f1, b.f1_hi);
+  widen(r.f2, b.f2_hi);
+  widen(r.tau_l, b.tau_l_hi);
+  widen(r.tau_r, b.tau_r_hi);
+  widen(r.phi, b.phi_hi);
+  if (b.theta_reset_hi) {
+    widen(r.theta_reset, b.theta_reset_hi);
+    if (p.hip_rule != HipAngleRule::fixed) r.theta_h = I(-(r.theta_reset + r.theta_reset));
+  }
+  return r;
+}
+
+/// Exact text of every parameter (for certificates).
+inline nlohmann::json ip_params_json(const IPParams& p, const IPBox* box = nullptr) {
+  nlohmann::json j;
+  j["g"] = p.g.text();
+  j["l"] = p.l.text();
+  j["m"] = p.m.text();
+  j["theta_reset"] = p.theta_reset.text();
+  j["f1"] = p.f1.text();
+  j["f2"] = p.f2.text();
+  j["tau_l"] = p.tau_l.text();
+  j["tau_r"] = p.tau_r.text();
+  j["phi"] = p.phi.text();
+  j["hip_rule"] = to_string(p.hip_rule);
+  if (p.hip_rule == HipAngleRule::fixed) j["theta_h"] = p.theta_h.text();
+  j["clock"] = to_string(p.clock);
+  if (box) {
+    auto put = [&](const char* k, const std::optional<Value>& v) {
+      if (v) j[k] = v->text();
+    };
+    put("g_hi", box->g_hi);
+    put("l_hi", box->l_hi);
+    put("m_hi", box->m_hi);
+    put("theta_reset_hi", box->theta_reset_hi);
+    put("f1_hi", box->f1_hi);
+    put("f2_hi", box->f2_hi);
+    put("tau_l_hi", box->tau_l_hi);
+    put("tau_r_hi", box->tau_r_hi);
+    put("phi_hi", box->phi_hi);
+  }
+  return j;
+}
+
+/// Parses and runs `body`, mapping errors to exit codes (see the file comment). The program
+/// name prefixes every error line.
+inline int run(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  std::string prog = argc > 0 && argv[0] ? argv[0] : "prove";
+  if (auto slash = prog.find_last_of('/'); slash != std::string::npos) prog = prog.substr(slash + 1);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", prog.c_str(), e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {  // includes ParamError
+    std::fprintf(stderr, "%s: error: %s\n", prog.c_str(), e.what());
+    return 2;
+  }
+  try {
+    return body();
+  } catch (const std::invalid_argument& e) {  // includes ParamError
+    std::fprintf(stderr, "%s: error: %s\n", prog.c_str(), e.what());
+    return 2;
+  } catch (const NotProven& e) {
+    std::fprintf(stderr, "%s: not proven: %s\n", prog.c_str(), e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", prog.c_str(), e.what());
+    return 3;
+  }
+}
+
+}  // namespace fog::proofs
