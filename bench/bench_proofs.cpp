@@ -1,0 +1,196 @@
+// bench_proofs -- timings of the rigorous proofs (Google Benchmark).
+//   BM_VerifiedStepPoint       baseline: one verified step (closed-form flow) at a point w
+//   BM_KrawczykTestPeriod3     one Krawczyk evaluation on the proven period-3 enclosure
+//   BM_ProvePeriod3            the whole period-3 proof (inflation, tightening, multiplier)
+//   BM_CoveringDefault         the default golden-mean covering proof (2 intervals)
+//   BM_SpectralBoundGolden     exact spectral bound of [[0,1],[1,1]]
+//   BM_TaylorFlowToT           general-purpose comparison: a simple interval Taylor integrator
+//                              (order 12, fixed step, a-priori enclosure by Picard inflation) of
+//                              theta' = omega, omega' = k^2 theta + Gamma(t) from the same initial
+//                              point to the enclosure of T; counter "width" = width of omega(T)
+// Ratios vs the baseline are printed by main() after the run (same process, same machine).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "fog/rigorous/covering.hpp"
+#include "fog/rigorous/krawczyk.hpp"
+
+namespace {
+
+using namespace fog;
+using namespace fog::rigorous;
+using V = IV<IntervalD>;
+
+const std::vector<double> kGuess3 = {-0.426799484328856, -0.405770700695017, -0.384417931016629};
+const std::vector<std::pair<double, double>> kLR = {{-0.42659, -0.40524}, {-0.40524, -0.38442}};
+
+const IPConstants<IntervalD>& consts() {
+  static IPConstants<IntervalD> c = ip_constants<IntervalD>(IPParams{});
+  return c;
+}
+
+void BM_VerifiedStepPoint(benchmark::State& st) {
+  auto w = V::make_point(kGuess3[0]);
+  for (auto _ : st) benchmark::DoNotOptimize(verified_step(consts(), w));
+}
+BENCHMARK(BM_VerifiedStepPoint)->Unit(benchmark::kMicrosecond);
+
+void BM_KrawczykTestPeriod3(benchmark::State& st) {
+  static PeriodicOrbitProof<IntervalD> r = prove_periodic_orbit(consts(), kGuess3);
+  for (auto _ : st) benchmark::DoNotOptimize(krawczyk_test(consts(), r.enclosure));
+}
+BENCHMARK(BM_KrawczykTestPeriod3)->Unit(benchmark::kMicrosecond);
+
+void BM_ProvePeriod3(benchmark::State& st) {
+  for (auto _ : st) {
+    auto r = prove_periodic_orbit(consts(), kGuess3);
+    if (r.status != KrawczykStatus::zero_exists_unique) st.SkipWithError("period-3 proof failed");
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_ProvePeriod3)->Unit(benchmark::kMillisecond);
+
+void BM_CoveringDefault(benchmark::State& st) {
+  for (auto _ : st) {
+    auto r = prove_coverings(consts(), kLR, {{0, 1}, {1, 1}});
+    if (!r.entropy_proven) st.SkipWithError("covering proof failed");
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_CoveringDefault)->Unit(benchmark::kMillisecond);
+
+void BM_SpectralBoundGolden(benchmark::State& st) {
+  for (auto _ : st) benchmark::DoNotOptimize(spectral_radius_bounds({{0, 1}, {1, 1}}));
+}
+BENCHMARK(BM_SpectralBoundGolden)->Unit(benchmark::kMicrosecond);
+
+// ---------------------------------------------------------------- interval Taylor integrator
+
+struct TaylorResult {
+  IntervalD theta, omega;
+  bool ok = true;
+};
+
+/// Taylor coefficients (order N) of the solution through (th, om) at time t (interval), with
+/// Gamma(t) = A(sin(W1 t + phi) + 1) - B(sin(W2 t) + 1); Gamma^(j) = A W1^j sin(W1 t + phi + j pi/2)
+/// - B W2^j sin(W2 t + j pi/2) for j >= 1.
+void taylor_coeffs(const IPConstants<IntervalD>& c, const IntervalD& t, const IntervalD& th, const IntervalD& om, int N,
+                   std::vector<IntervalD>& a, std::vector<IntervalD>& b) {
+  const IntervalD half_pi = pi_d() / IntervalD(2);
+  a.assign(size_t(N) + 2, IntervalD(0));
+  b.assign(size_t(N) + 2, IntervalD(0));
+  std::vector<IntervalD> gam(size_t(N) + 2);
+  IntervalD p1(1), p2(1);
+  for (int j = 0; j <= N + 1; ++j) {
+    IntervalD jj(j);
+    IntervalD s1 = rigorous::sin(c.W1 * t + c.phi + jj * half_pi), s2 = rigorous::sin(c.W2 * t + jj * half_pi);
+    gam[size_t(j)] = c.A * p1 * s1 - c.B * p2 * s2;
+    if (j == 0) gam[0] = gam[0] + c.A - c.B;
+    p1 = p1 * c.W1;
+    p2 = p2 * c.W2;
+  }
+  a[0] = th;
+  b[0] = om;
+  IntervalD fact(1);
+  // derivatives d_j: theta^(j+1) = omega^(j), omega^(j+1) = k2 theta^(j) + Gamma^(j)
+  std::vector<IntervalD> dth(size_t(N) + 2), dom(size_t(N) + 2);
+  dth[0] = th;
+  dom[0] = om;
+  for (int j = 0; j <= N; ++j) {
+    dth[size_t(j) + 1] = dom[size_t(j)];
+    dom[size_t(j) + 1] = c.k2 * dth[size_t(j)] + gam[size_t(j)];
+  }
+  for (int j = 1; j <= N + 1; ++j) {
+    fact = fact * IntervalD(j);
+    a[size_t(j)] = dth[size_t(j)] / fact;
+    b[size_t(j)] = dom[size_t(j)] / fact;
+  }
+}
+
+TaylorResult taylor_flow(const IPConstants<IntervalD>& c, double w, const IntervalD& T, int N = 12, int steps = 64) {
+  TaylorResult r;
+  IntervalD th = -c.theta_reset, om = V::make_point(w), t(0);
+  double Tend = T.upper();
+  double h = Tend / steps;
+  std::vector<IntervalD> a, b, ra, rb;
+  for (int s = 0; s < steps; ++s) {
+    double hs = (s == steps - 1) ? Tend - h * s : h;
+    IntervalD H = V::make_point(hs), H01 = V::from_bounds(0, hs), tcell = t + H01;
+    // a-priori enclosure Z of the solution on [t, t + h]: Picard inflation
+    IntervalD Zt = th + V::from_bounds(-0.1, 0.1), Zo = om + V::from_bounds(-0.1, 0.1);
+    bool found = false;
+    for (int it = 0; it < 20 && !found; ++it) {
+      IntervalD g = c.A * (rigorous::sin(c.W1 * tcell + c.phi) + IntervalD(1)) - c.B * (rigorous::sin(c.W2 * tcell) + IntervalD(1));
+      IntervalD nt = th + H01 * Zo, no = om + H01 * (c.k2 * Zt + g);
+      if (V::subset(nt, Zt) && V::subset(no, Zo)) found = true;
+      Zt = V::hull(nt, Zt) + V::from_bounds(-1e-3, 1e-3);
+      Zo = V::hull(no, Zo) + V::from_bounds(-1e-3, 1e-3);
+    }
+    if (!found) {
+      r.ok = false;
+      return r;
+    }
+    taylor_coeffs(c, t, th, om, N, a, b);
+    taylor_coeffs(c, tcell, Zt, Zo, N, ra, rb);  // remainder coefficient on the enclosure
+    IntervalD nt = ra[size_t(N) + 1], no = rb[size_t(N) + 1];
+    for (int j = N; j >= 0; --j) {  // Horner: sum_j a_j h^j + remainder h^(N+1)
+      nt = nt * H + a[size_t(j)];
+      no = no * H + b[size_t(j)];
+    }
+    th = nt;
+    om = no;
+    t = t + H;
+  }
+  r.theta = th;
+  r.omega = om;
+  return r;
+}
+
+void BM_TaylorFlowToT(benchmark::State& st) {
+  VerifiedStep<IntervalD> vs = verified_step(consts(), V::make_point(kGuess3[0]));
+  TaylorResult r;
+  for (auto _ : st) {
+    r = taylor_flow(consts(), kGuess3[0], vs.T);
+    benchmark::DoNotOptimize(r);
+  }
+  if (!r.ok) st.SkipWithError("Taylor a-priori enclosure failed");
+  st.counters["width_omega_T"] = r.ok ? V::width(r.omega) : -1;
+  IPFlow<IntervalD> fl(consts(), -consts().theta_reset, V::make_point(kGuess3[0]), IntervalD(0));
+  st.counters["width_closed_form"] = V::width(fl.at(V::make_point(vs.T.upper())).omega);
+}
+BENCHMARK(BM_TaylorFlowToT)->Unit(benchmark::kMicrosecond);
+
+/// Collects real times per benchmark to print ratios against the baseline.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (auto& r : runs)
+      if (!r.error_occurred) times_[r.benchmark_name()] = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void print_ratios() const {
+    auto base = times_.find("BM_VerifiedStepPoint");
+    if (base == times_.end() || base->second <= 0) return;
+    std::printf("\nratios vs BM_VerifiedStepPoint (closed-form verified step at a point, %.3g s):\n", base->second);
+    for (auto& kv : times_) std::printf("  %-28s %10.2f x\n", kv.first.c_str(), kv.second / base->second);
+  }
+
+ private:
+  std::map<std::string, double> times_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  rep.print_ratios();
+  benchmark::Shutdown();
+  return 0;
+}

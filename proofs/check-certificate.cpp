@@ -1,0 +1,435 @@
+// check-certificate -- independent re-verification of a proof certificate (JSON) written by
+// prove-periodic-orbit / prove-horseshoe / prove-default.
+//
+// It re-runs the checks on the STORED boxes (never the search) in a different arithmetic from the
+// IntervalD prover: IntervalMP (MPFI) at 128 bits by default. Its own Krawczyk evaluation, its own
+// covering/IVT test, an independent exact check of the spectral-radius witness (A^n v >= c v in
+// big integers, log rounded down with MPFR) and a check that every claimed loop is a primitive
+// closed walk of the claimed graph. Exit 0 only if every claim re-verifies; 1 = rejected (reason
+// printed); 2 = usage error.
+#include <mpfr.h>
+
+#include <CLI/CLI.hpp>
+#include <boost/multiprecision/cpp_int.hpp>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "fog/rigorous/certificate.hpp"
+#include "fog/rigorous/interval.hpp"
+#include "fog/rigorous/krawczyk.hpp"
+#include "fog/rigorous/verified_step.hpp"
+#include "common/proof_runs.hpp"
+
+namespace {
+
+using namespace fog;
+using namespace fog::rigorous;
+using nlohmann::json;
+using MP = IntervalMP;
+using V = IV<MP>;
+using boost::multiprecision::cpp_int;
+
+struct Rejected : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+int n_checks = 0;
+void pass(const std::string& name, const std::string& what) {
+  ++n_checks;
+  std::printf("[PASS] %s: %s\n", name.c_str(), what.c_str());
+}
+[[noreturn]] void reject(const std::string& name, const std::string& why) {
+  std::printf("[FAIL] %s: %s\n", name.c_str(), why.c_str());
+  throw Rejected(name + ": " + why);
+}
+
+const json& field(const json& j, const char* k) {
+  if (!j.is_object() || !j.contains(k)) reject("format", std::string("missing field ") + k);
+  return j[k];
+}
+
+MP box_mp(const json& j) {
+  auto [lo, hi] = box_from_json(j);
+  return V::from_bounds(lo, hi);
+}
+
+std::vector<MP> boxes_mp(const json& j, size_t n, const char* name) {
+  if (!j.is_array() || j.size() != n)
+    reject("format", std::string(name) + " must have " + std::to_string(n) + " boxes (the claimed period)");
+  std::vector<MP> X;
+  for (auto& b : j) X.push_back(box_mp(b));
+  return X;
+}
+
+/// Own Krawczyk evaluation in IntervalMP with the stored preconditioner: true iff K(X) inside int X.
+bool krawczyk_inside(const IPConstants<MP>& c, const std::vector<MP>& X, const DMatrix& Y, std::string& why) {
+  const size_t p = X.size();
+  if (Y.size() != p) {
+    why = "preconditioner has the wrong size";
+    return false;
+  }
+  std::vector<MP> m(p), F(p), D(p);
+  for (size_t i = 0; i < p; ++i) {
+    if (Y[i].size() != p) {
+      why = "preconditioner is not square";
+      return false;
+    }
+    VerifiedStep<MP> sx = verified_step(c, X[i]);
+    if (sx.status != VStatus::verified) {
+      why = "step on box " + std::to_string(i + 1) + " " + to_string(sx.status) + ": " + sx.reason;
+      return false;
+    }
+    D[i] = sx.df_dw;
+    m[i] = V::mid(X[i]);
+    VerifiedStep<MP> sm = verified_step(c, m[i]);
+    if (sm.status != VStatus::verified) {
+      why = "step at midpoint " + std::to_string(i + 1) + " " + to_string(sm.status) + ": " + sm.reason;
+      return false;
+    }
+    F[i] = tight_point_image(c, m[i], sm);
+  }
+  for (size_t i = 0; i < p; ++i) F[i] = F[i] - m[(i + 1) % p];
+  for (size_t r = 0; r < p; ++r) {
+    MP acc = m[r];
+    for (size_t j = 0; j < p; ++j) acc = acc - MP(Y[r][j]) * F[j];
+    for (size_t j = 0; j < p; ++j) {
+      MP M = MP(Y[r][(j + p - 1) % p]) - MP(Y[r][j]) * D[j];
+      if (r == j) M = M + MP(1);
+      acc = acc + M * (X[j] - m[j]);
+    }
+    if (!V::interior(acc, X[r])) {
+      why = "K(X)_" + std::to_string(r + 1) + " = " + V::str(acc) + " is not strictly inside X_" + std::to_string(r + 1) +
+            " = " + V::str(X[r]);
+      return false;
+    }
+  }
+  return true;
+}
+
+void check_periodic(const json& j) {
+  IPParams p;
+  try {
+    p = params_from_json(field(field(j, "inputs"), "params"));
+  } catch (const std::exception& e) {
+    reject("parameters", e.what());
+  }
+  proofs::IPBox box;
+  try {
+    const json& in = field(j, "inputs");
+    if (in.contains("param_box")) box = proofs::param_box_from_json(in["param_box"]);
+    box.validate(p);
+  } catch (const std::exception& e) {
+    reject("parameters", std::string("parameter box: ") + e.what());
+  }
+  IPConstants<MP> c = ip_constants(proofs::ip_raw_box<MP>(p, box, [](const MP& a, const MP& b) { return V::hull(a, b); }));
+  pass("parameters", std::string("exact values re-enclosed in IntervalMP") + (box.any() ? " (with parameter boxes)" : ""));
+  const json& cl = field(j, "claims");
+  if (!field(cl, "period").is_number_integer()) reject("format", "claims.period must be an integer");
+  int P = field(cl, "period").get<int>();
+  if (P < 1 || P > 64) reject("period", "claimed period out of [1, 64]");
+  const json& bx = field(j, "boxes");
+  std::vector<MP> U = boxes_mp(field(bx, "uniqueness"), size_t(P), "uniqueness");
+  std::vector<MP> E = boxes_mp(field(bx, "enclosure"), size_t(P), "enclosure");
+  DMatrix YU, YE;
+  try {
+    YU = matrix_from_json(field(bx, "Y_uniqueness"));
+    YE = matrix_from_json(field(bx, "Y_enclosure"));
+  } catch (const std::exception& e) {
+    reject("format", e.what());
+  }
+  if (!field(cl, "minimal_period").is_number_integer() || field(cl, "minimal_period").get<int>() != P)
+    reject("minimal_period", "claimed minimal period must equal the period " + std::to_string(P));
+  if (!field(cl, "unique_in_box").is_boolean() || !field(cl, "unique_in_box").get<bool>())
+    reject("claims", "the certificate does not claim existence/uniqueness");
+  pass("format", "period " + std::to_string(P) + ", " + std::to_string(P) + " boxes each");
+  for (int i = 0; i < P; ++i)
+    if (!V::subset(E[size_t(i)], U[size_t(i)])) reject("enclosure_inside_uniqueness", "E_" + std::to_string(i + 1) + " not inside U");
+  pass("enclosure_inside_uniqueness", "E inside U");
+  std::string why;
+  if (!krawczyk_inside(c, U, YU, why)) reject("krawczyk_uniqueness_box", why);
+  pass("krawczyk_uniqueness_box", "K(U) strictly inside U: exactly one zero of F in U");
+  if (!krawczyk_inside(c, E, YE, why)) reject("krawczyk_enclosure", why);
+  pass("krawczyk_enclosure", "K(E) strictly inside E: the orbit lies in E");
+  // minimal period
+  for (int q = 1; q < P; ++q) {
+    if (P % q) continue;
+    bool excluded = false;
+    for (int i = 0; i < P && !excluded; ++i) {
+      const MP& a = E[size_t(i)];
+      const MP& b = E[size_t((i + q) % P)];
+      excluded = V::certainly_lt(a, b) || V::certainly_gt(a, b);
+    }
+    if (!excluded) reject("minimal_period", "cannot exclude period " + std::to_string(q));
+  }
+  pass("minimal_period", std::to_string(P) + " (every proper divisor excluded by disjoint enclosures)");
+  // multiplier / stability
+  MP mult(1);
+  for (int i = 0; i < P; ++i) {
+    VerifiedStep<MP> s = verified_step(c, E[size_t(i)]);
+    if (s.status != VStatus::verified) reject("stability", "step on E_" + std::to_string(i + 1) + " not verified");
+    mult = mult * s.df_dw;
+  }
+  Stability st = classify_multiplier(mult);
+  std::string claimed = field(cl, "stability").is_string() ? field(cl, "stability").get<std::string>() : "";
+  if (claimed != "unknown" && claimed != to_string(st))
+    reject("stability", "claimed " + claimed + ", re-computed multiplier " + V::str(mult) + " gives " + to_string(st));
+  const json& res = field(j, "results");
+  if (res.contains("multiplier")) {
+    MP stored = box_mp(res["multiplier"]), tmp;
+    if (!V::intersect(stored, mult, tmp))
+      reject("stability", "stored multiplier enclosure is disjoint from the re-computed " + V::str(mult));
+  }
+  pass("stability", "multiplier in " + V::str(mult) + ": " + to_string(st));
+}
+
+// ----- covering
+
+std::vector<cpp_int> mulv(const IntMatrix& A, const std::vector<cpp_int>& v) {
+  std::vector<cpp_int> r(v.size(), 0);
+  for (size_t i = 0; i < A.size(); ++i)
+    for (size_t k = 0; k < A.size(); ++k)
+      if (A[i][k]) r[i] += v[k];
+  return r;
+}
+
+void check_covering(const json& j) {
+  IPParams p;
+  try {
+    p = params_from_json(field(field(j, "inputs"), "params"));
+  } catch (const std::exception& e) {
+    reject("parameters", e.what());
+  }
+  IPConstants<MP> c = ip_constants<MP>(p);
+  pass("parameters", "exact values re-enclosed in IntervalMP");
+  const json& ivs = field(j, "intervals");
+  if (!ivs.is_array() || ivs.empty()) reject("format", "intervals must be a non-empty array");
+  std::vector<std::pair<double, double>> I;
+  for (auto& b : ivs) {
+    auto pr = box_from_json(b);
+    if (!(pr.first < pr.second)) reject("format", "interval with lo >= hi");
+    I.push_back(pr);
+  }
+  const size_t k = I.size();
+  for (size_t i = 0; i + 1 < k; ++i)
+    if (!(I[i].second <= I[i + 1].first)) reject("disjoint_interiors", "intervals not sorted with disjoint interiors");
+  pass("disjoint_interiors", std::to_string(k) + " sorted intervals");
+  const json& cl = field(j, "claims");
+  IntMatrix A;
+  try {
+    A = int_matrix_from_json(field(cl, "edges"));
+  } catch (const std::exception& e) {
+    reject("format", e.what());
+  }
+  if (A.size() != k) reject("format", "edges matrix size differs from the number of intervals");
+  // continuity + end-point enclosures
+  std::vector<MP> flo(k), fhi(k);
+  for (size_t i = 0; i < k; ++i) {
+    std::vector<std::pair<double, double>> stack{I[i]};
+    int pieces = 0;
+    while (!stack.empty()) {
+      auto [a, b] = stack.back();
+      stack.pop_back();
+      VerifiedStep<MP> s = verified_step(c, V::from_bounds(a, b));
+      if (s.status == VStatus::verified) {
+        ++pieces;
+        continue;
+      }
+      double m = a + 0.5 * (b - a);
+      if (s.status != VStatus::not_verified || !(a < m && m < b) || pieces + int(stack.size()) > 4096)
+        reject("continuity", "I_" + std::to_string(i + 1) + ": piece [" + hex(a) + ", " + hex(b) + "] " +
+                                 to_string(s.status) + ": " + s.reason);
+      stack.push_back({m, b});
+      stack.push_back({a, m});
+    }
+    VerifiedStep<MP> sa = verified_step(c, V::make_point(I[i].first));
+    VerifiedStep<MP> sb = verified_step(c, V::make_point(I[i].second));
+    if (sa.status != VStatus::verified || sb.status != VStatus::verified)
+      reject("continuity", "end point step of I_" + std::to_string(i + 1) + " not verified");
+    flo[i] = tight_point_image(c, V::make_point(I[i].first), sa);
+    fhi[i] = tight_point_image(c, V::make_point(I[i].second), sb);
+    pass("continuity", "I_" + std::to_string(i + 1) + ": f continuous (" + std::to_string(pieces) + " verified pieces)");
+  }
+  // claimed coverings by the intermediate value theorem
+  int edges = 0;
+  for (size_t i = 0; i < k; ++i)
+    for (size_t t = 0; t < k; ++t) {
+      if (!A[i][t]) continue;
+      MP aj = V::make_point(I[t].first), bj = V::make_point(I[t].second);
+      // f(lo) <= a_j and f(hi) >= b_j (or swapped), certainly
+      auto hi_le = [](const MP& x, const MP& pt) { return mpfr_lessequal_p(&V::raw(x)->right, &V::raw(pt)->left) != 0; };
+      auto lo_ge = [](const MP& x, const MP& pt) { return mpfr_greaterequal_p(&V::raw(x)->left, &V::raw(pt)->right) != 0; };
+      bool up = hi_le(flo[i], aj) && lo_ge(fhi[i], bj);
+      bool down = hi_le(fhi[i], aj) && lo_ge(flo[i], bj);
+      if (!up && !down)
+        reject("coverings", "claimed covering " + std::to_string(i + 1) + " -> " + std::to_string(t + 1) +
+                                " fails: f(lo) in " + V::str(flo[i]) + ", f(hi) in " + V::str(fhi[i]));
+      ++edges;
+    }
+  pass("coverings", std::to_string(edges) + " claimed coverings re-proven (IVT on end-point enclosures)");
+  // endpoint condition
+  for (size_t i = 0; i + 1 < k; ++i) {
+    if (I[i].second != I[i + 1].first) continue;
+    for (size_t t = 0; t < k; ++t) {
+      MP J = V::from_bounds(I[t].first, I[t].second);
+      if (!(V::certainly_lt(fhi[i], J) || V::certainly_gt(fhi[i], J)))
+        reject("endpoint_condition", "f(shared end point of I_" + std::to_string(i + 1) + ") may lie in I_" + std::to_string(t + 1));
+    }
+  }
+  pass("endpoint_condition", "shared end points are mapped outside the union");
+  // spectral witness
+  const json& sp = field(cl, "spectral");
+  int m = field(sp, "m").get<int>(), n = field(sp, "n").get<int>(), s = field(sp, "s").get<int>();
+  if (m < 0 || m > 1000 || n < 1 || n > 64 || s < 1 || s > 8) reject("entropy_bound", "witness powers out of range");
+  cpp_int num, den;
+  try {
+    num = cpp_int(field(sp, "c_num").get<std::string>());
+    den = cpp_int(field(sp, "c_den").get<std::string>());
+  } catch (const std::exception& e) {
+    reject("entropy_bound", std::string("bad rational: ") + e.what());
+  }
+  if (!(num > 0 && den > 0)) reject("entropy_bound", "witness c must be positive");
+  std::vector<cpp_int> v(k, 0), u(k, 1);
+  for (int q = 0; q < m + s; ++q) {
+    if (q >= m)
+      for (size_t i = 0; i < k; ++i) v[i] += u[i];
+    u = mulv(A, u);
+  }
+  std::vector<cpp_int> w = v;
+  for (int q = 0; q < n; ++q) w = mulv(A, w);
+  bool nonzero = false;
+  for (size_t i = 0; i < k; ++i) {
+    nonzero = nonzero || v[i] > 0;
+    if (w[i] * den < num * v[i]) reject("entropy_bound", "A^n v >= c v fails in component " + std::to_string(i + 1));
+  }
+  if (!nonzero) reject("entropy_bound", "test vector is zero");
+  mpfr_t ln, ld;
+  mpfr_init2(ln, 256);
+  mpfr_init2(ld, 256);
+  mpfr_set_str(ln, num.str().c_str(), 10, MPFR_RNDD);
+  mpfr_set_str(ld, den.str().c_str(), 10, MPFR_RNDU);
+  mpfr_log(ln, ln, MPFR_RNDD);
+  mpfr_log(ld, ld, MPFR_RNDU);
+  mpfr_sub(ln, ln, ld, MPFR_RNDD);
+  mpfr_div_ui(ln, ln, static_cast<unsigned long>(n), MPFR_RNDD);
+  double L = mpfr_get_d(ln, MPFR_RNDD);
+  mpfr_clear(ln);
+  mpfr_clear(ld);
+  double claimed = parse_hex(field(cl, "log_entropy_lower").get<std::string>());
+  if (!(claimed <= L)) reject("entropy_bound", "claimed " + hex(claimed) + " exceeds the re-computed bound " + hex(L));
+  if (!(claimed > 0)) reject("entropy_bound", "claimed bound is not positive (no chaos claim)");
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "h_top >= log rho(A) >= %.17g >= claimed %.17g", L, claimed);
+  pass("entropy_bound", buf);
+  // loops
+  const json& per = field(cl, "periods");
+  if (!per.is_array()) reject("format", "claims.periods must be an array");
+  for (auto& pc : per) {
+    int len = field(pc, "n").get<int>();
+    const json& loop = field(pc, "loop");
+    if (!loop.is_array() || int(loop.size()) != len || len < 1) reject("periods", "loop length differs from n");
+    std::vector<int> s;
+    for (auto& x : loop) {
+      int v1 = x.get<int>();
+      if (v1 < 1 || size_t(v1) > k) reject("periods", "loop index out of range");
+      s.push_back(v1 - 1);
+    }
+    for (int i = 0; i < len; ++i)
+      if (!A[size_t(s[size_t(i)])][size_t(s[size_t((i + 1) % len)])])
+        reject("periods", "loop of length " + std::to_string(len) + " uses an unclaimed edge");
+    for (int d = 1; d < len; ++d) {
+      if (len % d) continue;
+      bool periodic = true;
+      for (int i = 0; i < len && periodic; ++i) periodic = s[size_t(i)] == s[size_t((i + d) % len)];
+      if (periodic) reject("periods", "loop of length " + std::to_string(len) + " is not primitive");
+    }
+  }
+  // orbit-count claims: L_n = (1/n) sum_{d | n} mu(n/d) tr(A^d), recomputed in big integers
+  auto mobius = [](int n) {
+    int mu = 1;
+    for (int q = 2; q * q <= n; ++q)
+      if (n % q == 0) {
+        n /= q;
+        if (n % q == 0) return 0;
+        mu = -mu;
+      }
+    return n > 1 ? -mu : mu;
+  };
+  std::vector<cpp_int> tr(65, 0);
+  {
+    std::vector<std::vector<cpp_int>> P(k, std::vector<cpp_int>(k, 0)), Q;
+    for (size_t i = 0; i < k; ++i) P[i][i] = 1;
+    for (int d = 1; d <= 64; ++d) {
+      Q.assign(k, std::vector<cpp_int>(k, 0));
+      for (size_t i = 0; i < k; ++i)
+        for (size_t l = 0; l < k; ++l)
+          if (A[i][l])
+            for (size_t t = 0; t < k; ++t) Q[i][t] += P[l][t];
+      P = Q;
+      for (size_t i = 0; i < k; ++i) tr[size_t(d)] += P[i][i];
+    }
+  }
+  for (auto& pc : per) {
+    if (!pc.contains("orbit_count_lower_bound")) continue;
+    int len = pc["n"].get<int>();
+    if (len > 64) reject("periods", "n > 64");
+    cpp_int s = 0;
+    for (int d = 1; d <= len; ++d)
+      if (len % d == 0) s += mobius(len / d) * tr[size_t(d)];
+    cpp_int L = s / len;
+    if (L.str() != pc["orbit_count_lower_bound"].get<std::string>())
+      reject("periods", "orbit count for n = " + std::to_string(len) + " differs from the recomputed " + L.str());
+  }
+  pass("periods", std::to_string(per.size()) + " primitive loops and orbit counts: periodic orbits of these minimal periods");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"check-certificate: independent re-verification of a proof certificate in IntervalMP (MPFI)"};
+  std::string path;
+  unsigned bits = 128;
+  app.add_option("certificate", path, "certificate JSON file")->required();
+  app.add_option("--bits", bits, "MPFI precision in bits, in [64, 4096]")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "check-certificate: error: %s\n", e.what());
+    return 2;
+  }
+  if (bits < 64 || bits > 4096) {
+    std::fprintf(stderr, "check-certificate: error: invalid bits = %u: allowed [64, 4096]\n", bits);
+    return 2;
+  }
+  try {
+    ScopedMpPrecision prec(bits);
+    json j;
+    try {
+      j = read_certificate(path);
+    } catch (const std::exception& e) {
+      reject("format", e.what());
+    }
+    if (!j.is_object() || !j.contains("schema_version") || j["schema_version"] != kCertificateSchemaVersion)
+      reject("format", "schema_version must be " + std::to_string(kCertificateSchemaVersion));
+    if (j.value("verdict", std::string()) != "proven") reject("claims", "the certificate does not claim a proof");
+    std::string kind = j.value("kind", std::string());
+    std::printf("checking %s certificate %s in IntervalMP at %u bits (prover: %s, git %s)\n", kind.c_str(), path.c_str(),
+                bits, j.value("arithmetic", std::string("?")).c_str(), j.value("git_hash", std::string("?")).c_str());
+    if (kind == "periodic_orbit")
+      check_periodic(j);
+    else if (kind == "covering")
+      check_covering(j);
+    else
+      reject("format", "unknown kind '" + kind + "'");
+  } catch (const Rejected& e) {
+    std::printf("REJECTED: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::printf("REJECTED: malformed certificate: %s\n", e.what());
+    return 1;
+  }
+  std::printf("ACCEPTED: all %d checks re-verified\n", n_checks);
+  return 0;
+}
