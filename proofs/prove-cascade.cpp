@@ -1,0 +1,671 @@
+// prove-cascade -- the period-doubling cascade of the IP step map in phi (tau_l = 5, tau_r = 35),
+// proven level by level.
+//
+//   prove-cascade [--guess proofs/data/cascade_guess.json] [--levels 6] [--mp-levels 0]
+//                 [--mp-bits 128] [--no-windows] [--out certificate.json]
+//   prove-cascade --check certificate.json
+//
+// For k = 1..levels (+ mp-levels with the multiprecision interval IntervalMP): Krawczyk on the
+// extended system (x_0..x_{p-1}, phi), p = 2^(k-1), proves a unique period-p orbit with
+// multiplier exactly -1 at phi_k in an interval, the transversal crossing (d multiplier/d phi
+// enclosed away from 0) and the minimal period. For every window k (between phi_k and
+// phi_{k+1}; window 0 before phi_1) an attracting period-2^k orbit is proven at an exact decimal
+// phase lying provably inside the window. The Feigenbaum ratios
+// delta_k = (phi_k - phi_{k-1}) / (phi_{k+1} - phi_k) are enclosed by interval arithmetic on the
+// proven phi_k. The accumulation point phi_inf is an ESTIMATE (geometric extrapolation).
+// Candidates come only from the guess file (experiments/cascade_search.cpp writes it).
+// Exit: 0 every listed level (and window) proven, 1 something not proven, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fog/io.hpp"
+#include "fog/rigorous/cascade.hpp"
+
+using namespace fog;
+using namespace fog::rigorous;
+using nlohmann::json;
+
+namespace {
+
+const char* kFeigenbaum = "4.669201609102990671853203820466201617258185577475768632745651343004134";
+
+struct Fail : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+IPParams params_from_json(const json& j) {
+  IPParams P;
+  auto get = [&](const char* key, Value& v) {
+    if (!j.contains(key)) throw ParamError(key, "present in the params object", "missing");
+    if (!j[key].is_string()) throw ParamError(key, "exact text (a JSON string)", j[key].dump());
+    v = Value(j[key].get<std::string>());
+  };
+  get("g", P.g);
+  get("l", P.l);
+  get("m", P.m);
+  get("theta_reset", P.theta_reset);
+  get("f1", P.f1);
+  get("f2", P.f2);
+  get("tau_l", P.tau_l);
+  get("tau_r", P.tau_r);
+  if (j.contains("hip_rule")) P.hip_rule = parse_hip_angle_rule(j["hip_rule"].get<std::string>());
+  if (j.contains("theta_h") && P.hip_rule == HipAngleRule::fixed) P.theta_h = Value(j["theta_h"].get<std::string>());
+  if (j.contains("clock")) P.clock = parse_forcing_clock(j["clock"].get<std::string>());
+  P.phi = "-1.37";  // placeholder; phi is an unknown or set per window
+  P.validate();
+  return P;
+}
+
+json params_to_json(const IPParams& P) {
+  json j;
+  for (auto& kv : param_list(P))
+    if (kv.first != "phi") j[kv.first] = kv.second;
+  return j;
+}
+
+json read_json(const std::string& path, const char* what) {
+  std::ifstream in(path);
+  if (!in) throw ParamError(what, "a readable JSON file", path);
+  try {
+    return json::parse(in);
+  } catch (const std::exception& e) {
+    throw ParamError(what, "valid JSON", path + " (" + e.what() + ")");
+  }
+}
+
+double num(const json& v, const char* what) {
+  try {
+    if (v.is_string()) return parse_hex(v.get<std::string>());
+    if (v.is_number()) return v.get<double>();
+  } catch (const std::exception&) {
+  }
+  throw ParamError(what, "a finite number (decimal or hex-float text)", v.dump());
+}
+
+json hex_pair(double lo, double hi) { return json::array({hex(lo), hex(hi)}); }
+template <class I>
+json hex_iv(const I& x) {
+  return hex_pair(IV<I>::lo_d(x), IV<I>::hi_d(x));
+}
+IntervalD to_d(const IntervalD& x) { return x; }
+IntervalD to_d(const IntervalMP& x) { return IntervalD(IV<IntervalMP>::lo_d(x), IV<IntervalMP>::hi_d(x)); }
+
+template <class I>
+I from_text(const std::string& s);
+template <>
+IntervalD from_text<IntervalD>(const std::string& s) {
+  return IntervalD(parse_hex(s));
+}
+template <>
+IntervalMP from_text<IntervalMP>(const std::string& s) {
+  return IV<IntervalMP>::mid(IntervalMP(s));  // a candidate point: any point will do
+}
+
+template <class I>
+std::vector<I> box_from_json(const json& arr, const char* what) {
+  if (!arr.is_array() || arr.empty()) throw ParamError(what, "a non-empty array of [lo, hi] pairs", "other");
+  std::vector<I> X;
+  for (const auto& e : arr) {
+    if (!e.is_array() || e.size() != 2) throw ParamError(what, "[lo, hi] pairs", e.dump());
+    double lo = num(e[0], what), hi = num(e[1], what);
+    if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) throw ParamError(what, "finite lo <= hi", e.dump());
+    X.push_back(IV<I>::from_bounds(lo, hi));
+  }
+  return X;
+}
+
+std::string dec(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.16f", v);
+  return b;
+}
+
+struct LevelResult {
+  int k = 0, period = 0;
+  bool proven = false, transversal = false, minimal = false;
+  std::string arithmetic, reason;
+  IntervalD phi{0};
+  std::vector<IntervalD> box;  // certified verification box (doubles), x..., phi
+  IntervalD slope{0};
+  double seconds = 0;
+  long calls = 0;
+};
+
+/// Proves level k with arithmetic I; the certified box is the verification box rounded outward to
+/// doubles and re-checked (so that the certificate states exactly what was checked).
+template <class I>
+LevelResult prove_level(const IPParams& P, const json& L, const KrawczykOptions& opt) {
+  LevelResult r;
+  r.k = L.at("k").get<int>();
+  r.arithmetic = IV<I>::name;
+  std::vector<I> xg;
+  for (const auto& s : L.at("x")) xg.push_back(from_text<I>(s.get<std::string>()));
+  r.period = static_cast<int>(xg.size());
+  if (r.period != (1 << (r.k - 1))) throw ParamError("guess level k", "period 2^(k-1)", std::to_string(r.period));
+  I phig = from_text<I>(L.at("phi").get<std::string>());
+  auto t0 = std::chrono::steady_clock::now();
+  PeriodDoublingProof<I> pr = prove_period_doubling<I>(P, xg, phig, opt);
+  r.calls = pr.step_calls;
+  r.reason = pr.reason;
+  if (pr.status == CascadeStatus::verified) {
+    r.transversal = pr.transversal;
+    r.minimal = pr.minimal_period;
+    if (pr.transversal) r.slope = to_d(pr.slope);
+    std::vector<I> Xd;
+    for (const I& v : pr.box) {
+      IntervalD d = to_d(v);
+      r.box.push_back(d);
+      Xd.push_back(IV<I>::from_bounds(d.lower(), d.upper()));
+    }
+    KrawczykCheck<I> ck = krawczyk_check<I>(P, true, Xd, opt.step);
+    r.calls += ck.step_calls;
+    if (ck.inside) {
+      r.proven = pr.transversal && pr.minimal_period;
+      r.phi = r.box.back();
+      if (!r.proven) r.reason += " (level not counted: transversality or minimal period missing)";
+    } else {
+      r.reason = "re-check of the double-rounded box failed: " + ck.reason;
+    }
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+struct WindowResult {
+  int window = 0, period = 0;
+  std::string phi_text, reason;
+  bool proven = false, attracting = false, inside_window = false, minimal = false;
+  std::vector<IntervalD> box;
+  IntervalD multiplier{0};
+  double seconds = 0;
+};
+
+WindowResult prove_window(IPParams P, const json& W, const std::vector<LevelResult>& levels, const KrawczykOptions& opt) {
+  WindowResult r;
+  r.window = W.at("window").get<int>();
+  r.phi_text = W.at("phi").get<std::string>();
+  P.phi = Value(r.phi_text);
+  std::vector<IntervalD> xg;
+  for (const auto& s : W.at("x")) xg.push_back(from_text<IntervalD>(s.get<std::string>()));
+  r.period = static_cast<int>(xg.size());
+  if (r.period != (1 << r.window)) throw ParamError("guess window", "period 2^window", std::to_string(r.period));
+  auto t0 = std::chrono::steady_clock::now();
+  PeriodicOrbitProof<IntervalD> pr = prove_periodic_orbit<IntervalD>(P, xg, opt);
+  r.reason = pr.reason;
+  if (pr.status == CascadeStatus::verified) {
+    r.box = pr.box;
+    r.multiplier = pr.multiplier;
+    r.attracting = pr.attracting;
+    r.minimal = pr.minimal_period;
+    // the exact phase lies strictly between the proven phi_{window+1} (below) and phi_window (above)
+    IntervalD ph = enclose_d(P.phi);
+    bool below_upper = true, above_lower = false;
+    for (const auto& L : levels) {
+      if (!L.proven) continue;
+      if (L.k == r.window) below_upper = IV<IntervalD>::certainly_lt(ph, L.phi);
+      if (L.k == r.window + 1) above_lower = IV<IntervalD>::certainly_gt(ph, L.phi);
+    }
+    r.inside_window = below_upper && above_lower;
+    r.proven = r.attracting && r.minimal && r.inside_window;
+    if (!r.inside_window) r.reason += "; phase not proven inside the window";
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+HorseshoeCandidate horseshoe_from_json(const json& C) {
+  HorseshoeCandidate h;
+  h.n = C.at("n").get<int>();
+  std::string v = C.at("variant").get<std::string>();
+  if (v != "low" && v != "high") throw ParamError("chaos variant", "low or high", v);
+  h.high = v == "high";
+  h.u1 = num(C.at("u1"), "chaos u1");
+  h.u2m = num(C.at("u2m"), "chaos u2m");
+  h.u2p = num(C.at("u2p"), "chaos u2p");
+  h.u3 = num(C.at("u3"), "chaos u3");
+  return h;
+}
+
+int run_check(const std::string& path, unsigned mp_bits_default) {
+  json c = read_json(path, "check");
+  if (c.value("schema_version", 0) != 1 || c.value("kind", "") != "fog.cascade_certificate")
+    throw ParamError("check", "a fog.cascade_certificate with schema_version 1", path);
+  IPParams P = params_from_json(c.at("inputs").at("params"));
+  unsigned bits = c.at("inputs").value("mp_bits", mp_bits_default);
+  set_mp_precision_bits(bits);
+  bool all = true;
+  int n_levels = 0, n_windows = 0;
+  std::vector<IntervalD> phis;
+  for (const auto& L : c.at("levels")) {
+    int k = L.at("k").get<int>();
+    if (!L.value("proven", false)) {
+      std::printf("level %d: not claimed proven, skipped\n", k);
+      all = false;
+      continue;
+    }
+    std::vector<IntervalD> Xd = box_from_json<IntervalD>(L.at("box"), "level box");
+    IntervalD phi_claim = box_from_json<IntervalD>(json::array({L.at("phi")}), "level phi")[0];
+    bool ok = false;
+    std::string why;
+    if (Xd.size() != static_cast<std::size_t>((1 << (k - 1)) + 1)) {
+      why = "box dimension is not 2^(k-1) + 1";
+    } else if (!(Xd.back().lower() == phi_claim.lower() && Xd.back().upper() == phi_claim.upper())) {
+      why = "phi differs from the phi component of the box";
+    } else if (L.at("arithmetic").get<std::string>() == "IntervalMP") {
+      std::vector<IntervalMP> X;
+      for (auto& d : Xd) X.push_back(IV<IntervalMP>::from_bounds(d.lower(), d.upper()));
+      KrawczykCheck<IntervalMP> ck = krawczyk_check<IntervalMP>(P, true, X);
+      ok = ck.inside;
+      why = ck.reason;
+    } else {
+      KrawczykCheck<IntervalD> ck = krawczyk_check<IntervalD>(P, true, Xd);
+      ok = ck.inside;
+      why = ck.reason;
+    }
+    std::printf("level %d: %s (%s)\n", k, ok ? "re-verified" : "FAILED", why.c_str());
+    all = all && ok;
+    ++n_levels;
+    phis.push_back(phi_claim);
+  }
+  for (const auto& W : c.value("windows", json::array())) {
+    int w = W.at("window").get<int>();
+    if (!W.value("proven", false)) {
+      std::printf("window %d: not claimed proven, skipped\n", w);
+      all = false;
+      continue;
+    }
+    IPParams Pw = P;
+    Pw.phi = Value(W.at("phi").get<std::string>());
+    std::vector<IntervalD> X = box_from_json<IntervalD>(W.at("box"), "window box");
+    KrawczykCheck<IntervalD> ck = krawczyk_check<IntervalD>(Pw, false, X);
+    bool ok = ck.inside && IV<IntervalD>::certainly_lt(boost::numeric::abs(ck.multiplier), IntervalD(1)) &&
+              X.size() == static_cast<std::size_t>(1 << w);
+    IntervalD ph = enclose_d(Pw.phi);
+    if (w >= 1 && static_cast<std::size_t>(w) <= phis.size()) ok = ok && IV<IntervalD>::certainly_lt(ph, phis[w - 1]);
+    if (static_cast<std::size_t>(w) < phis.size()) ok = ok && IV<IntervalD>::certainly_gt(ph, phis[w]);
+    std::printf("window %d: %s (%s, multiplier %s)\n", w, ok ? "re-verified" : "FAILED", ck.reason.c_str(),
+                IV<IntervalD>::str(ck.multiplier).c_str());
+    all = all && ok;
+    ++n_windows;
+  }
+  for (const auto& C : c.value("chaos", json::array())) {
+    if (!C.value("proven", false)) {
+      all = false;
+      continue;
+    }
+    IPParams Pc = P;
+    Pc.phi = Value(C.at("phi").get<std::string>());
+    HorseshoeProof hp = prove_horseshoe(Pc, horseshoe_from_json(C));
+    bool ok = hp.status == CascadeStatus::verified;
+    std::printf("chaos phi = %s: %s (%s)\n", C.at("phi").get<std::string>().c_str(), ok ? "re-verified" : "FAILED",
+                hp.reason.c_str());
+    all = all && ok;
+  }
+  // deltas recomputed from the certified phi intervals must match the stored ones
+  for (const auto& D : c.value("deltas", json::array())) {
+    int k = D.at("k").get<int>();
+    if (k < 2 || static_cast<std::size_t>(k) >= phis.size()) continue;
+    IntervalD d = (phis[k - 1] - phis[k - 2]) / (phis[k] - phis[k - 1]);
+    IntervalD claim = box_from_json<IntervalD>(json::array({D.at("delta")}), "delta")[0];
+    bool ok = IV<IntervalD>::subset(d, claim);
+    if (!ok) std::printf("delta_%d: stored %s does not contain recomputed %s\n", k, IV<IntervalD>::str(claim).c_str(),
+                         IV<IntervalD>::str(d).c_str());
+    all = all && ok;
+  }
+  std::printf("check %s: %d levels, %d windows: %s\n", path.c_str(), n_levels, n_windows,
+              all ? "ALL RE-VERIFIED" : "NOT VERIFIED");
+  return all ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"prove-cascade: rigorous period-doubling cascade of the IP step map in phi"};
+  std::string guess = "proofs/data/cascade_guess.json", out, check;
+  int levels = 6, mp_levels = 0;
+  unsigned mp_bits = 128;
+  bool no_windows = false, no_chaos = false, quiet = false, regions_flag = false;
+  app.add_option("--guess", guess, "candidate file written by experiments/cascade_search");
+  app.add_option("--levels", levels, "levels k = 1..N proven in IntervalD (1..12)");
+  app.add_option("--mp-levels", mp_levels, "further levels proven with IntervalMP (0..6)");
+  app.add_option("--mp-bits", mp_bits, "IntervalMP precision in bits (64..1024)");
+  app.add_flag("--no-windows", no_windows, "skip the attracting-orbit proofs between the levels");
+  app.add_flag("--no-chaos", no_chaos, "skip the positive-entropy (horseshoe) proofs");
+  app.add_flag("--regions", regions_flag, "also certify the phi boxes of the guess file's region tiling "
+               "(attracting orbit / orbit / positive entropy / freeze / undecided for EVERY phi in the box)");
+  app.add_option("--out", out, "write the certificate (JSON) here");
+  app.add_option("--check", check, "re-verify a certificate instead of proving");
+  app.add_flag("--quiet", quiet, "no progress on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    if (levels < 1 || levels > 12) throw ParamError("levels", "1..12", std::to_string(levels));
+    if (mp_levels < 0 || mp_levels > 6) throw ParamError("mp-levels", "0..6", std::to_string(mp_levels));
+    if (mp_bits < 64 || mp_bits > 1024) throw ParamError("mp-bits", "64..1024", std::to_string(mp_bits));
+    if (!check.empty()) return run_check(check, mp_bits);
+
+    json g = read_json(guess, "guess");
+    if (!g.contains("params") || !g.contains("levels")) throw ParamError("guess", "params and levels present", guess);
+    IPParams P = params_from_json(g["params"]);
+    const json& GL = g["levels"];
+    const int total = levels + mp_levels;
+    if (static_cast<int>(GL.size()) < total)
+      throw ParamError("levels", "at most " + std::to_string(GL.size()) + " (levels in the guess file)",
+                       std::to_string(total));
+    set_mp_precision_bits(mp_bits);
+    KrawczykOptions opt;
+    auto t_start = std::chrono::steady_clock::now();
+
+    std::vector<LevelResult> res;
+    Progress prog("prove-cascade levels", total, 1.0, !quiet);
+    for (int i = 0; i < total; ++i) {
+      const json& L = GL[static_cast<std::size_t>(i)];
+      if (L.at("k").get<int>() != i + 1) throw ParamError("guess levels", "k = 1, 2, ... in order", L.dump().substr(0, 40));
+      LevelResult r = (i < levels) ? prove_level<IntervalD>(P, L, opt) : prove_level<IntervalMP>(P, L, opt);
+      if (!r.proven && i < levels && mp_levels > 0) {  // fall back to multiprecision
+        LevelResult rm = prove_level<IntervalMP>(P, L, opt);
+        rm.seconds += r.seconds;
+        r = rm;
+      }
+      res.push_back(r);
+      prog.update(i + 1);
+    }
+    prog.finish();
+
+    std::vector<WindowResult> wins;
+    if (!no_windows && g.contains("windows")) {
+      for (const auto& W : g["windows"]) {
+        int w = W.at("window").get<int>();
+        if (w >= total) continue;  // window w needs phi_{w+1}
+        wins.push_back(prove_window(P, W, res, opt));
+      }
+    }
+
+    struct ChaosResult {
+      std::string phi;
+      HorseshoeProof hp;
+      bool beyond = false;
+      int beyond_k = 0;
+    };
+    std::vector<ChaosResult> chaos;
+    if (!no_chaos && g.contains("chaos")) {
+      for (const auto& C : g["chaos"]) {
+        IPParams Pc = P;
+        Pc.phi = Value(C.at("phi").get<std::string>());
+        chaos.push_back({C.at("phi").get<std::string>(), prove_horseshoe(Pc, horseshoe_from_json(C)), false});
+        // is the phase provably beyond the last proven period-doubling point?
+        IntervalD ph = enclose_d(Pc.phi);
+        for (auto it = res.rbegin(); it != res.rend(); ++it)
+          if (it->proven) {
+            chaos.back().beyond = IV<IntervalD>::certainly_lt(ph, it->phi);
+            chaos.back().beyond_k = it->k;
+            break;
+          }
+      }
+    }
+
+    // ---- certified parameter regions (classification; does not affect the exit code) ----
+    json regions_out = json::array();
+    if (regions_flag && g.contains("regions")) {
+      std::map<std::string, int> counts;
+      std::string run_status, run_lo, run_hi;
+      auto flush = [&]() {
+        if (!run_status.empty()) std::printf("  [%s, %s]: %s\n", run_lo.c_str(), run_hi.c_str(), run_status.c_str());
+      };
+      std::printf("\nCertified phi regions (every phi in each box):\n");
+      Progress rp("prove-cascade regions", static_cast<long>(g["regions"].size()), 1.0, !quiet);
+      long done = 0;
+      for (const auto& R : g["regions"]) {
+        std::string lo = R.at("phi_lo").get<std::string>(), hi = R.at("phi_hi").get<std::string>();
+        IntervalD box = IV<IntervalD>::hull(enclose_d(Value(lo)), enclose_d(Value(hi)));
+        std::string kind = R.value("kind", "none"), status = "undecided";
+        json out = {{"phi_lo", lo}, {"phi_hi", hi}, {"candidate", kind}};
+        // certify one phase box; returns the status text ("undecided" on failure)
+        auto certify = [&](const IntervalD& pb, json& detail) -> std::string {
+          if (kind == "orbit") {
+            KrawczykOptions ro = opt;
+            ro.phi_box = true;
+            ro.phi_lo = pb.lower();
+            ro.phi_hi = pb.upper();
+            std::vector<IntervalD> xg;
+            for (const auto& v : R.at("x")) xg.push_back(from_text<IntervalD>(v.get<std::string>()));
+            PeriodicOrbitProof<IntervalD> po = prove_periodic_orbit<IntervalD>(P, xg, ro);
+            if (po.status == CascadeStatus::verified && po.minimal_period) {
+              detail["multiplier"] = hex_iv(po.multiplier);
+              return std::string(po.attracting ? "attracting " : "") + "period-" + std::to_string(po.period) + " orbit";
+            }
+            detail["reason"] = po.reason;
+          } else if (kind == "entropy") {
+            HorseshoeProof hp = prove_horseshoe(P, horseshoe_from_json(R), 2048, opt.step, &pb);
+            if (hp.status == CascadeStatus::verified) {
+              detail["entropy_lower_bound"] = hex(hp.entropy_lower);
+              return "positive entropy >= log(2)/" + std::to_string(hp.cand.n);
+            }
+            detail["reason"] = hp.reason;
+          } else if (kind == "freeze") {
+            FreezeProof fp = prove_freeze(P, &pb, num(R.at("w0"), "region w0"), 400, opt.step);
+            if (fp.status == CascadeStatus::verified) {
+              detail["steps_before_freeze"] = fp.steps;
+              return "walk from w0 = " + R.at("w0").get<std::string>() + " freezes";
+            }
+            detail["reason"] = fp.reason;
+          }
+          return "undecided";
+        };
+        if (kind != "none") {
+          // the whole box, else 2, 4, 8 equal sub-boxes (all must give the same certified status)
+          for (int parts = 1; parts <= 8 && status == "undecided"; parts *= 2) {
+            std::string st;
+            json details = json::array();
+            bool ok = true;
+            for (int q = 0; q < parts && ok; ++q) {
+              double a = box.lower() + (box.upper() - box.lower()) * q / parts;
+              double b = (q + 1 == parts) ? box.upper() : box.lower() + (box.upper() - box.lower()) * (q + 1) / parts;
+              if (q == 0) a = box.lower();
+              json d;
+              std::string sq = certify(IntervalD(a, b), d);
+              details.push_back(d);
+              if (sq == "undecided" || (!st.empty() && sq.substr(0, sq.find(" >=")) != st.substr(0, st.find(" >="))))
+                ok = false;
+              if (st.empty() || sq < st) st = sq;  // keep the weakest bound text (larger n sorts first)
+            }
+            if (ok) {
+              status = st;
+              out["sub_boxes"] = parts;
+            }
+            out["detail"] = details;
+          }
+        }
+        out["status"] = status;
+        regions_out.push_back(out);
+        ++counts[status.substr(0, status.find(" >=")).substr(0, status.find("period-") == std::string::npos ? std::string::npos : status.find(" orbit") + 6)];
+        if (status != run_status) {
+          flush();
+          run_status = status;
+          run_lo = lo;
+        }
+        run_hi = hi;
+        rp.update(++done);
+      }
+      rp.finish();
+      flush();
+      std::printf("  summary:");
+      for (auto& [k, v] : counts) std::printf("  %s: %d", k.c_str(), v);
+      std::printf("\n");
+    }
+
+    // ---- table ----
+    bool all = true;
+    std::printf("Period-doubling cascade of the IP step map in phi (tau_l = %s, tau_r = %s, m = %s)\n",
+                P.tau_l.text().c_str(), P.tau_r.text().c_str(), P.m.text().c_str());
+    std::printf("%3s %5s %-11s %-42s %9s %-24s %8s %7s\n", "k", "p", "arith", "phi_k enclosure", "width",
+                "d(mult)/dphi", "seconds", "steps");
+    for (const auto& r : res) {
+      all = all && r.proven;
+      if (r.proven)
+        std::printf("%3d %5d %-11s [%s, %s] %9.2e [%.5g, %.5g] %8.3f %7ld\n", r.k, r.period, r.arithmetic.c_str(),
+                    dec(r.phi.lower()).c_str(), dec(r.phi.upper()).c_str(), IV<IntervalD>::width(r.phi),
+                    r.slope.lower(), r.slope.upper(), r.seconds, r.calls);
+      else
+        std::printf("%3d %5d %-11s NOT PROVEN: %s (%.3f s)\n", r.k, r.period, r.arithmetic.c_str(), r.reason.c_str(),
+                    r.seconds);
+    }
+    std::vector<std::pair<int, IntervalD>> deltas;
+    IntervalD feig = enclose_d(Value(std::string(kFeigenbaum).substr(0, 40)));
+    for (std::size_t i = 1; i + 1 < res.size(); ++i) {
+      if (!res[i - 1].proven || !res[i].proven || !res[i + 1].proven) continue;
+      IntervalD d = (res[i].phi - res[i - 1].phi) / (res[i + 1].phi - res[i].phi);
+      deltas.push_back({static_cast<int>(i + 1), d});
+    }
+    std::printf("\nFeigenbaum ratios delta_k = (phi_k - phi_{k-1})/(phi_{k+1} - phi_k) (rigorous), delta = %.12s...\n",
+                kFeigenbaum);
+    for (auto& [k, d] : deltas)
+      std::printf("  delta_%-2d in [%.10f, %.10f]   (delta_k - delta in [%+.3e, %+.3e])\n", k, d.lower(), d.upper(),
+                  (d - feig).lower(), (d - feig).upper());
+    json est = nullptr;
+    if (deltas.size() >= 1) {
+      // ESTIMATE: geometric tail with the last ratio, phi_inf ~ phi_N + (phi_N - phi_{N-1}) / (delta_{N-1} - 1)
+      std::size_t N = res.size();
+      double pN = 0.5 * (res[N - 1].phi.lower() + res[N - 1].phi.upper());
+      double pN1 = 0.5 * (res[N - 2].phi.lower() + res[N - 2].phi.upper());
+      double dl = 0.5 * (deltas.back().second.lower() + deltas.back().second.upper());
+      double e1 = pN + (pN - pN1) / (dl - 1);
+      double e2 = pN + (pN - pN1) / (std::stod(std::string(kFeigenbaum).substr(0, 20)) - 1);
+      std::printf("\nphi_inf ESTIMATE (not proven; geometric extrapolation from phi_%zu):\n", N);
+      std::printf("  with the last ratio delta_%d: %.10f;  with Feigenbaum's delta: %.10f;  paper: -1.37\n",
+                  deltas.back().first, e1, e2);
+      if (g.contains("phi_inf_estimate"))
+        std::printf("  exploration estimate stored in the guess file (double precision, %zu levels): %s (NOT proven)\n",
+                    GL.size(), g["phi_inf_estimate"].value("value", "?").c_str());
+      est = {{"proven", false},
+             {"method", "geometric tail phi_N + (phi_N - phi_{N-1})/(delta - 1) from interval midpoints"},
+             {"with_last_ratio", fmt_double(e1)},
+             {"with_feigenbaum_delta", fmt_double(e2)},
+             {"paper", "-1.37"}};
+    }
+    if (!wins.empty()) {
+      std::printf("\nAttracting orbits between the period-doubling points:\n");
+      for (const auto& w : wins) {
+        all = all && w.proven;
+        if (w.proven)
+          std::printf("  window %d: phi = %s: period-%d orbit, multiplier in [%.6f, %.6f]: attracting (%.3f s)\n",
+                      w.window, w.phi_text.c_str(), w.period, w.multiplier.lower(), w.multiplier.upper(), w.seconds);
+        else
+          std::printf("  window %d: phi = %s: NOT PROVEN: %s\n", w.window, w.phi_text.c_str(), w.reason.c_str());
+      }
+    }
+    if (!chaos.empty()) {
+      std::printf("\nChaos: positive topological entropy by a 2-horseshoe of f^n (covering relations):\n");
+      for (const auto& ch : chaos) {
+        const HorseshoeProof& h = ch.hp;
+        all = all && h.status == CascadeStatus::verified;
+        if (h.status == CascadeStatus::verified)
+          std::printf("  phi = %-8s n = %2d: f^n(I1), f^n(I2) contain I1 u I2, I1 = [%.8f, %.8f], I2 = [%.8f, %.8f]: "
+                      "h_top >= log(2)/%d >= %.5f (%d pieces, %.2f s)%s\n",
+                      ch.phi.c_str(), h.cand.n, h.cand.u1, h.cand.u2m, h.cand.u2p, h.cand.u3, h.cand.n, h.entropy_lower,
+                      h.pieces, h.seconds, ch.beyond ? "" : "  [phase NOT proven beyond the last phi_k]");
+        else
+          std::printf("  phi = %-8s NOT PROVEN: %s\n", ch.phi.c_str(), h.reason.c_str());
+      }
+    }
+    double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    std::printf("\n%s: %d levels%s%s, %.2f s\n", all ? "PROVEN" : "NOT ALL PROVEN", total,
+                wins.empty() ? "" : ", their windows", chaos.empty() ? "" : ", positive entropy at every listed phase",
+                total_s);
+    if (all)
+      std::printf("Theorem: for k = 1..%d the period-2^(k-1) orbit loses stability through a transversal "
+                  "period doubling (multiplier = -1) at a unique phi_k in the intervals above, and%s\n",
+                  total, wins.empty() ? " (windows not checked)." :
+                  " an attracting period-2^k orbit exists at the listed phase inside each window (phi_{k+1}, phi_k).");
+    if (all && !chaos.empty())
+      std::printf("Chaos: at every listed phase (including the paper's phi = -1.37; all proven beyond phi_%d unless marked) "
+                  "f^n has a 2-horseshoe, hence the map has positive topological entropy >= log(2)/n.\n", total);
+
+    if (!out.empty()) {
+      json c;
+      c["schema_version"] = 1;
+      c["kind"] = "fog.cascade_certificate";
+      c["generator"] = "prove-cascade (fog-toolkit)";
+      c["inputs"] = {{"params", params_to_json(P)}, {"guess_file", guess}, {"levels", levels},
+                     {"mp_levels", mp_levels}, {"mp_bits", mp_bits}};
+      c["claims"] =
+          "levels: K(box) in int(box) for the extended system (x_0..x_{p-1}, phi): unique zero with multiplier -1, "
+          "phi_k in phi; windows: K(box) in int(box) at the exact phase, |multiplier| < 1";
+      json lv = json::array();
+      for (const auto& r : res) {
+        json L = {{"k", r.k}, {"period", r.period}, {"arithmetic", r.arithmetic}, {"proven", r.proven},
+                  {"reason", r.reason}, {"seconds", r.seconds}};
+        if (r.proven) {
+          L["phi"] = hex_iv(r.phi);
+          L["phi_decimal"] = json::array({dec(r.phi.lower()), dec(r.phi.upper())});
+          L["slope"] = hex_iv(r.slope);
+          L["transversal"] = r.transversal;
+          L["minimal_period"] = r.minimal;
+          json b = json::array();
+          for (auto& v : r.box) b.push_back(hex_iv(v));
+          L["box"] = b;
+        }
+        lv.push_back(L);
+      }
+      c["levels"] = lv;
+      json dj = json::array();
+      for (auto& [k, d] : deltas) dj.push_back({{"k", k}, {"delta", hex_iv(d)}, {"decimal", json::array({dec(d.lower()), dec(d.upper())})}});
+      c["deltas"] = dj;
+      c["feigenbaum_delta"] = kFeigenbaum;
+      c["phi_inf_estimate"] = est;
+      json wj = json::array();
+      for (const auto& w : wins) {
+        json W = {{"window", w.window}, {"period", w.period}, {"phi", w.phi_text}, {"proven", w.proven},
+                  {"reason", w.reason}};
+        if (w.proven) {
+          W["multiplier"] = hex_iv(w.multiplier);
+          json b = json::array();
+          for (auto& v : w.box) b.push_back(hex_iv(v));
+          W["box"] = b;
+        }
+        wj.push_back(W);
+      }
+      c["windows"] = wj;
+      json cj = json::array();
+      for (const auto& ch : chaos) {
+        const HorseshoeProof& h = ch.hp;
+        json C = {{"phi", ch.phi}, {"n", h.cand.n}, {"variant", h.cand.high ? "high" : "low"},
+                  {"u1", hex(h.cand.u1)}, {"u2m", hex(h.cand.u2m)}, {"u2p", hex(h.cand.u2p)}, {"u3", hex(h.cand.u3)},
+                  {"proven", h.status == CascadeStatus::verified}, {"reason", h.reason},
+                  {"beyond_last_level", ch.beyond}, {"last_level", ch.beyond_k}};
+        if (h.status == CascadeStatus::verified) {
+          C["entropy_lower_bound"] = hex(h.entropy_lower);
+          C["entropy_lower_bound_decimal"] = "log(2)/" + std::to_string(h.cand.n);
+          C["images"] = {{"f^n(u1)", hex_iv(h.Fu1)}, {"f^n(u2m)", hex_iv(h.Fu2m)}, {"f^n(u2p)", hex_iv(h.Fu2p)},
+                         {"f^n(u3)", hex_iv(h.Fu3)}};
+        }
+        cj.push_back(C);
+      }
+      c["chaos"] = cj;
+      if (regions_flag) c["regions"] = regions_out;
+      c["all_proven"] = all;
+      write_file_atomic(out, c.dump(1) + "\n");
+      std::fprintf(stderr, "wrote %s\n", out.c_str());
+    }
+    return all ? 0 : 1;
+  } catch (const ParamError& e) {
+    std::cerr << "prove-cascade: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "prove-cascade: " << e.what() << "\n";
+    return 1;
+  }
+}
