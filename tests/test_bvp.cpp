@@ -442,7 +442,7 @@ CmdRun run_fog(const std::string& args) {
 
 TEST(BvpCli, CommandsAndBadInput) {
   std::FILE* f = std::fopen((std::string(FOG_BIN_DIR) + "/fog").c_str(), "r");
-  if (!f) GTEST_SKIP() << "fog not built";
+  if (!f) FAIL() << "fog not built (the test needs build/bin/fog)";
   std::fclose(f);
   CmdRun r = run_fog("bvp --json --verified --tau-l 2 --tau-r 11");
   EXPECT_EQ(r.rc, 0) << r.out;

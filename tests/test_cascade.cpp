@@ -338,7 +338,7 @@ TEST(Cascade, HorseshoeProvenAndRejected) {
 // perturbed certificate is rejected.
 TEST(Cascade, CertificateRoundTripAndPerturbation) {
   std::string bin = std::string(FOG_BIN_DIR) + "/prove-cascade";
-  if (!std::ifstream(bin)) GTEST_SKIP() << "prove-cascade not built in " << FOG_BIN_DIR;
+  if (!std::ifstream(bin)) FAIL() << "prove-cascade not built in " << FOG_BIN_DIR;
   std::string guess = std::string(FOG_SOURCE_DIR) + "/proofs/data/cascade_guess.json";
   std::string dir = ::testing::TempDir();
   std::string cert = dir + "/cascade_cert_test.json", bad = dir + "/cascade_cert_bad.json";

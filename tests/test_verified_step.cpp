@@ -320,7 +320,7 @@ std::string read_text(const std::string& path) {
 
 TEST_F(VerifiedStepTest, ProveStepExecutable) {
   const std::string exe = std::string(FOG_BIN_DIR) + "/prove-step";
-  if (!std::ifstream(exe).good()) GTEST_SKIP() << exe << " not built";
+  if (!std::ifstream(exe).good()) FAIL() << exe << " not built";
   const std::string cert = ::testing::TempDir() + "fog_prove_step_cert.json";
   std::remove(cert.c_str());
   ASSERT_EQ(run_cmd(exe + " --w -0.42 --phi -pi/2 --certificate " + cert), 0);
