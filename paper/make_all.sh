@@ -1,0 +1,307 @@
+#!/usr/bin/env bash
+# make_all.sh -- regenerate every experiment, proof and figure of the reproduction report.
+#
+#   bash paper/make_all.sh [--out DIR] [--bin DIR] [--quick] [--strict] [--publish]
+#
+#   --out DIR   output directory (default: out)
+#   --bin DIR   directory of the built toolkit (default: build/bin of this checkout)
+#   --quick     smaller grids (CI; a few minutes on 2 cores)
+#   --strict    a missing or failing proof is an error (default: reported as "not available" /
+#               "not proven" in DIR/status.csv and in the report)
+#   --publish   also copy the report and its PNGs into paper/report/ (make_report.py --publish)
+#
+# Every experiment runs at the paper's parameters (MODEL.md defaults, m = 70 kg); sensitivity runs
+# vary m and the readings. Deterministic: no random numbers, outputs do not depend on --threads.
+# Progress goes to stdout; each step's output to DIR/logs/<step>.log. A failing experiment or plot
+# stops the script with the step name and the end of its log. Ends with paper/make_report.py.
+set -euo pipefail
+
+HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+ROOT=$(cd "$HERE/.." && pwd)
+OUT=out
+BIN="$ROOT/build/bin"
+QUICK=0
+STRICT=0
+PUBLISH=0
+PY=/usr/bin/python3
+export PYTHONDONTWRITEBYTECODE=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) OUT=${2:?--out needs a directory}; shift 2 ;;
+    --bin) BIN=${2:?--bin needs a directory}; shift 2 ;;
+    --quick) QUICK=1; shift ;;
+    --strict) STRICT=1; shift ;;
+    --publish) PUBLISH=1; shift ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    *) echo "make_all.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+[ -x "$PY" ] || { echo "make_all.sh: $PY not found (Debian python3 with matplotlib is required)" >&2; exit 2; }
+BIN=$(cd "$BIN" 2>/dev/null && pwd) || { echo "make_all.sh: --bin directory not found" >&2; exit 2; }
+for exe in fog fig05_biped fig06_biped_landscapes fig07_ip fig08_ip_landscapes fig09_bifurcation \
+           fig10_12_maps fig13_curves fig14_period3 table1_effects; do
+  [ -x "$BIN/$exe" ] || { echo "make_all.sh: $BIN/$exe is missing: build it first (cmake --build <dir> --target $exe)" >&2; exit 2; }
+done
+mkdir -p "$OUT"
+OUT=$(cd "$OUT" && pwd)
+case "$OUT" in
+  /|"$HOME"|"$ROOT") echo "make_all.sh: refusing to write into $OUT: give a dedicated --out directory" >&2; exit 2 ;;
+esac
+# the subdirectories this script owns are regenerated from scratch (no stale certificates or figures)
+rm -rf "$OUT/logs" "$OUT/figures" "$OUT/certificates" "$OUT/sens"
+mkdir -p "$OUT/logs" "$OUT/figures" "$OUT/certificates" "$OUT/sens"
+STATUS="$OUT/status.csv"
+echo "step,kind,status,exit_code,seconds" > "$STATUS"
+T_START=$(date +%s)
+if [ $QUICK -eq 1 ]; then MODE=quick; else MODE=full; fi
+echo "[make_all] mode $MODE, bin $BIN, out $OUT"
+{
+  echo "mode = $MODE"
+  echo "bin = $BIN"
+  echo "started_utc = $(date -u +%Y-%m-%dT%H:%M:%SZ)"
+} > "$OUT/run_info.txt"
+
+# run <kind> <name> <command...>: experiment/plot/sens steps must succeed.
+run() {
+  local kind=$1 name=$2
+  shift 2
+  local t0 rc
+  t0=$(date +%s.%N)
+  printf '[make_all] %-8s %-34s ' "$kind" "$name"
+  set +e
+  "$@" > "$OUT/logs/$name.log" 2>&1
+  rc=$?
+  set -e
+  local dt
+  dt=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN{printf "%.1f", b-a}')
+  if [ $rc -ne 0 ]; then
+    echo "FAILED (exit $rc, ${dt} s)"
+    echo "$name,$kind,failed,$rc,$dt" >> "$STATUS"
+    echo "make_all.sh: step '$name' failed with exit code $rc: $*" >&2
+    echo "---- last lines of $OUT/logs/$name.log ----" >&2
+    tail -n 20 "$OUT/logs/$name.log" >&2
+    exit 1
+  fi
+  echo "ok (${dt} s)"
+  echo "$name,$kind,ok,0,$dt" >> "$STATUS"
+}
+
+# proof <name> <exe> <args...>: absent -> "not available", exit 1 -> "not proven" (errors only
+# with --strict); any other exit code -> "failed" (an error with --strict, reported otherwise).
+proof() {
+  local name=$1 exe=$2
+  shift 2
+  printf '[make_all] %-8s %-34s ' proof "$name"
+  if [ ! -x "$BIN/$exe" ]; then
+    echo "not available ($exe not built)"
+    echo "$name,proof,not_available,,0" >> "$STATUS"
+    if [ $STRICT -eq 1 ]; then echo "make_all.sh: --strict: proof binary $BIN/$exe is missing" >&2; exit 1; fi
+    return 0
+  fi
+  local t0 rc dt st
+  t0=$(date +%s.%N)
+  set +e
+  "$BIN/$exe" "$@" > "$OUT/logs/$name.log" 2>&1
+  rc=$?
+  set -e
+  dt=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN{printf "%.1f", b-a}')
+  case $rc in 0) st=proven ;; 1) st=not_proven ;; *) st=failed ;; esac
+  echo "$st (exit $rc, ${dt} s)"
+  echo "$name,proof,$st,$rc,$dt" >> "$STATUS"
+  if [ $rc -ne 0 ] && [ $STRICT -eq 1 ]; then
+    echo "make_all.sh: --strict: proof '$name' exited $rc; log $OUT/logs/$name.log" >&2
+    tail -n 20 "$OUT/logs/$name.log" >&2
+    exit 1
+  fi
+  return 0
+}
+
+
+# ------------------------------------------------------------------ grids
+if [ $QUICK -eq 1 ]; then
+  N_TL=31; N_TR=41; F9_STEPS=600; F10_W=301; F14=41; T1=9
+  SENS_BIF=321; SENS_W=251; HS_PHIS=$(seq -2.2 0.1 -0.6); CASCADE=(--levels 3 --no-chaos)
+  CERT_H=0.025; CERT_PHIS="-pi/2"
+  SENS_M="60 70 80"
+else
+  N_TL=121; N_TR=161; F9_STEPS=2000; F10_W=901; F14=81; T1=21
+  SENS_BIF=1601; SENS_W=1001; HS_PHIS=$(seq -2.2 0.02 -0.6); CASCADE=()
+  CERT_H=0.01; CERT_PHIS="-2 -pi/2 -1.37 -1"
+  SENS_M="60 65 70 75 80"
+fi
+echo "sens_m = $SENS_M" >> "$OUT/run_info.txt"
+
+# ------------------------------------------------------------------ experiments (paper parameters)
+run exp fig05_biped "$BIN/fig05_biped" --out "$OUT"
+run exp fig06_biped_landscapes "$BIN/fig06_biped_landscapes" --out "$OUT" --n-tau-l $N_TL --n-tau-r $N_TR -q
+run exp fig07_ip "$BIN/fig07_ip" --out "$OUT"
+run exp fig08_ip_landscapes "$BIN/fig08_ip_landscapes" --out "$OUT" --n-tau-l $N_TL --n-tau-r $N_TR -q
+run exp fig09_bifurcation "$BIN/fig09_bifurcation" --out-dir "$OUT" --steps $F9_STEPS --checkpoint none -q
+run exp fig10_12_maps "$BIN/fig10_12_maps" --out-dir "$OUT" --w-steps $F10_W
+run exp fig13_curves "$BIN/fig13_curves" --out-dir "$OUT"
+run exp fig14_period3 "$BIN/fig14_period3" --out-dir "$OUT" --tl-steps $F14 --tr-steps $F14 --checkpoint none -q
+run exp table1_effects "$BIN/table1_effects" --out-dir "$OUT" --samples $T1
+
+# ------------------------------------------------------------------ proofs (optional binaries)
+C="$OUT/certificates"
+mkdir -p "$C/horseshoe_phi" "$C/steps"
+proof prove-default prove-default --out "$C"
+proof prove-periodic-orbit-p1-walking prove-periodic-orbit --period 1 --tau-l 2 --phi -1.57 --w0 -1.0 --certificate "$C/periodic-orbit-p1-fig10-walking.json"
+proof prove-periodic-orbit-p1-window0 prove-periodic-orbit --period 1 --phi -0.76 --certificate "$C/periodic-orbit-p1-phi-0.76.json"
+proof prove-periodic-orbit-p2-window1 prove-periodic-orbit --period 2 --phi -1.035 --certificate "$C/periodic-orbit-p2-phi-1.035.json"
+if [ -f "$ROOT/proofs/data/cascade_guess.json" ]; then
+  proof prove-cascade prove-cascade --guess "$ROOT/proofs/data/cascade_guess.json" "${CASCADE[@]}" --out "$C/cascade.json" --quiet
+else
+  echo "[make_all] proof    prove-cascade                      not available (proofs/data/cascade_guess.json missing)"
+  echo "prove-cascade,proof,not_available,,0" >> "$STATUS"
+fi
+# entropy over phi: prove-horseshoe at each phi of a grid (a failed search is "no bound", not an error)
+if [ -x "$BIN/prove-horseshoe" ]; then
+  printf '[make_all] %-8s %-34s ' proof "prove-horseshoe over phi"
+  n_ok=0; n_all=0
+  for p in $HS_PHIS; do
+    n_all=$((n_all + 1))
+    if "$BIN/prove-horseshoe" --phi "$p" --certificate "$C/horseshoe_phi/phi_$p.json" > "$OUT/logs/horseshoe_phi_$p.log" 2>&1; then
+      n_ok=$((n_ok + 1))
+    fi
+    if [ ! -f "$C/horseshoe_phi/phi_$p.json" ]; then  # no certificate written: record the attempt
+      printf '{"kind": "covering", "verdict": "not_proven", "inputs": {"params": {"phi": "%s"}}}\n' "$p" > "$C/horseshoe_phi/phi_$p.json"
+    fi
+  done
+  echo "$n_ok of $n_all phases proven"
+  echo "prove-horseshoe-scan,proof,proven_${n_ok}_of_${n_all},0,0" >> "$STATUS"
+else
+  echo "[make_all] proof    prove-horseshoe over phi           not available"
+  echo "prove-horseshoe-scan,proof,not_available,,0" >> "$STATUS"
+  [ $STRICT -eq 1 ] && { echo "make_all.sh: --strict: prove-horseshoe missing" >&2; exit 1; }
+fi
+# certified regions: prove-step on a partition of w (step / freeze / not proven), refined once
+if [ -x "$BIN/prove-step" ]; then
+  printf '[make_all] %-8s %-34s ' proof "prove-step partition of w"
+  CERT_H=$CERT_H CERT_PHIS="$CERT_PHIS" BIN="$BIN" C="$C" "$PY" - > "$OUT/logs/prove-step-partition.log" 2>&1 <<'PYEOF' || { echo "FAILED"; tail -5 "$OUT/logs/prove-step-partition.log"; exit 1; }
+import json, os, subprocess
+h = float(os.environ["CERT_H"]); phis = os.environ["CERT_PHIS"].split(); B = os.environ["BIN"]; C = os.environ["C"]
+lo, hi = -0.6, -0.25
+# rows: each phase at m = 70 kg, plus phi = -pi/2 for every m in [60, 80] kg (a mass box)
+rows = [(ph, []) for ph in phis] + [("-pi/2", ["--m", "60", "--m-hi", "80"])]
+def prove(i, ph, a, b, extra):
+    path = os.path.join(C, "steps", "row%d_w%.6f_%.6f.json" % (i, a, b))
+    subprocess.run([B + "/prove-step", "--phi", ph, "--w", repr(a), "--w-hi", repr(b), "--certificate", path] + extra,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    if not os.path.exists(path):
+        pr = {"phi": ph}
+        if extra:
+            pr.update({"m": extra[1], "m_hi": extra[3]})
+        json.dump({"program": "prove-step", "verdict": "not_verified", "inputs": {"params": pr, "w": repr(a), "w_hi": repr(b)}}, open(path, "w"))
+    return json.load(open(path)).get("verdict"), path
+for i, (ph, extra) in enumerate(rows):
+    n = int(round((hi - lo) / h))
+    for k in range(n):
+        a = round(lo + k * h, 10); b = round(lo + (k + 1) * h, 10)
+        v, path = prove(i, ph, a, b, extra)
+        if v not in ("verified", "freezes"):      # refine the undecided box once into 10 pieces
+            os.remove(path)
+            for s in range(10):
+                v2, _ = prove(i, ph, round(a + s * h / 10, 10), round(a + (s + 1) * h / 10, 10), extra)
+        print(ph, a, b, v)
+PYEOF
+  echo "$(ls "$C/steps" | wc -l) boxes"
+  echo "prove-step-partition,proof,done,0,0" >> "$STATUS"
+else
+  echo "[make_all] proof    prove-step partition of w          not available"
+  echo "prove-step-partition,proof,not_available,,0" >> "$STATUS"
+fi
+# independent re-verification of every certificate (check-certificate: periodic orbits and
+# coverings in MPFI; prove-cascade --check: the cascade certificate)
+echo "certificate,kind,checker,exit_code" > "$C/checks.csv"
+for f in "$C"/*.json "$C"/horseshoe_phi/*.json; do
+  [ -f "$f" ] || continue
+  rel=${f#"$OUT/"}
+  kind=$("$PY" -c 'import json,sys; j=json.load(open(sys.argv[1])); v=j.get("verdict", "proven" if j.get("all_proven") else "?"); print(j.get("kind","?") if v == "proven" else "none")' "$f")
+  case $kind in
+    periodic_orbit|covering) chk=check-certificate; args=("$f") ;;
+    fog.cascade_certificate) chk=prove-cascade; args=(--check "$f") ;;
+    *) continue ;;
+  esac
+  if [ -x "$BIN/$chk" ]; then
+    set +e; "$BIN/$chk" "${args[@]}" > "$OUT/logs/check_$(basename "$f" .json).log" 2>&1; rc=$?; set -e
+  else
+    rc=not_available
+  fi
+  echo "$rel,$kind,$chk,$rc" >> "$C/checks.csv"
+done
+printf '[make_all] %-8s %-34s %s\n' check "re-verify certificates" "$(tail -n +2 "$C/checks.csv" | awk -F, '$4=="0"{a++} {n++} END{printf "%d of %d accepted", a, n}')"
+
+# ------------------------------------------------------------------ sensitivity (m and readings)
+# Variants: m in SENS_M with MODEL.md's readings; "eq38": m = 70 with the reset factor cos(theta_n)
+# = cos 0.1 of Eq. (38): --hip-rule fixed --theta-h 0.1 and tau_r scaled by sin(0.2)/sin(0.1) so
+# that the push-off B = tau_r sin(theta_h)/(m l) is unchanged (B is the only other use of theta_h).
+TR_EQ38=$("$PY" -c 'import math; print(repr(35 * math.sin(0.2) / math.sin(0.1)))')
+sens_variant() {  # name m extra-args...
+  local v=$1 m=$2
+  shift 2
+  local D="$OUT/sens/$v"
+  mkdir -p "$D"
+  echo "m = $m" > "$D/variant.txt"
+  echo "args = $*" >> "$D/variant.txt"
+  run sens "sens_${v}_bifurcation" "$BIN/fog" bifurcation --m "$m" "$@" --param phi --from -2.2 --to -0.6 --steps $SENS_BIF \
+    --checkpoint none -q -o "$D/bifurcation.csv"
+  run sens "sens_${v}_freeze" "$BIN/fog" maps --m "$m" "$@" --max-n 1 --w-from -0.7 --w-to -0.2 --w-steps $SENS_W -o "$D/freeze_maps.csv"
+  run sens "sens_${v}_fold" "$BIN/fog" fixed-points --m "$m" "$@" --param tau_l --q-min 0 --q-max 10 --x-min -0.7 --x-max -0.25 \
+    --phi -1.57 -o "$D/fold_curves.csv" --events "$D/fold_events.csv"
+}
+for m in $SENS_M; do
+  sens_variant "m$m" "$m"
+done
+sens_variant eq38_m70 70 --hip-rule fixed --theta-h 0.1 --tau-r "$TR_EQ38"
+for m in $SENS_M; do
+  mkdir -p "$OUT/sens/fig07_m$m"
+  run sens "sens_fig07_m$m" "$BIN/fig07_ip" --m "$m" --out "$OUT/sens/fig07_m$m"
+done
+
+# ------------------------------------------------------------------ figures (PNG + PDF)
+FG="$OUT/figures"
+BATCH="$OUT/logs/plots.tsv"
+: > "$BATCH"
+plot() {  # plot <name> <script> <args...>: queued, run by plot_extra.py batch (PNG at dpi 110 + PDF)
+  local name=$1 script=$2
+  shift 2
+  local IFS=$'\t'
+  echo "$name	$HERE/$script	$*" >> "$BATCH"
+}
+plot plot_fig05 plot_fig05.py --dir "$OUT" --png "$FG/fig05_biped.png"
+plot plot_fig06 plot_fig06.py --dir "$OUT" --png "$FG/fig06_biped_landscapes.png"
+plot plot_fig07 plot_fig07.py --dir "$OUT" --png "$FG/fig07_ip.png"
+plot plot_fig08 plot_fig08.py --dir "$OUT" --png "$FG/fig08_ip_landscapes.png"
+plot plot_fig09 plot_fig09.py "$OUT/fig09_bifurcation.csv" "$FG/fig09_bifurcation.png"
+for f in fig10 fig11 fig12a fig12b; do
+  plot "plot_$f" plot_maps.py "$OUT/${f}_maps.csv" "$OUT/${f}_crossings.csv" "$FG/${f}_maps.png"
+done
+for f in fig13a fig13b fig13c fig13d fig13p3; do
+  plot "plot_$f" plot_fig13.py "$OUT/${f}_curves.csv" "$OUT/${f}_events.csv" "$FG/${f}_curves.png"
+done
+plot plot_fig14 plot_fig14.py "$OUT/fig14_period3.csv" "$FG/fig14_period3.png"
+for what in lyapunov entropy certified sensitivity; do
+  plot "plot_$what" plot_extra.py "$what" --dir "$OUT"
+done
+set +e
+"$PY" "$HERE/plot_extra.py" batch --dpi 110 "$BATCH" 2> "$OUT/logs/plots.log"
+rc=$?
+set -e
+if [ $rc -ne 0 ]; then
+  echo "make_all.sh: plotting failed; end of $OUT/logs/plots.log:" >&2
+  tail -n 20 "$OUT/logs/plots.log" >&2
+  echo "plots,plot,failed,$rc,0" >> "$STATUS"
+  exit 1
+fi
+echo "plots,plot,ok,0,0" >> "$STATUS"
+
+T_END=$(date +%s)
+echo "seconds = $((T_END - T_START))" >> "$OUT/run_info.txt"
+echo "[make_all] experiments, proofs, figures done in $((T_END - T_START)) s"
+
+# ------------------------------------------------------------------ report
+REPORT_ARGS=(--dir "$OUT")
+[ $PUBLISH -eq 1 ] && REPORT_ARGS+=(--publish "$HERE/report")
+run report make_report "$PY" "$HERE/make_report.py" "${REPORT_ARGS[@]}"
+echo "[make_all] report: $OUT/REPORT.md (numbers: $OUT/report_numbers.json)"
