@@ -1,5 +1,5 @@
 // check-certificate -- independent re-verification of a proof certificate (JSON) written by
-// prove-periodic-orbit / prove-horseshoe / prove-default.
+// prove-periodic-orbit / prove-horseshoe / prove-default / prove-step.
 //
 // It re-runs the checks on the STORED boxes (never the search) in a different arithmetic from the
 // IntervalD prover: IntervalMP (MPFI) at 128 bits by default. Its own Krawczyk evaluation, its own
@@ -383,6 +383,69 @@ void check_covering(const json& j) {
   pass("periods", std::to_string(per.size()) + " primitive loops and orbit counts: periodic orbits of these minimal periods");
 }
 
+/// prove-step certificates: re-run the verified step in IntervalMP on the stored inputs (exact
+/// parameter text, the w box) and accept each claimed enclosure only if the 128-bit enclosure,
+/// itself proven, lies inside it (so the claim holds); the verdict must be reproduced.
+void check_step(const json& j) {
+  const json& in = field(j, "inputs");
+  json pj = field(in, "params");
+  if (!pj.is_object()) reject("parameters", "inputs.params is not an object");
+  json plain = json::object(), hi = json::object();
+  for (auto it = pj.begin(); it != pj.end(); ++it) {
+    const std::string& k = it.key();
+    if (k.size() > 3 && k.compare(k.size() - 3, 3, "_hi") == 0) hi[k] = it.value();
+    else plain[k] = it.value();
+  }
+  if (!plain.contains("model")) plain["model"] = "inverted_pendulum";
+  if (!plain.contains("theta_h")) plain["theta_h"] = "0.2";  // unused unless hip_rule == fixed (then stored)
+  IPParams p;
+  proofs::IPBox box;
+  try {
+    p = params_from_json(plain);
+    box = proofs::param_box_from_json(hi);
+    box.validate(p);
+  } catch (const std::exception& e) {
+    reject("parameters", e.what());
+  }
+  if (p.clock != ForcingClock::per_step) reject("parameters", "the step map needs clock per_step");
+  MP w;
+  try {
+    w = Math<MP>::from_value(Value(field(in, "w").get<std::string>()));
+    if (in.contains("w_hi") && !in["w_hi"].is_null())
+      w = V::hull(w, Math<MP>::from_value(Value(in["w_hi"].get<std::string>())));
+  } catch (const std::exception& e) {
+    reject("inputs", std::string("w box: ") + e.what());
+  }
+  IPConstants<MP> c = ip_constants(proofs::ip_raw_box<MP>(p, box, [](const MP& a, const MP& b) { return V::hull(a, b); }));
+  VerifiedStepOptions vo;
+  if (in.contains("max_subdivisions")) vo.max_subdivisions = in["max_subdivisions"].get<int>();
+  if (in.contains("t_max")) vo.t_max = in["t_max"].get<double>();
+  VerifiedStep<MP> r = verified_step<MP>(c, w, vo);
+  std::string verdict = field(j, "verdict").get<std::string>();
+  if (verdict == "verified") {
+    if (r.status != VStatus::verified)
+      reject("step", "claimed a verified step, the re-check gives " + to_string(r.status) + ": " + r.reason);
+    pass("step", "omega < 0 on [0, T(w)] and a unique first crossing, re-proven for every w in " + V::str(w));
+    const json& enc = field(j, "enclosures");
+    auto check_enc = [&](const char* name, const MP& x) {
+      MP claimed = box_mp(field(enc, name));
+      if (!V::subset(x, claimed))
+        reject(name, std::string("the re-computed enclosure ") + V::str(x) + " is not inside the claimed " + V::str(claimed));
+      pass(name, "claimed enclosure contains the re-computed " + V::str(x));
+    };
+    check_enc("T", r.T);
+    check_enc("f", r.f);
+    check_enc("df_dw", r.df_dw);
+    check_enc("dT_dw", r.dT_dw);
+  } else if (verdict == "freezes") {
+    if (r.status != VStatus::freezes)
+      reject("freeze", "claimed a freeze, the re-check gives " + to_string(r.status) + ": " + r.reason);
+    pass("freeze", "every w in " + V::str(w) + " freezes (omega reaches 0 while theta > theta_reset), re-proven");
+  } else {
+    reject("claims", "the certificate does not claim a proof (verdict '" + verdict + "')");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -410,6 +473,13 @@ int main(int argc, char** argv) {
       j = read_certificate(path);
     } catch (const std::exception& e) {
       reject("format", e.what());
+    }
+    if (j.is_object() && j.value("program", std::string()) == "prove-step") {
+      if (j.value("schema_version", 0) != 1) reject("format", "prove-step schema_version must be 1");
+      std::printf("checking prove-step certificate %s in IntervalMP at %u bits\n", path.c_str(), bits);
+      check_step(j);
+      std::printf("ACCEPTED: all %d checks re-verified\n", n_checks);
+      return 0;
     }
     if (!j.is_object() || !j.contains("schema_version") || j["schema_version"] != kCertificateSchemaVersion)
       reject("format", "schema_version must be " + std::to_string(kCertificateSchemaVersion));
