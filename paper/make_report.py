@@ -513,7 +513,7 @@ def main():
         w("| %d | %s | %s | `%s` | %s | %s |\n" % (nth, text, par, rel, cmd, res))
     N("thm.count", nth)
     if have("certificates/steps"):
-        w("| | + one `prove-step` certificate per box of the certified-regions figure (`certificates/steps/`) | | | rerun `build/bin/prove-step` with the box in the certificate | |\n")
+        w("| | + one `prove-step` certificate per box of the certified-regions figure (`certificates/steps/`) | | | `build/bin/check-certificate FILE` (MPFI, 128 bits) | |\n")
     if hs:
         w("| | + one `prove-horseshoe` certificate per proven phase of the entropy figure (`certificates/horseshoe_phi/`) | | | `build/bin/check-certificate FILE` | %s of %s accepted |\n"
           % (N("thm.hs_scan_accepted", sum(1 for k, r in checks.items() if k.startswith("certificates/horseshoe_phi/") and r["exit_code"] == "0")), len(ok)))
