@@ -10,40 +10,10 @@
 #include "cli.hpp"
 #include "fog/dynamics_runs.hpp"
 #include "fog/sweep.hpp"
+#include "sweep_flags.hpp"
 
 namespace fog::cli {
 namespace {
-
-struct SweepFlags {
-  std::string out = "-";
-  std::string shard = "0/1";
-  int threads = 0;
-  std::string checkpoint;
-  double checkpoint_every = 5.0;
-  bool quiet = false;
-};
-
-void add_sweep_flags(CLI::App& sub, SweepFlags& f) {
-  sub.add_option("-o,--out", f.out, "output CSV path ('-' = stdout; written atomically)")->capture_default_str();
-  sub.add_option("--shard", f.shard, "compute only shard i/N of the grid (join with `fog merge-shards`)")
-      ->capture_default_str();
-  sub.add_option("--threads", f.threads, "worker threads (0 = all cores); output does not depend on it")
-      ->capture_default_str();
-  sub.add_option("--checkpoint", f.checkpoint,
-                 "checkpoint file (default <out>.ckpt; 'none' disables); a rerun resumes from it");
-  add_finite(sub, "--checkpoint-every", f.checkpoint_every, "seconds between checkpoint writes, > 0");
-  sub.add_flag("-q,--quiet", f.quiet, "no progress on stderr");
-}
-
-void apply_sweep_flags(const SweepFlags& f, sweep::SweepSpec& s) {
-  if (f.threads < 0 || f.threads > 4096) throw ParamError("threads", "[0, 4096]", std::to_string(f.threads));
-  s.output = f.out;
-  s.shard = sweep::parse_shard(f.shard);
-  s.threads = f.threads;
-  s.checkpoint = f.checkpoint;
-  s.checkpoint_interval_s = f.checkpoint_every;
-  s.progress = !f.quiet;
-}
 
 void add_diag_flags(CLI::App& sub, dyn::DiagramOptions& d) {
   add_finite(sub, "--w0", d.w0, "initial velocity of every orbit, rad/s, finite and < 0");
