@@ -365,7 +365,8 @@ def main():
         q = P.get("param", "tau_l")
         folds = sorted(float(e[q]) for e in ev if e["event"] == "fold")
         flips = sorted(float(e[q]) for e in ev if e["event"] == "flip")
-        fig("figures/%s_curves.png" % f, f, "Fig. 13%s: blue stable |(f^n)'| < 1, red dashed unstable; triangles folds, squares flips. theta_reset = -0.1 rad, m = 70 kg." % lab)
+        fig("figures/%s_curves.png" % f, f, "Fig. 13%s: blue stable |(f^n)'| < 1, red dashed unstable; triangles folds, squares flips; shaded: freezing region "
+            "(x from which a step of f^n freezes, `%s_freeze.csv`). theta_reset = -0.1 rad, m = 70 kg." % (lab, f))
         w("- %s: %s folds at %s = %s; %s flips at %s.\n" % (f, N("%s.folds" % f, len(folds)), q, ", ".join(N("%s.fold_%d" % (f, i), x, "%.3f") for i, x in enumerate(folds)) or "none",
                                                           N("%s.flips" % f, len(flips)), ", ".join(N("%s.flip_%d" % (f, i), x, "%.3f") for i, x in enumerate(flips)) or "none"))
     w("- **Paper:** in 13A two fixed points approach and vanish at high tau_l; a low-velocity periodic point emerges for non-zero tau_l; 13B: too low tau_r "
@@ -417,8 +418,9 @@ def main():
       % (N("lyap.max", max(ly.values()) if ly else None, "%.3f"), N("lyap.argmax", max(ly, key=ly.get) if ly else None, "%.4f"),
          N("lyap.positive", sum(1 for v in ly.values() if v > 0.001))))
     del lyap
-    fig("figures/entropy_phi.png", "entropy", "Proven lower bounds of the topological entropy (covering relations, `prove-horseshoe` scan over phi and `prove-cascade`); "
-        "tau_l = 5 N m, tau_r = 35 N, theta_reset = -0.1 rad, m = 70 kg. Crosses: no bound proven (not a proof of zero entropy).")
+    fig("figures/entropy_phi.png", "entropy", "Top: the Fig. 9 orbit diagram (numerical attractor from w0 = -0.433 rad/s, zoomed on the low-speed cascade). Bottom, same phi axis: "
+        "proven lower bounds of the topological entropy (covering relations, `prove-horseshoe` scan over phi and `prove-cascade`); green dashed on both: "
+        "the proven period-doubling points phi_k. tau_l = 5 N m, tau_r = 35 N, theta_reset = -0.1 rad, m = 70 kg. Crosses: no bound proven (not a proof of zero entropy).")
     hs = []
     for p in sorted(glob.glob(os.path.join(D, "certificates", "horseshoe_phi", "*.json"))):
         j = load_json(p)

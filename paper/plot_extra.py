@@ -226,7 +226,10 @@ def entropy_points(out_dir):
 
 
 def cmd_entropy(out_dir):
+    """Upper panel: the Fig. 9 orbit diagram (numerical); lower panel, same phi axis: the proven
+    entropy lower bounds, with the proven period-doubling points phi_k marked on both."""
     P, per = fig09_per_phi(out_dir)
+    _, rows = read_csv(os.path.join(out_dir, "fig09_bifurcation.csv"))
     qs = sorted(per)
     step = (qs[-1] - qs[0]) / max(1, len(qs) - 1)
     scanned = []
@@ -235,8 +238,34 @@ def cmd_entropy(out_dir):
             j = json.load(f)
         scanned.append((float(j.get("inputs", {}).get("params", {}).get("phi", "nan")), j.get("verdict")))
     pts = entropy_points(out_dir)
-    fig, ax = plt.subplots(figsize=(11.5, 4.5))
-    shade_regimes(ax, qs, per, step)
+    lo = min([-2.3] + [p[0] for p in pts])
+    hi = -0.6
+    fig, (axb, ax) = plt.subplots(2, 1, figsize=(11.5, 7.0), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
+    for a in (axb, ax):
+        shade_regimes(a, qs, per, step)
+    walk = [r for r in rows if r["regime"] != "freezing" and lo - 0.05 <= float(r["phi"]) <= hi + 0.05]
+    axb.plot([float(r["phi"]) for r in walk], [float(r["w"]) for r in walk], ",", color="k", alpha=0.8)
+    axb.plot([], [], "k.", ms=3, label="attractor from w0 (last %s of %s iterates; numerical)" % (P.get("keep", "?"), P.get("iterations", "?")))
+    cert = cascade_cert(out_dir)
+    if cert:
+        first = True
+        for lv in cert.get("levels", []):
+            if lv.get("proven"):
+                ph = 0.5 * (hexf(lv["phi"][0]) + hexf(lv["phi"][1]))
+                for a in (axb, ax):
+                    a.axvline(ph, color="g", lw=0.7, ls="--", label="proven period doublings $\\phi_k$ (prove-cascade)" if first and a is axb else None)
+                first = False
+    low = [float(r["w"]) for r in walk if float(r["w"]) > -0.7]
+    if low:  # zoom on the low-speed attractor of the cascade; the high-speed branch is noted, not drawn
+        axb.set_ylim(min(low) - 0.01, max(low) + 0.01)
+        high = [float(r["phi"]) for r in walk if float(r["w"]) <= -0.7]
+        if high:
+            axb.text(0.01, 0.03, "below the frame: high-speed period-1 branch (w < -0.7 rad/s) for phi in [%.2f, %.2f]" % (min(high), max(high)),
+                     transform=axb.transAxes, fontsize=7)
+    axb.set_ylabel(r"$\omega_n$ after heel strike (rad s$^{-1}$)")
+    axb.set_title("Proven topological entropy over the Fig. 9 orbit diagram (w0 = %s rad/s, tau_l = %s N m, tau_r = %s N, theta_reset = %s rad, m = %s kg)"
+                  % (P.get("w0"), P.get("tau_l"), P.get("tau_r"), P.get("theta_reset"), P.get("m")), fontsize=9)
+    axb.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     lq = [q for q in qs if per[q][2] == per[q][2] and per[q][2] > 0]
     ax.plot(lq, [per[q][2] for q in lq], ".", color="0.5", ms=2, label="positive Lyapunov exponent (numerical, not proven)")
     for src, mk, col in (("prove-horseshoe", "o", "b"), ("prove-cascade", "s", "g")):
@@ -245,12 +274,11 @@ def cmd_entropy(out_dir):
         ax.plot(xs, ys, mk, color=col, ms=5, label="proven $h_{top} \\geq$ bound (%s)" % src)
     nx = [s[0] for s in scanned if s[1] != "proven"]
     ax.plot(nx, [0] * len(nx), "x", color="k", ms=4, label="no bound proven at this phi")
-    ax.axvline(-1.37, color="k", lw=1, ls=":", label=r"paper: chaos from $\phi = -1.37$")
-    ax.set_xlim(min([-2.3] + [p[0] for p in pts]), -0.6)
+    for a in (axb, ax):
+        a.axvline(-1.37, color="k", lw=1, ls=":", label=r"paper: chaos from $\phi = -1.37$" if a is ax else None)
+    ax.set_xlim(lo, hi)
     ax.set_xlabel(r"$\phi$ (rad)")
-    ax.set_ylabel(r"topological entropy lower bound (nats/step)")
-    ax.set_title("Proven topological entropy over phi (tau_l = %s N m, tau_r = %s N, theta_reset = %s rad, m = %s kg)"
-                 % (P.get("tau_l"), P.get("tau_r"), P.get("theta_reset"), P.get("m")), fontsize=9)
+    ax.set_ylabel("topological entropy\nlower bound (nats/step)")
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     save(fig, out_dir, "entropy_phi")

@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Figs. 13A-D (and the f^3 companion of Fig. 14): curves of f^n(x) = x in the (parameter, x)
 plane from the continuation CSVs only, coloured by stability (blue: |(f^n)'| < 1, red: unstable);
-folds (triangles) and flips (squares) marked. Usage: plot_fig13.py curves.csv [events.csv] [out.png]"""
+folds (triangles) and flips (squares) marked; the freezing region (x from which a step of f^n
+freezes, from ..._freeze.csv of fig13_curves) shaded.
+Usage: plot_fig13.py curves.csv [events.csv] [out.png] [freeze.csv]"""
+import os
 import sys
 import matplotlib
 matplotlib.use('Agg')
@@ -11,11 +14,22 @@ from _dynamics_csv import read, num
 cp = sys.argv[1] if len(sys.argv) > 1 else 'fig13a_curves.csv'
 ep = sys.argv[2] if len(sys.argv) > 2 else cp.replace('_curves', '_events')
 out = sys.argv[3] if len(sys.argv) > 3 else cp.replace('_curves.csv', '.png')
+fp = sys.argv[4] if len(sys.argv) > 4 else cp.replace('_curves', '_freeze')
 P, rows = read(cp)
 _, ev = read(ep)
 q = P.get('param', 'tau_l')
 units = {'tau_l': 'N m', 'tau_r': 'N', 'phi': 'rad', 'theta_reset': 'rad'}.get(q, '')
 fig, ax = plt.subplots(figsize=(7, 5))
+if os.path.exists(fp):
+    from matplotlib.patches import Rectangle
+    PF, fz = read(fp)
+    dq = (num(PF['q_max']) - num(PF['q_min'])) / (int(PF['q_steps']) - 1)
+    for r in fz:
+        qa = num(r[q])
+        ax.add_patch(Rectangle((qa - dq / 2, num(r['w_lo'])), dq, num(r['w_hi']) - num(r['w_lo']),
+                               facecolor='#f4b6b6', edgecolor='none', zorder=0))
+    ax.add_patch(Rectangle((0, 0), 0, 0, facecolor='#f4b6b6', edgecolor='none',
+                           label='freezing: a step of f^%s freezes from x' % PF.get('n', '1')))
 curves = sorted({int(r['curve']) for r in rows})
 for c in curves:
     R = [r for r in rows if int(r['curve']) == c]
