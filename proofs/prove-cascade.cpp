@@ -29,6 +29,7 @@
 
 #include "fog/io.hpp"
 #include "fog/rigorous/cascade.hpp"
+#include "fog/rigorous/flip_normal_form.hpp"
 
 using namespace fog;
 using namespace fog::rigorous;
@@ -138,7 +139,32 @@ struct LevelResult {
   IntervalD slope{0};
   double seconds = 0;
   long calls = 0;
+  // flip normal form c = (g''/2)^2 + g'''/6 over the certified box (an additional statement: it
+  // does not change `proven`)
+  bool nf_done = false, nondegenerate = false, supercritical = false;
+  std::string nf_reason;
+  IntervalD g1{0}, g2{0}, g3{0}, c{0};
+  double nf_seconds = 0;
 };
+
+/// Flip normal form over the certified box Xd (x..., phi) in arithmetic I, copied into r.
+template <class I>
+void normal_form_into(const IPParams& P, const std::vector<I>& Xd, const VerifiedStepOptions& so, LevelResult& r) {
+  std::vector<I> x(Xd.begin(), Xd.end() - 1);
+  FlipNormalForm<I> nf = flip_normal_form<I>(P, x, Xd.back(), so);
+  r.nf_reason = nf.reason;
+  r.nondegenerate = nf.status == CascadeStatus::verified && nf.nondegenerate;
+  r.supercritical = r.nondegenerate && nf.supercritical;
+  r.nf_done = nf.computed;
+  if (r.nf_done) {
+    r.g1 = to_d(nf.g1);
+    r.g2 = to_d(nf.g2);
+    r.g3 = to_d(nf.g3);
+    r.c = to_d(nf.c);
+  }
+  r.calls += nf.step_calls;
+  r.nf_seconds = nf.seconds;
+}
 
 /// Proves level k with arithmetic I; the certified box is the verification box rounded outward to
 /// doubles and re-checked (so that the certificate states exactly what was checked).
@@ -171,6 +197,7 @@ LevelResult prove_level(const IPParams& P, const json& L, const KrawczykOptions&
     if (ck.inside) {
       r.proven = pr.transversal && pr.minimal_period;
       r.phi = r.box.back();
+      normal_form_into<I>(P, Xd, opt.step, r);
       if (!r.proven) r.reason += " (level not counted: transversality or minimal period missing)";
     } else {
       r.reason = "re-check of the double-rounded box failed: " + ck.reason;
@@ -235,6 +262,48 @@ HorseshoeCandidate horseshoe_from_json(const json& C) {
   return h;
 }
 
+/// Re-checks a level's "normal_form" entry: recomputes the enclosures over the level's box Xd in
+/// the level's arithmetic; every stored interval must contain the recomputed one, and the stored
+/// flags must follow from the stored c (nondegenerate: 0 not in c; supercritical: c > 0).
+template <class I>
+bool check_normal_form_in(const IPParams& P, const json& NF, const std::vector<IntervalD>& Xd, std::string& why) {
+  std::vector<I> x;
+  for (std::size_t i = 0; i + 1 < Xd.size(); ++i) x.push_back(IV<I>::from_bounds(Xd[i].lower(), Xd[i].upper()));
+  I phi = IV<I>::from_bounds(Xd.back().lower(), Xd.back().upper());
+  FlipNormalForm<I> nf = flip_normal_form<I>(P, x, phi);
+  if (!nf.computed) {
+    why = "recomputation failed: " + nf.reason;
+    return false;
+  }
+  const std::pair<const char*, const I*> fields[] = {{"c", &nf.c}, {"g1", &nf.g1}, {"g2", &nf.g2}, {"g3", &nf.g3}};
+  for (const auto& [key, val] : fields) {
+    IntervalD stored = box_from_json<IntervalD>(json::array({NF.at(key)}), "normal_form entry")[0];
+    if (!IV<IntervalD>::subset(to_d(*val), stored)) {
+      why = std::string("stored ") + key + " " + IV<IntervalD>::str(stored) + " does not contain the recomputed " +
+            IV<I>::str(*val);
+      return false;
+    }
+  }
+  IntervalD c = box_from_json<IntervalD>(json::array({NF.at("c")}), "normal_form c")[0];
+  bool nondeg = !IV<IntervalD>::possibly_zero(c), super = IV<IntervalD>::certainly_pos(c);
+  if (NF.at("nondegenerate").get<bool>() && !nondeg) {
+    why = "claims nondegenerate but 0 is in the stored c";
+    return false;
+  }
+  if (NF.at("supercritical").get<bool>() && !super) {
+    why = "claims supercritical but the stored c is not > 0";
+    return false;
+  }
+  why = "c in " + IV<IntervalD>::str(c) + (nondeg ? (super ? ": supercritical" : ": subcritical") : ": 0 not excluded");
+  return true;
+}
+
+bool check_normal_form(const IPParams& P, const json& L, const std::vector<IntervalD>& Xd, std::string& why) {
+  if (L.at("arithmetic").get<std::string>() == "IntervalMP")
+    return check_normal_form_in<IntervalMP>(P, L.at("normal_form"), Xd, why);
+  return check_normal_form_in<IntervalD>(P, L.at("normal_form"), Xd, why);
+}
+
 int run_check(const std::string& path, unsigned mp_bits_default) {
   json c = read_json(path, "check");
   if (c.value("schema_version", 0) != 1 || c.value("kind", "") != "fog.cascade_certificate")
@@ -270,6 +339,12 @@ int run_check(const std::string& path, unsigned mp_bits_default) {
       KrawczykCheck<IntervalD> ck = krawczyk_check<IntervalD>(P, true, Xd);
       ok = ck.inside;
       why = ck.reason;
+    }
+    if (ok && L.contains("normal_form")) {
+      std::string nf_why;
+      bool nf_ok = check_normal_form(P, L, Xd, nf_why);
+      std::printf("level %d normal form: %s (%s)\n", k, nf_ok ? "re-verified" : "FAILED", nf_why.c_str());
+      ok = ok && nf_ok;
     }
     std::printf("level %d: %s (%s)\n", k, ok ? "re-verified" : "FAILED", why.c_str());
     all = all && ok;
@@ -523,6 +598,34 @@ int main(int argc, char** argv) {
         std::printf("%3d %5d %-11s NOT PROVEN: %s (%.3f s)\n", r.k, r.period, r.arithmetic.c_str(), r.reason.c_str(),
                     r.seconds);
     }
+    // ---- flip normal form (second non-degeneracy condition; does not change "proven") ----
+    std::printf("\nFlip normal form of g = f^p at the flip point: c = (g''/2)^2 + g'''/6 (Kuznetsov Thm 4.3; "
+                "Schwarzian = -6c),\nc > 0 supercritical (attracting period-2p orbit born where the period-p "
+                "orbit is unstable), c < 0 subcritical:\n");
+    std::printf("%3s %-44s %9s %-26s %-26s %-26s %8s %s\n", "k", "c enclosure", "width", "g'(x*)", "g''(x*)",
+                "g'''(x*)", "seconds", "statement");
+    for (const auto& r : res) {
+      if (!r.proven) continue;
+      if (!r.nf_done) {
+        std::printf("%3d normal form NOT computed: %s\n", r.k, r.nf_reason.c_str());
+        continue;
+      }
+      // consistency with the windows: the proven attracting period-2p orbit of window k lies at
+      // phi < phi_k, where the multiplier of the period-p orbit is < -1 when the slope is > 0
+      std::string side;
+      for (const auto& w : wins)
+        if (w.window == r.k && w.proven)
+          side = (r.slope.lower() > 0) == r.supercritical ? "; window " + std::to_string(r.k) + " agrees"
+                                                          : "; window " + std::to_string(r.k) + " DISAGREES";
+      std::printf("%3d [%+.12e, %+.12e] %9.2e [%+.8f, %+.8f] [%+.6e, %+.6e] [%+.6e, %+.6e] %8.3f %s%s\n", r.k,
+                  r.c.lower(), r.c.upper(), IV<IntervalD>::width(r.c), r.g1.lower(), r.g1.upper(), r.g2.lower(),
+                  r.g2.upper(), r.g3.lower(), r.g3.upper(), r.nf_seconds,
+                  !r.nondegenerate ? "0 in c: non-degeneracy NOT proven"
+                  : r.transversal  ? (r.supercritical ? "genuine (non-degenerate) flip, supercritical"
+                                                      : "genuine (non-degenerate) flip, subcritical")
+                                   : "c != 0 but transversality missing",
+                  side.c_str());
+    }
     std::vector<std::pair<int, IntervalD>> deltas;
     IntervalD feig = enclose_d(Value(std::string(kFeigenbaum).substr(0, 40)));
     for (std::size_t i = 1; i + 1 < res.size(); ++i) {
@@ -617,6 +720,11 @@ int main(int argc, char** argv) {
           json b = json::array();
           for (auto& v : r.box) b.push_back(hex_iv(v));
           L["box"] = b;
+          if (r.nf_done)
+            L["normal_form"] = {{"c", hex_iv(r.c)}, {"g1", hex_iv(r.g1)}, {"g2", hex_iv(r.g2)}, {"g3", hex_iv(r.g3)},
+                                {"nondegenerate", r.nondegenerate}, {"supercritical", r.supercritical},
+                                {"box", "the level's box"}, {"reason", r.nf_reason},
+                                {"seconds", r.nf_seconds}};
         }
         lv.push_back(L);
       }
