@@ -1,12 +1,14 @@
 // check-certificate -- independent re-verification of a proof certificate (JSON) written by
-// prove-periodic-orbit / prove-horseshoe / prove-default / prove-step.
+// prove-periodic-orbit / prove-horseshoe / prove-default / prove-step / prove-cascade.
 //
 // It re-runs the checks on the STORED boxes (never the search) in a different arithmetic from the
 // IntervalD prover: IntervalMP (MPFI) at 128 bits by default. Its own Krawczyk evaluation, its own
 // covering/IVT test, an independent exact check of the spectral-radius witness (A^n v >= c v in
 // big integers, log rounded down with MPFR) and a check that every claimed loop is a primitive
 // closed walk of the claimed graph. Exit 0 only if every claim re-verifies; 1 = rejected (reason
-// printed); 2 = usage error.
+// printed); 2 = usage error. Cascade certificates (kind "fog.cascade_certificate", prove-cascade):
+// every level, window, Feigenbaum ratio and horseshoe is re-derived in IntervalMP from the exact
+// inputs and the stored boxes, see common/check_cascade.hpp.
 #include <mpfr.h>
 
 #include <CLI/CLI.hpp>
@@ -19,6 +21,7 @@
 #include "fog/rigorous/interval.hpp"
 #include "fog/rigorous/krawczyk.hpp"
 #include "fog/rigorous/verified_step.hpp"
+#include "common/check_cascade.hpp"
 #include "common/proof_runs.hpp"
 
 namespace {
@@ -479,6 +482,24 @@ int main(int argc, char** argv) {
       std::printf("checking prove-step certificate %s in IntervalMP at %u bits\n", path.c_str(), bits);
       check_step(j);
       std::printf("ACCEPTED: all %d checks re-verified\n", n_checks);
+      return 0;
+    }
+    if (j.is_object() && j.contains("kind") && j["kind"] == "fog.cascade_certificate") {
+      if (j.value("schema_version", 0) != 1) reject("format", "fog.cascade_certificate schema_version must be 1");
+      std::printf("checking fog.cascade_certificate %s in IntervalMP at %u bits (generator: %s)\n", path.c_str(), bits,
+                  j.value("generator", std::string("?")).c_str());
+      proofs::cascade_check::Result r = proofs::cascade_check::check_cascade_certificate(j);
+      n_checks += r.passes;
+      if (!r.failures.empty()) {
+        std::string all = std::to_string(r.failures.size()) + " item(s) failed:";
+        for (const auto& f : r.failures) all += " [" + f + "]";
+        throw Rejected(all);
+      }
+      if (r.notes > 0)
+        std::printf("ACCEPTED: all %d checks re-verified (%d [NOTE] lines: fields outside the checked claims)\n", n_checks,
+                    r.notes);
+      else
+        std::printf("ACCEPTED: all %d checks re-verified\n", n_checks);
       return 0;
     }
     if (!j.is_object() || !j.contains("schema_version") || j["schema_version"] != kCertificateSchemaVersion)
