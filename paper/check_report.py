@@ -196,6 +196,11 @@ def expected(D):
         for x in j.get("deltas", []):
             E["cascade.delta_%d_lo" % x["k"]] = h2f(x["delta"][0])
             E["cascade.delta_%d_hi" % x["k"]] = h2f(x["delta"][1])
+        nd = [x for x in lv if isinstance(x.get("normal_form"), dict) and x["normal_form"].get("nondegenerate") is True]
+        E["cascade.nondegenerate"] = len(nd)
+        for x in nd:
+            E["cascade.c_%d_lo" % x["k"]] = h2f(x["normal_form"]["c"][0])
+            E["cascade.c_%d_hi" % x["k"]] = h2f(x["normal_form"]["c"][1])
         est = j.get("phi_inf_estimate", {}).get("with_feigenbaum_delta")
         E["cascade.phi_inf_estimate"] = float(est) if est else None
         E["cascade.windows_proven"] = sum(1 for x in j.get("windows", []) if x.get("proven"))
@@ -304,6 +309,8 @@ def expected(D):
             E["thm.%s.entropy" % rel] = h2f(j["claims"]["log_entropy_lower"])
         elif j.get("kind") == "fog.cascade_certificate":
             n += 1
+            E["thm.cascade.supercritical"] = sum(1 for L in j.get("levels", []) if L.get("proven") and "normal_form" in L
+                                                 and L["normal_form"].get("supercritical") is True and h2f(L["normal_form"]["c"][0]) > 0)
     E["thm.count"] = n
     if hs:
         E["thm.hs_scan_accepted"] = sum(1 for k, v in checks.items() if k.startswith("certificates/horseshoe_phi/") and v == "0")

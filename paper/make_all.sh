@@ -211,16 +211,15 @@ else
   echo "[make_all] proof    prove-step partition of w          not available"
   echo "prove-step-partition,proof,not_available,,0" >> "$STATUS"
 fi
-# independent re-verification of every certificate (check-certificate: periodic orbits,
-# coverings and steps in MPFI; prove-cascade --check: the cascade certificate)
+# independent re-verification of every certificate by check-certificate in MPFI (periodic orbits,
+# coverings, steps and the cascade certificate: levels, normal forms, windows, deltas, horseshoes)
 echo "certificate,kind,checker,exit_code" > "$C/checks.csv"
 for f in "$C"/*.json "$C"/horseshoe_phi/*.json "$C"/steps/*.json; do
   [ -f "$f" ] || continue
   rel=${f#"$OUT/"}
   kind=$("$PY" -c 'import json,sys; j=json.load(open(sys.argv[1])); v=j.get("verdict", "proven" if j.get("all_proven") else "?"); print("step" if j.get("program") == "prove-step" and v in ("verified", "freezes") else (j.get("kind","?") if v == "proven" else "none"))' "$f")
   case $kind in
-    periodic_orbit|covering|step) chk=check-certificate; args=("$f") ;;
-    fog.cascade_certificate) chk=prove-cascade; args=(--check "$f") ;;
+    periodic_orbit|covering|step|fog.cascade_certificate) chk=check-certificate; args=("$f") ;;
     *) continue ;;
   esac
   if [ -x "$BIN/$chk" ]; then

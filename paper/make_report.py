@@ -313,6 +313,14 @@ def main():
         phis = ["phi_%d in [%s, %s]" % (x["k"], N("cascade.phi_%d_lo" % x["k"], hexf(x["phi"][0]), "%.13f"), N("cascade.phi_%d_hi" % x["k"], hexf(x["phi"][1]), "%.13f")) for x in lv]
         dl = ["delta_%d in [%s, %s]" % (x["k"], N("cascade.delta_%d_lo" % x["k"], hexf(x["delta"][0]), "%.9f"), N("cascade.delta_%d_hi" % x["k"], hexf(x["delta"][1]), "%.9f")) for x in cas.get("deltas", [])]
         est = cas.get("phi_inf_estimate", {})
+        nfs = [x for x in lv if x.get("normal_form", {}).get("nondegenerate")]
+        nft = ["c_%d in [%s, %s]" % (x["k"], N("cascade.c_%d_lo" % x["k"], hexf(x["normal_form"]["c"][0]), "%.6g"),
+                                     N("cascade.c_%d_hi" % x["k"], hexf(x["normal_form"]["c"][1]), "%.6g")) for x in nfs]
+        nsup = sum(1 for x in nfs if x["normal_form"].get("supercritical"))
+        w("- **Toolkit (proven, genuine flips):** the second non-degeneracy condition holds at %s of the %s levels: the normal-form coefficient "
+          "c = g''^2/4 + g'''/6 of g = f^p at the flip point (Kuznetsov Thm 4.3; Schwarzian -6c) is enclosed away from 0, %s (%s of them supercritical: c > 0, "
+          "an attracting period-2p orbit is born on the unstable side): %s.\n"
+          % (N("cascade.nondegenerate", len(nfs)), len(lv), "positive" if nfs and nsup == len(nfs) else "see the signs", nsup, "; ".join(nft) if nft else "none"))
         w("- **Toolkit (proven, `prove-cascade`):** %s transversal period doublings: %s. Feigenbaum ratios %s (Feigenbaum's constant 4.6692). "
           "Accumulation point phi_inf ~ %s rad (estimate by geometric extrapolation, *not* proven). %s attracting period-2^k orbits proven in the windows between them.\n"
           % (N("cascade.levels_proven", len(lv)), "; ".join(phis), "; ".join(dl) if dl else "none",
@@ -505,9 +513,11 @@ def main():
         elif kind == "fog.cascade_certificate":
             nth += 1
             lv = [x for x in j.get("levels", []) if x.get("proven")]
-            text = "%s transversal period doublings phi_1 > ... > phi_%s (each unique in its box), attracting period-2^k orbits between them, positive entropy at %s phases beyond (all_proven = %s)" % (
-                len(lv), len(lv), sum(1 for c in j.get("chaos", []) if c.get("proven")), j.get("all_proven"))
-            cmd = "`build/bin/prove-cascade --check %s`" % rel
+            nsup = sum(1 for x in lv if x.get("normal_form", {}).get("supercritical"))
+            text = ("%s transversal period doublings phi_1 > ... > phi_%s (each unique in its box), %s of them proven non-degenerate and supercritical "
+                    "(normal-form coefficient c > 0), attracting period-2^k orbits between them, positive entropy at %s phases beyond (all_proven = %s)") % (
+                len(lv), len(lv), N("thm.cascade.supercritical", nsup), sum(1 for c in j.get("chaos", []) if c.get("proven")), j.get("all_proven"))
+            cmd = "`build/bin/check-certificate %s` (MPFI, 128 bits; also `prove-cascade --check`)" % rel
         else:
             continue
         chk = checks.get(rel)
