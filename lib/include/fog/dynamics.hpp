@@ -30,14 +30,15 @@
 
 namespace fog::dyn {
 
-/// The step map with per-parameter tables: the same first-crossing algorithm as fog::step
-/// (march cells of width h, split each cell at an interior maximum of omega, bracketed Newton
-/// polish), but the w-independent parts of the closed-form flow at the cell ends (cosh, sinh of
-/// k t_i and the particular solution p, p', p'', p''' at t_i) are computed once per parameter
-/// set, each directly with libm (no recurrences), so a step costs a few flops per cell plus the
-/// polish. Since theta0 = -theta_reset is fixed, theta(t_i; w) = a ch_i + b(w) sh_i + p_i is
-/// linear in b(w) = (w - p'(0))/k. Not thread-safe (tables grow lazily): one per thread.
-/// Agreement with fog::step is checked in tests/test_dynamics.cpp.
+/// The step map with per-parameter tables: the first-crossing search of fog::step (one
+/// implementation, lib/src/explore/first_crossing.hpp: march cells of width h, split a cell at
+/// an interior maximum of omega, bracketed Newton polish), with the w-independent parts of the
+/// closed-form flow at the cell ends (cosh, sinh of k t_i and the particular solution p, p',
+/// p'', p''' at t_i) computed once per parameter set, each directly with libm (no
+/// recurrences), so a cell costs a few flops plus the polish. Since theta0 = -theta_reset is
+/// fixed, theta(t_i; w) = a ch_i + b(w) sh_i + p_i is linear in b(w) = (w - p'(0))/k. Not
+/// thread-safe (tables grow lazily): one per thread. Agreement with fog::step is checked in
+/// tests/test_dynamics.cpp.
 class TabulatedStepper {
  public:
   explicit TabulatedStepper(const IPConstants<double>& c, const StepOptions& opt = {});
@@ -49,8 +50,6 @@ class TabulatedStepper {
     double ch, sh, p, dp, ddp, dddp;
   };
   const Row& row(int i);
-  void at(double t, double b, double& theta, double& omega, double& alpha, double& jerk) const;
-  void at_full(double t, double b, double& theta, double& omega, double& alpha, double& sh, double& ch) const;
   IPConstants<double> c_;
   StepOptions opt_;
   double a_ = 0, dp0_ = 0, a1_ = 0, b2_ = 0, pconst_ = 0;

@@ -3,13 +3,18 @@
 // A step starts at theta0 = -theta_reset with omega0 = w < 0 at clock time 0. The reset time
 // T(w) is the FIRST t > 0 with theta(t) = theta_reset while omega < 0 on [0, T]; the step
 // freezes if omega reaches 0 first (MODEL.md, "Freezing"). The first crossing is found by
-// marching a fine time grid (cell width h) with incremental recurrences for exp and sin/cos,
-// splitting each cell at the extremum of omega (root of omega' = alpha) so that omega is
-// monotone on every piece, then polishing the root with a bracketed (safeguarded) Newton
-// iteration. The paper's bare Newton (Eq. 39) can converge to a later root; this cannot,
-// up to the assumption that omega' changes sign at most once per cell (h = 0.02 s by default,
-// 50x shorter than the forcing period). The rigorous counterpart, which proves the first
-// crossing, is fog::rigorous::verified_step.
+// marching a fine time grid (cell width h) with the closed-form flow at the cell ends (here from
+// incremental recurrences for exp and sin/cos; fog::dyn::TabulatedStepper reads the same values
+// from a per-parameter table), splitting a cell at the maximum of omega (root of omega' = alpha,
+// alpha going from + to -) so that omega is monotone on every piece, then polishing each root
+// (maximum of omega, freeze time, reset time from a cubic Hermite guess) with a bracketed
+// (safeguarded) Newton iteration. The split is skipped when omega stays clearly negative:
+// max(omega at the ends) + 2 h (max|alpha| + h max|jerk| at the ends) < 0. One implementation
+// serves both steppers (lib/src/explore/first_crossing.hpp). The paper's bare Newton (Eq. 39)
+// can converge to a later root; this cannot, up to the assumptions that omega' changes sign at
+// most once per cell and that alpha and jerk inside a cell are no larger than that bound allows
+// (h = 0.02 s by default, 50x shorter than the forcing period). The rigorous counterpart, which
+// proves the first crossing, is fog::rigorous::verified_step.
 #pragma once
 
 #include <string>

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "fog/io.hpp"
+#include "first_crossing.hpp"
 
 namespace fog::dyn {
 
@@ -99,12 +100,12 @@ Stepper parse_stepper(const std::string& s) {
 }
 
 TabulatedStepper::TabulatedStepper(const IPConstants<double>& c, const StepOptions& opt) : c_(c), opt_(opt) {
-  a1_ = c_.A / c_.D1;
-  b2_ = c_.B / c_.D2;
-  pconst_ = -c_.c / c_.k2;
-  double p0 = pconst_ - a1_ * std::sin(c_.phi);
-  dp0_ = -a1_ * c_.W1 * std::cos(c_.phi) + b2_ * c_.W2;
-  a_ = -c_.theta_reset - p0;
+  detail::ClosedFormFlow f(c_);
+  a1_ = f.a1;
+  b2_ = f.b2;
+  pconst_ = f.pconst;
+  a_ = f.a;
+  dp0_ = f.dp0;
   n_cells_ = static_cast<int>(std::ceil(opt_.t_max / opt_.h));
   rows_.reserve(64);
 }
@@ -126,196 +127,18 @@ const TabulatedStepper::Row& TabulatedStepper::row(int i) {
   return rows_[static_cast<size_t>(i)];
 }
 
-void TabulatedStepper::at_full(double t, double b, double& theta, double& omega, double& alpha, double& sh,
-                               double& ch) const {
-  Math<double>::sinhcosh(c_.k * t, sh, ch);
-  double s1 = std::sin(c_.W1 * t + c_.phi), c1 = std::cos(c_.W1 * t + c_.phi);
-  double s2 = std::sin(c_.W2 * t), c2 = std::cos(c_.W2 * t);
-  double hom = a_ * ch + b * sh, dhom = c_.k * (a_ * sh + b * ch);
-  double W1 = c_.W1, W2 = c_.W2;
-  theta = hom + pconst_ - a1_ * s1 + b2_ * s2;
-  omega = dhom - a1_ * W1 * c1 + b2_ * W2 * c2;
-  alpha = c_.k2 * hom + a1_ * W1 * W1 * s1 - b2_ * W2 * W2 * s2;
-}
-
-void TabulatedStepper::at(double t, double b, double& theta, double& omega, double& alpha, double& jerk) const {
-  double sh, ch;
-  Math<double>::sinhcosh(c_.k * t, sh, ch);
-  double s1 = std::sin(c_.W1 * t + c_.phi), c1 = std::cos(c_.W1 * t + c_.phi);
-  double s2 = std::sin(c_.W2 * t), c2 = std::cos(c_.W2 * t);
-  double hom = a_ * ch + b * sh, dhom = c_.k * (a_ * sh + b * ch);
-  double W1 = c_.W1, W2 = c_.W2;
-  theta = hom + pconst_ - a1_ * s1 + b2_ * s2;
-  omega = dhom - a1_ * W1 * c1 + b2_ * W2 * c2;
-  alpha = c_.k2 * hom + a1_ * W1 * W1 * s1 - b2_ * W2 * W2 * s2;
-  jerk = c_.k2 * dhom + a1_ * W1 * W1 * W1 * c1 - b2_ * W2 * W2 * W2 * c2;
-}
-
-namespace {
-// Bracketed Newton from the secant guess: g(lo), g(hi) of opposite signs; returns a root in [lo, hi].
-template <class F>
-double polish_root(F&& g_dg, double lo, double hi, double glo, double ghi, int max_it, int& evals, bool& limit) {
-  if (glo == 0.0) return lo;
-  if (ghi == 0.0) return hi;
-  const double eps = std::numeric_limits<double>::epsilon();
-  double x = lo + (hi - lo) * glo / (glo - ghi);
-  if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
-  for (int it = 0; it < max_it; ++it) {
-    double g, dg;
-    g_dg(x, g, dg);
-    ++evals;
-    if (g == 0.0) return x;
-    if ((g > 0) == (glo > 0)) lo = x; else hi = x;
-    double xn = (dg != 0.0 && std::isfinite(dg)) ? x - g / dg : 0.5 * (lo + hi);
-    if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
-    if (std::fabs(xn - x) <= 2 * eps * std::fabs(x) || hi - lo <= 4 * eps * std::fabs(x)) return xn;
-    x = xn;
-  }
-  limit = true;
-  return 0.5 * (lo + hi);
-}
-}  // namespace
-
 StepResult TabulatedStepper::step(double w) {
   check_initial_velocity(w);
-  StepResult r;
-  const double th_r = c_.theta_reset;
-  const double b = (w - dp0_) / c_.k;
-  const double k = c_.k, k2 = c_.k2;
-  struct P {
-    double theta, omega, alpha, jerk;
-  };
+  detail::ClosedFormFlow f(c_, a1_, b2_, pconst_, a_, dp0_);
+  f.set_velocity(w);
+  // cell ends from the table: theta(t_i; w) = a ch_i + b(w) sh_i + p_i and its derivatives
+  const double a = a_, b = f.b, k = c_.k, k2 = c_.k2;
   auto cell = [&](int i) {
     const Row& q = row(i);
-    double hom = a_ * q.ch + b * q.sh, dhom = k * (a_ * q.sh + b * q.ch);
-    return P{hom + q.p, dhom + q.dp, k2 * hom + q.ddp, k2 * dhom + q.dddp};
+    double hom = a * q.ch + b * q.sh, dhom = k * (a * q.sh + b * q.ch);
+    return detail::FlowPoint{hom + q.p, dhom + q.dp, k2 * hom + q.ddp, k2 * dhom + q.dddp};
   };
-  auto full = [&](double t) {
-    P p;
-    at(t, b, p.theta, p.omega, p.alpha, p.jerk);
-    return p;
-  };
-  auto omega_fn = [&](double t, double& g, double& dg) {
-    double th, om, al, j;
-    at(t, b, th, om, al, j);
-    g = om;
-    dg = al;
-  };
-  auto alpha_fn = [&](double t, double& g, double& dg) {
-    double th, om, al, j;
-    at(t, b, th, om, al, j);
-    g = al;
-    dg = j;
-  };
-  const double h = opt_.h;
-  P prev = cell(0);
-  double t_prev = 0.0;
-  for (int i = 1; i <= n_cells_; ++i) {
-    double t = i * h;
-    P cur = cell(i);
-    double pieces[3] = {t_prev, t, t};
-    int np = 1;
-    // An interior maximum of omega (alpha from + to -) matters only if omega could get near 0
-    // inside the cell: skip the split when max(omega ends) + 2 h (max|alpha| + h max|jerk|) < 0
-    // (then omega < 0 on the whole cell and theta is monotone there; the first crossing and
-    // freeze decisions are those of the split cell).
-    bool split = false;
-    if (prev.alpha > 0 && cur.alpha < 0) {
-      double amax = std::max(std::fabs(prev.alpha), std::fabs(cur.alpha)) +
-                    h * std::max(std::fabs(prev.jerk), std::fabs(cur.jerk));
-      split = !(std::max(prev.omega, cur.omega) + 2 * h * amax < 0);
-    }
-    if (split) {
-      pieces[1] = polish_root(alpha_fn, t_prev, t, prev.alpha, cur.alpha, opt_.max_newton, r.evaluations,
-                              r.root_iteration_limit);
-      np = 2;
-    }
-    P left = prev;
-    for (int kk = 0; kk < np; ++kk) {
-      double lo = pieces[kk], hi = pieces[kk + 1];
-      P right = (kk + 1 == np) ? cur : full(hi);
-      double t_end = hi;
-      bool freezes = false;
-      if (right.omega >= 0.0) {
-        t_end = polish_root(omega_fn, lo, hi, left.omega, right.omega, opt_.max_newton, r.evaluations,
-                            r.root_iteration_limit);
-        freezes = true;
-      }
-      P end = freezes ? full(t_end) : right;
-      if (end.theta <= th_r) {
-        // theta strictly decreasing on [lo, t_end]: unique first crossing. Initial guess: root
-        // of the cubic Hermite interpolant of theta (values and slopes omega at both ends),
-        // then bracketed Newton on the closed form (typically 2 evaluations).
-        double lo_t = lo, hi_t = t_end, glo = left.theta - th_r, ghi = end.theta - th_r;
-        double L = hi_t - lo_t;
-        double x0;
-        {
-          double s0 = glo / (glo - ghi);
-          if (!(s0 > 0 && s0 < 1)) s0 = 0.5;
-          for (int it = 0; it < 6; ++it) {  // Newton on the Hermite cubic in s in [0, 1]
-            double s2 = s0 * s0, s3 = s2 * s0;
-            double H = (2 * s3 - 3 * s2 + 1) * glo + (s3 - 2 * s2 + s0) * L * left.omega + (-2 * s3 + 3 * s2) * ghi +
-                       (s3 - s2) * L * end.omega;
-            double dH = (6 * s2 - 6 * s0) * glo + (3 * s2 - 4 * s0 + 1) * L * left.omega + (-6 * s2 + 6 * s0) * ghi +
-                        (3 * s2 - 2 * s0) * L * end.omega;
-            double sn = (dH != 0) ? s0 - H / dH : 0.5;
-            if (!(sn > 0 && sn < 1)) break;
-            s0 = sn;
-          }
-          x0 = lo_t + s0 * L;
-        }
-        const double eps = std::numeric_limits<double>::epsilon();
-        double x = x0, th = 0, om = 0, al = 0, sh = 0, ch = 0, dx = 0, T = x0;
-        bool done = false;
-        for (int it = 0; it < opt_.max_newton; ++it) {
-          at_full(x, b, th, om, al, sh, ch);
-          ++r.evaluations;
-          double g = th - th_r;
-          if (g == 0) {
-            T = x;
-            dx = 0;
-            done = true;
-            break;
-          }
-          if ((g > 0) == (glo > 0)) lo_t = x; else hi_t = x;
-          double xn = (om != 0 && std::isfinite(om)) ? x - g / om : 0.5 * (lo_t + hi_t);
-          if (!(xn > lo_t && xn < hi_t)) xn = 0.5 * (lo_t + hi_t);
-          dx = xn - x;
-          if (std::fabs(dx) <= 4 * eps * std::fabs(x) || hi_t - lo_t <= 4 * eps * std::fabs(x)) {
-            T = xn;
-            done = true;
-            break;
-          }
-          x = xn;
-        }
-        if (!done) {
-          r.root_iteration_limit = true;
-          T = 0.5 * (lo_t + hi_t);
-          at_full(T, b, th, om, al, sh, ch);
-          dx = 0;
-        }
-        // values at T from the last evaluation at x = T - dx (|dx| <= a few ulps): first order
-        double omT = om + al * dx, shT = sh + k * ch * dx, chT = ch + k * sh * dx;
-        r.status = StepStatus::step;
-        r.T = T;
-        r.w_next = omT * c_.cos_th;
-        r.dT_dw = -shT / (k * omT);
-        r.df_dw = c_.cos_th * (chT + al * r.dT_dw);
-        return r;
-      }
-      if (freezes) {
-        r.status = StepStatus::freeze;
-        r.t_freeze = t_end;
-        r.theta_freeze = end.theta;
-        return r;
-      }
-      left = right;
-    }
-    prev = cur;
-    t_prev = t;
-  }
-  r.status = StepStatus::no_event;
-  return r;
+  return detail::first_crossing(f, cell, opt_, n_cells_);
 }
 
 // ------------------------------------------------------------------------------------------

@@ -1,0 +1,240 @@
+// first_crossing.hpp -- the one implementation of the double-precision first-crossing search of
+// the IP step map (private to fog_explore; exploration code, NOT rigorous). fog::step and
+// fog::dyn::TabulatedStepper differ only in how they obtain the flow at the cell ends t_i = i h:
+//   fog::step         incremental exp / sin / cos recurrences, resynchronised every 16 cells
+//                     (RecurrenceCells in step_map.cpp), nothing kept between calls;
+//   TabulatedStepper  a per-parameter table of the w-independent parts (cosh, sinh of k t_i and
+//                     the particular solution p, p', p'', p''' at t_i), each computed directly.
+// Everything else (the cell walk, the split at maxima of omega, freeze detection, the root
+// polishes and the jet T, f, T', f') is first_crossing() below. The algorithm and its
+// assumption are described in fog/step_map.hpp.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "fog/ip_model.hpp"
+#include "fog/step_map.hpp"
+
+namespace fog::detail {
+
+/// theta, omega = theta', alpha = theta'', jerk = theta''' at one time.
+struct FlowPoint {
+  double theta, omega, alpha, jerk;
+};
+
+/// The closed-form flow (MODEL.md) from theta(0) = -theta_reset, omega(0) = w:
+///   theta(t) = a cosh(k t) + b sinh(k t) + p(t),  p(t) = pconst - a1 sin(W1 t + phi) + b2 sin(W2 t),
+/// where a = -theta_reset - p(0) does not depend on w and b = (w - p'(0)) / k does.
+struct ClosedFormFlow {
+  const IPConstants<double>& c;
+  double a1, b2, pconst;  ///< particular solution
+  double a, dp0;          ///< a and p'(0)
+  double b = 0;           ///< (w - p'(0)) / k; set by set_velocity
+
+  explicit ClosedFormFlow(const IPConstants<double>& cst) : c(cst) {
+    a1 = c.A / c.D1;
+    b2 = c.B / c.D2;
+    pconst = -c.c / c.k2;
+    double p0 = pconst - a1 * std::sin(c.phi);  // sin(W2 0) = 0
+    dp0 = -a1 * c.W1 * std::cos(c.phi) + b2 * c.W2;
+    a = -c.theta_reset - p0;
+  }
+  /// From the w-independent coefficients of an existing flow (no libm calls).
+  ClosedFormFlow(const IPConstants<double>& cst, double a1_, double b2_, double pconst_, double a_, double dp0_)
+      : c(cst), a1(a1_), b2(b2_), pconst(pconst_), a(a_), dp0(dp0_) {}
+
+  void set_velocity(double w) { b = (w - dp0) / c.k; }
+
+  /// From sinh, cosh of k t and sin, cos of W1 t + phi and of W2 t.
+  FlowPoint from(double sh, double ch, double s1, double c1, double s2, double c2) const {
+    double hom = a * ch + b * sh;
+    double dhom = c.k * (a * sh + b * ch);
+    double W1 = c.W1, W2 = c.W2;
+    FlowPoint p;
+    p.theta = hom + pconst - a1 * s1 + b2 * s2;
+    p.omega = dhom - a1 * W1 * c1 + b2 * W2 * c2;
+    p.alpha = c.k2 * hom + a1 * W1 * W1 * s1 - b2 * W2 * W2 * s2;
+    p.jerk = c.k2 * dhom + a1 * W1 * W1 * W1 * c1 - b2 * W2 * W2 * W2 * c2;
+    return p;
+  }
+  /// Direct evaluation at t (libm), also returning sinh and cosh of k t.
+  FlowPoint at(double t, double& sh, double& ch) const {
+    Math<double>::sinhcosh(c.k * t, sh, ch);
+    double s1 = std::sin(c.W1 * t + c.phi), c1 = std::cos(c.W1 * t + c.phi);
+    double s2 = std::sin(c.W2 * t), c2 = std::cos(c.W2 * t);
+    return from(sh, ch, s1, c1, s2, c2);
+  }
+  FlowPoint at(double t) const {
+    double sh, ch;
+    return at(t, sh, ch);
+  }
+};
+
+/// Bracketed Newton from the secant guess: g(lo), g(hi) of opposite signs (or one is 0); returns
+/// a root in [lo, hi]. g_dg(x, g, dg) evaluates g and g' at x; evals counts the calls, limit is
+/// set when max_it iterations did not converge (the bracket midpoint is returned).
+template <class F>
+double polish_root(F&& g_dg, double lo, double hi, double glo, double ghi, int max_it, int& evals, bool& limit) {
+  if (glo == 0.0) return lo;
+  if (ghi == 0.0) return hi;
+  const double eps = std::numeric_limits<double>::epsilon();
+  double x = lo + (hi - lo) * glo / (glo - ghi);
+  if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+  for (int it = 0; it < max_it; ++it) {
+    double g, dg;
+    g_dg(x, g, dg);
+    ++evals;
+    if (g == 0.0) return x;
+    if ((g > 0) == (glo > 0)) lo = x; else hi = x;
+    double xn = (dg != 0.0 && std::isfinite(dg)) ? x - g / dg : 0.5 * (lo + hi);
+    if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
+    if (std::fabs(xn - x) <= 2 * eps * std::fabs(x) || hi - lo <= 4 * eps * std::fabs(x)) return xn;
+    x = xn;
+  }
+  limit = true;
+  return 0.5 * (lo + hi);
+}
+
+/// One step of the map from omega(0) = w (already in f, via f.set_velocity(w); w checked by the
+/// caller). cell(i) returns the flow at t_i = i h; it is called once for each i = 0, 1, 2, ...
+/// in increasing order (so a source may use recurrences). n_cells = ceil(t_max / h).
+template <class Cells>
+StepResult first_crossing(const ClosedFormFlow& f, Cells&& cell, const StepOptions& opt, int n_cells) {
+  StepResult r;
+  const IPConstants<double>& c = f.c;
+  const double th_r = c.theta_reset;
+  const double k = c.k;
+  auto omega_fn = [&](double t, double& g, double& dg) {
+    FlowPoint p = f.at(t);
+    g = p.omega;
+    dg = p.alpha;
+  };
+  auto alpha_fn = [&](double t, double& g, double& dg) {
+    FlowPoint p = f.at(t);
+    g = p.alpha;
+    dg = p.jerk;
+  };
+  const double h = opt.h;
+  FlowPoint prev = cell(0);
+  double t_prev = 0.0;
+  for (int i = 1; i <= n_cells; ++i) {
+    double t = i * h;
+    FlowPoint cur = cell(i);
+    if (!std::isfinite(cur.theta) || !std::isfinite(cur.omega) || !std::isfinite(cur.alpha)) {
+      r.status = StepStatus::no_event;  // overflow of exp(k t): horizon too long for these parameters
+      r.overflow = true;
+      return r;
+    }
+    // Split the cell at an interior maximum of omega (alpha from + to -), so that omega is
+    // monotone on each piece; a maximum >= 0 inside the cell is a freeze without a sign change
+    // of omega at the cell ends. The split matters only if omega could get near 0 inside the
+    // cell: skip it when max(omega ends) + 2 h (max|alpha| + h max|jerk|) < 0 (then omega < 0
+    // on the whole cell and theta is monotone there; the first crossing and freeze decisions
+    // are those of the split cell).
+    double pieces[3] = {t_prev, t, t};
+    int np = 1;
+    bool split = false;
+    if (prev.alpha > 0 && cur.alpha < 0) {
+      double amax = std::max(std::fabs(prev.alpha), std::fabs(cur.alpha)) +
+                    h * std::max(std::fabs(prev.jerk), std::fabs(cur.jerk));
+      split = !(std::max(prev.omega, cur.omega) + 2 * h * amax < 0);
+    }
+    if (split) {
+      pieces[1] = polish_root(alpha_fn, t_prev, t, prev.alpha, cur.alpha, opt.max_newton, r.evaluations,
+                              r.root_iteration_limit);
+      np = 2;
+    }
+    FlowPoint left = prev;
+    for (int kk = 0; kk < np; ++kk) {
+      double lo = pieces[kk], hi = pieces[kk + 1];
+      FlowPoint right = (kk + 1 == np) ? cur : f.at(hi);
+      double t_end = hi;
+      bool freezes = false;
+      if (right.omega >= 0.0) {
+        // omega monotone on [lo, hi] and changes sign: unique root t_z
+        t_end = polish_root(omega_fn, lo, hi, left.omega, right.omega, opt.max_newton, r.evaluations,
+                            r.root_iteration_limit);
+        freezes = true;
+      }
+      FlowPoint end = freezes ? f.at(t_end) : right;
+      if (end.theta <= th_r) {
+        // theta strictly decreasing on [lo, t_end] (omega < 0 there): unique first crossing.
+        // Initial guess: root of the cubic Hermite interpolant of theta (values and slopes omega
+        // at both ends), then bracketed Newton on the closed form (typically 2 evaluations).
+        double lo_t = lo, hi_t = t_end, glo = left.theta - th_r, ghi = end.theta - th_r;
+        double L = hi_t - lo_t;
+        double x0;
+        {
+          double s0 = glo / (glo - ghi);
+          if (!(s0 > 0 && s0 < 1)) s0 = 0.5;
+          for (int it = 0; it < 6; ++it) {  // Newton on the Hermite cubic in s in [0, 1]
+            double s2 = s0 * s0, s3 = s2 * s0;
+            double H = (2 * s3 - 3 * s2 + 1) * glo + (s3 - 2 * s2 + s0) * L * left.omega + (-2 * s3 + 3 * s2) * ghi +
+                       (s3 - s2) * L * end.omega;
+            double dH = (6 * s2 - 6 * s0) * glo + (3 * s2 - 4 * s0 + 1) * L * left.omega + (-6 * s2 + 6 * s0) * ghi +
+                        (3 * s2 - 2 * s0) * L * end.omega;
+            double sn = (dH != 0) ? s0 - H / dH : 0.5;
+            if (!(sn > 0 && sn < 1)) break;
+            s0 = sn;
+          }
+          x0 = lo_t + s0 * L;
+        }
+        const double eps = std::numeric_limits<double>::epsilon();
+        double x = x0, sh = 0, ch = 0, dx = 0, T = x0;
+        FlowPoint p{};
+        bool done = false;
+        for (int it = 0; it < opt.max_newton; ++it) {
+          p = f.at(x, sh, ch);
+          ++r.evaluations;
+          double g = p.theta - th_r;
+          if (g == 0) {
+            T = x;
+            dx = 0;
+            done = true;
+            break;
+          }
+          if ((g > 0) == (glo > 0)) lo_t = x; else hi_t = x;
+          double xn = (p.omega != 0 && std::isfinite(p.omega)) ? x - g / p.omega : 0.5 * (lo_t + hi_t);
+          if (!(xn > lo_t && xn < hi_t)) xn = 0.5 * (lo_t + hi_t);
+          dx = xn - x;
+          if (std::fabs(dx) <= 4 * eps * std::fabs(x) || hi_t - lo_t <= 4 * eps * std::fabs(x)) {
+            T = xn;
+            done = true;
+            break;
+          }
+          x = xn;
+        }
+        if (!done) {
+          r.root_iteration_limit = true;
+          T = 0.5 * (lo_t + hi_t);
+          p = f.at(T, sh, ch);
+          dx = 0;
+        }
+        // f, T', f' by the implicit-function formulas of ip_map_jet, from the last evaluation
+        // at x = T - dx (|dx| <= a few ulps): first order in dx
+        double omT = p.omega + p.alpha * dx, shT = sh + k * ch * dx, chT = ch + k * sh * dx;
+        r.status = StepStatus::step;
+        r.T = T;
+        r.w_next = omT * c.cos_th;
+        r.dT_dw = -shT / (k * omT);
+        r.df_dw = c.cos_th * (chT + p.alpha * r.dT_dw);
+        return r;
+      }
+      if (freezes) {
+        r.status = StepStatus::freeze;
+        r.t_freeze = t_end;
+        r.theta_freeze = end.theta;
+        return r;
+      }
+      left = right;
+    }
+    prev = cur;
+    t_prev = t;
+  }
+  r.status = StepStatus::no_event;
+  return r;
+}
+
+}  // namespace fog::detail
