@@ -20,6 +20,16 @@ std::string to_string(CascadeStatus s) {
   return "?";
 }
 
+std::string ParamBox::invalid() const {
+  auto bad = [](const std::optional<ParamBounds>& v) {
+    return v && !(std::isfinite(v->lo) && std::isfinite(v->hi) && v->lo <= v->hi);
+  };
+  if (bad(phi)) return "phi box: need finite lo <= hi";
+  if (bad(tau_l)) return "tau_l box: need finite lo <= hi";
+  if (bad(tau_r)) return "tau_r box: need finite lo <= hi";
+  return "";
+}
+
 namespace {
 
 using cascade::JetConstants;
@@ -75,6 +85,7 @@ template <class I>
 struct HullEntry {
   bool valid = false;
   I x, phi, T;
+  I tau_l, tau_r;  ///< the amplitude boxes the hull was proven for (a query must lie inside)
 };
 template <class I>
 struct ResetCache {
@@ -127,22 +138,48 @@ StepJet<I> centred_jet(const JetConstants<I>& jc, const JetConstants<Dual<I>>& j
   return j;
 }
 
+/// JetConstants whose "phi" dual slot (cphi) is seeded in tau_l (which == 1) or tau_r (which == 2)
+/// instead: step_jet's fphi / dphi / T_phi are then the total derivatives in that amplitude.
+template <class I>
+JetConstants<I> amplitude_seeded(const IPRaw<I>& raw, int which) {
+  JetConstants<I> jc(raw);
+  IPRaw<Dual<I>> d = cascade::lift_raw(raw, false);
+  if (which == 1) d.tau_l = Dual<I>(raw.tau_l, I(1));
+  else d.tau_r = Dual<I>(raw.tau_r, I(1));
+  jc.cphi = ip_constants(d);
+  return jc;
+}
+template <class I>
+JetConstants<Dual<I>> amplitude_seeded2(const IPRaw<I>& raw, int which) {
+  using D = Dual<I>;
+  IPRaw<D> r2 = cascade::lift_raw(raw, false);
+  JetConstants<D> jc(r2);
+  IPRaw<Dual<D>> d = cascade::lift_raw(r2, false);
+  if (which == 1) d.tau_l = Dual<D>(r2.tau_l, D(I(1)));
+  else d.tau_r = Dual<D>(r2.tau_r, D(I(1)));
+  jc.cphi = ip_constants(d);
+  return jc;
+}
+
 /// Jet over the box w (phi box inside jc) for orbit point i, using / filling the hull cache.
 template <class I>
-BoxJet<I> cached_jet(const IPParams& P, bool with_phi, const JetConstants<I>& jc, const JetConstants<Dual<I>>& jc2,
+BoxJet<I> cached_jet(const IPRaw<I>& base, bool with_phi, const JetConstants<I>& jc, const JetConstants<Dual<I>>& jc2,
                      const I& w, const I& phibox,
                      std::size_t i, ResetCache<I>* cache, const VerifiedStepOptions& so, long& calls) {
   using V = IV<I>;
   if (cache) {
     if (cache->e.size() <= i) cache->e.resize(i + 1);
     HullEntry<I>& h = cache->e[i];
-    bool inside = h.valid && V::subset(w, h.x) && V::subset(phibox, h.phi);
+    bool inside = h.valid && V::subset(w, h.x) && V::subset(phibox, h.phi) && V::subset(base.tau_l, h.tau_l) &&
+                  V::subset(base.tau_r, h.tau_r);
     if (!inside) {
       HullEntry<I> nh;
       const I R = V::from_bounds(-cache->rho, cache->rho);
       nh.x = w + R;
       nh.phi = with_phi ? phibox + R : phibox;
-      IPRaw<I> raw = ip_raw<I>(P);
+      nh.tau_l = base.tau_l;
+      nh.tau_r = base.tau_r;
+      IPRaw<I> raw = base;
       raw.phi = nh.phi;
       IPConstants<I> cH = ip_constants(raw);
       VerifiedStep<I> vs = verified_step(cH, nh.x, so);
@@ -168,22 +205,23 @@ BoxJet<I> cached_jet(const IPParams& P, bool with_phi, const JetConstants<I>& jc
   return box_jet(jc, w, so);
 }
 
-/// Evaluates G and the Jacobian over the box X (x boxes, and phi box if with_phi).
+/// Evaluates G and the Jacobian over the box X (x boxes, and phi box if with_phi), for every
+/// parameter in the box pbox (if given; with_phi: X's phase replaces pbox->phi).
 template <class I>
 Evaluation<I> evaluate(const IPParams& P, bool with_phi, const std::vector<I>& X, const VerifiedStepOptions& so,
-                       long& calls, ResetCache<I>* cache = nullptr, const I* phi_fixed = nullptr) {
+                       long& calls, ResetCache<I>* cache = nullptr, const ParamBox* pbox = nullptr) {
   Evaluation<I> ev;
   const std::size_t p = X.size() - (with_phi ? 1 : 0);
   try {
     IPRaw<I> raw = ip_raw<I>(P);
+    if (pbox) apply_param_box(raw, *pbox);
     if (with_phi) raw.phi = X[p];
-    else if (phi_fixed) raw.phi = *phi_fixed;
     JetConstants<I> jc(raw);
     JetConstants<Dual<I>> jc2(cascade::lift_raw(raw, false));
     std::vector<I> x(X.begin(), X.begin() + static_cast<long>(p));
     std::vector<StepJet<I>> jets(p);
     for (std::size_t i = 0; i < p; ++i) {
-      BoxJet<I> bj = cached_jet(P, with_phi, jc, jc2, x[i], raw.phi, i, cache, so, calls);
+      BoxJet<I> bj = cached_jet(raw, with_phi, jc, jc2, x[i], raw.phi, i, cache, so, calls);
       if (bj.status != CascadeStatus::verified) {
         ev.status = bj.status;
         ev.reason = "step from orbit point " + std::to_string(i) + " " + IV<I>::str(x[i]) + ": " + bj.reason;
@@ -195,29 +233,59 @@ Evaluation<I> evaluate(const IPParams& P, bool with_phi, const std::vector<I>& X
       // Fixed-phase proofs over boxes: mean-value forms in x and in the phase box tighten
       // f and f' (the naive box evaluation loses the correlation between w and T(w)).
       //   f'(X, Phi) in f'(m, pc) + d f'/dphi(m, Phi) (Phi - pc) + f''(X, Phi) (X - m), same for f.
+      // Amplitude boxes (tau_l, tau_r) likewise: + sum_k d/dtau_k (m, box) (tau_k - tau_k centre), the
+      // derivatives from constants seeded in tau_k (amplitude_seeded), the centre jet at all
+      // boxed parameters' midpoints (multivariate mean value theorem).
       using VV = IV<I>;
       const bool phibox = !VV::is_point(raw.phi);
+      const bool tbox[2] = {!VV::is_point(raw.tau_l), !VV::is_point(raw.tau_r)};
+      const bool parbox = phibox || tbox[0] || tbox[1];
       IPRaw<I> rawc = raw;
       rawc.phi = VV::mid(raw.phi);
+      rawc.tau_l = VV::mid(raw.tau_l);
+      rawc.tau_r = VV::mid(raw.tau_r);
       JetConstants<I> jcc(rawc);
       JetConstants<Dual<I>> jcc2(cascade::lift_raw(rawc, false));
+      std::vector<JetConstants<I>> jct;
+      std::vector<JetConstants<Dual<I>>> jct2;
+      std::vector<I> dtau;
+      for (int k = 0; k < 2; ++k)
+        if (tbox[k]) {
+          jct.push_back(amplitude_seeded(raw, k + 1));
+          jct2.push_back(amplitude_seeded2(raw, k + 1));
+          dtau.push_back(k == 0 ? raw.tau_l - rawc.tau_l : raw.tau_r - rawc.tau_r);
+        }
       for (std::size_t i = 0; i < p; ++i) {
         const bool xbox = !VV::is_point(x[i]);
-        if (!xbox && !phibox) continue;
+        if (!xbox && !parbox) continue;
         I xm = VV::mid(x[i]);
         StepJet<I> jm = jets[i];
         if (xbox) {
-          BoxJet<I> b = cached_jet(P, with_phi, jc, jc2, xm, raw.phi, i, cache, so, calls);
+          BoxJet<I> b = cached_jet(raw, with_phi, jc, jc2, xm, raw.phi, i, cache, so, calls);
           if (b.status != CascadeStatus::verified) continue;
           jm = b.jet;
         }
         I dm = jm.d, fm = jm.f, tmp;
-        if (phibox) {
-          BoxJet<I> b = cached_jet(P, with_phi, jcc, jcc2, xm, rawc.phi, i, cache, so, calls);
-          if (b.status == CascadeStatus::verified) {
+        if (parbox) {
+          BoxJet<I> b = cached_jet(rawc, with_phi, jcc, jcc2, xm, rawc.phi, i, cache, so, calls);
+          bool ok = b.status == CascadeStatus::verified;
+          I mvd = b.jet.d, mvf = b.jet.f;
+          if (ok && phibox) {
             I dphi = raw.phi - rawc.phi;
-            if (VV::intersect(dm, b.jet.d + jm.dphi * dphi, tmp)) dm = tmp;
-            if (VV::intersect(fm, b.jet.f + jm.fphi * dphi, tmp)) fm = tmp;
+            mvd += jm.dphi * dphi;
+            mvf += jm.fphi * dphi;
+          }
+          for (std::size_t k = 0; ok && k < jct.size(); ++k) {
+            BoxJet<I> t = cached_jet(raw, with_phi, jct[k], jct2[k], xm, raw.phi, i, cache, so, calls);
+            ok = t.status == CascadeStatus::verified;
+            if (ok) {
+              mvd += t.jet.dphi * dtau[k];
+              mvf += t.jet.fphi * dtau[k];
+            }
+          }
+          if (ok) {
+            if (VV::intersect(dm, mvd, tmp)) dm = tmp;
+            if (VV::intersect(fm, mvf, tmp)) fm = tmp;
           }
         }
         I a = dm, f = fm;
@@ -330,11 +398,11 @@ KrawczykOutcome krawczyk(const IPParams& P, bool with_phi, std::vector<I>& m, st
   const std::size_t n = m.size();
   const double ulp = std::ldexp(1.0, -static_cast<int>(precision_of<I>()));
   ResetCache<I> cache;
-  I phf(0);
-  const I* pf = nullptr;
-  if (!with_phi && opt.phi_box) {
-    phf = V::from_bounds(opt.phi_lo, opt.phi_hi);
-    pf = &phf;
+  const ParamBox pbox = opt.effective_box();
+  const ParamBox* pf = pbox.any() ? &pbox : nullptr;
+  if (std::string bad = pbox.invalid(); !bad.empty()) {
+    out.reason = bad;
+    return out;
   }
   Evaluation<I> em;
   // ---- centre refinement (non-rigorous: any centre is fine for the proof) ----
@@ -593,6 +661,13 @@ KrawczykCheck<I> krawczyk_check(const IPParams& P, bool with_phi, const std::vec
 
 HorseshoeProof prove_horseshoe(const IPParams& P, const HorseshoeCandidate& h, int max_pieces,
                                const VerifiedStepOptions& so, const IntervalD* phi_box) {
+  ParamBox b;
+  if (phi_box) b.phi = ParamBounds{phi_box->lower(), phi_box->upper()};
+  return prove_horseshoe(P, h, b, max_pieces, so);
+}
+
+HorseshoeProof prove_horseshoe(const IPParams& P, const HorseshoeCandidate& h, const ParamBox& box, int max_pieces,
+                               const VerifiedStepOptions& so) {
   using V = IV<IntervalD>;
   auto t0 = std::chrono::steady_clock::now();
   HorseshoeProof pr;
@@ -606,9 +681,10 @@ HorseshoeProof prove_horseshoe(const IPParams& P, const HorseshoeCandidate& h, i
   if (!(h.n >= 1 && h.n <= 256)) return done(CascadeStatus::not_verified, "n must be in 1..256");
   if (!(h.u1 < h.u2m && h.u2m < h.u2p && h.u2p < h.u3 && h.u3 < 0))
     return done(CascadeStatus::not_verified, "need u1 < u2m < u2p < u3 < 0");
+  if (std::string bad = box.invalid(); !bad.empty()) return done(CascadeStatus::not_verified, bad);
   try {
     IPRaw<IntervalD> rawh = ip_raw<IntervalD>(P);
-    if (phi_box) rawh.phi = *phi_box;
+    apply_param_box(rawh, box);
     IPConstants<IntervalD> c = ip_constants(rawh);
     // f^n over a box, every step proven; false (with reason) if a step is not verified
     std::string why;
@@ -673,33 +749,100 @@ HorseshoeProof prove_horseshoe(const IPParams& P, const HorseshoeCandidate& h, i
 
 FreezeProof prove_freeze(const IPParams& P, const IntervalD* phi_box, double w0, int max_steps,
                          const VerifiedStepOptions& so) {
+  ParamBox b;
+  if (phi_box) b.phi = ParamBounds{phi_box->lower(), phi_box->upper()};
+  return prove_freeze(P, b, w0, max_steps, so);
+}
+
+FreezeProof prove_freeze(const IPParams& P, const ParamBox& box, double w0, int max_steps, const VerifiedStepOptions& so) {
   using V = IV<IntervalD>;
   FreezeProof fr;
+  if (std::string bad = box.invalid(); !bad.empty()) {
+    fr.reason = bad;
+    return fr;
+  }
+  // Work list of (w box, steps taken): a piece whose step is undecided (e.g. it straddles the
+  // freezing boundary, which over a parameter box is common) is bisected in w; the claim holds
+  // when every piece is proven to freeze. Bounded by max_pieces step evaluations in all.
+  const int max_pieces = 96;
   try {
     IPRaw<IntervalD> raw = ip_raw<IntervalD>(P);
-    if (phi_box) raw.phi = *phi_box;
+    apply_param_box(raw, box);
     IPConstants<IntervalD> c = ip_constants(raw);
-    IntervalD box(w0);
-    for (int j = 0; j < max_steps; ++j) {
-      if (!V::certainly_neg(box)) {
+    // Image of a piece, tightened over the parameter box by the mean-value form
+    //   f(w, p) in f(w, p_c) + sum_k df/dp_k(w, box, T(w, box)) (p_k - p_k,c)
+    // (p_c = midpoint of the boxed parameters; df/dp_k from constants seeded in p_k).
+    IPRaw<IntervalD> rawc = raw;
+    std::vector<JetConstants<IntervalD>> seeded;
+    std::vector<IntervalD> dpar;
+    if (box.phi) {
+      rawc.phi = V::mid(raw.phi);
+      seeded.emplace_back(raw);
+      dpar.push_back(raw.phi - rawc.phi);
+    }
+    if (box.tau_l) {
+      rawc.tau_l = V::mid(raw.tau_l);
+      seeded.push_back(amplitude_seeded(raw, 1));
+      dpar.push_back(raw.tau_l - rawc.tau_l);
+    }
+    if (box.tau_r) {
+      rawc.tau_r = V::mid(raw.tau_r);
+      seeded.push_back(amplitude_seeded(raw, 2));
+      dpar.push_back(raw.tau_r - rawc.tau_r);
+    }
+    IPConstants<IntervalD> cc = ip_constants(rawc);
+    auto tight_image = [&](const IntervalD& wb, const VerifiedStep<IntervalD>& vs) {
+      if (seeded.empty()) return vs.f;
+      try {
+        VerifiedStep<IntervalD> vc = verified_step(cc, wb, so);
+        if (vc.status != VStatus::verified) return vs.f;
+        IntervalD img = vc.f, out;
+        for (std::size_t k = 0; k < seeded.size(); ++k) img += cascade::step_jet(seeded[k], wb, vs.T).fphi * dpar[k];
+        return V::intersect(vs.f, img, out) ? out : vs.f;
+      } catch (const std::exception&) {
+        return vs.f;
+      }
+    };
+    std::vector<std::pair<IntervalD, int>> work{{IntervalD(w0), 0}};
+    int pieces = 0, min_steps = max_steps, max_freeze = 0;
+    while (!work.empty()) {
+      auto [wb, j] = work.back();
+      work.pop_back();
+      if (j >= max_steps) {
+        fr.reason = "no freeze within " + std::to_string(max_steps) + " steps";
+        return fr;
+      }
+      if (!V::certainly_neg(wb)) {
         fr.reason = "iterate " + std::to_string(j) + " not certainly < 0";
         return fr;
       }
-      VerifiedStep<IntervalD> vs = verified_step(c, box, so);
-      if (vs.status == VStatus::freezes) {
-        fr.status = CascadeStatus::verified;
-        fr.steps = j;
-        fr.reason = "the walk from w0 takes " + std::to_string(j) + " proven steps, then step " + std::to_string(j + 1) +
-                    " freezes (omega reaches 0 before heel strike) for the whole box";
+      if (++pieces > max_pieces) {
+        fr.reason = "piece limit reached";
         return fr;
       }
-      if (vs.status != VStatus::verified) {
+      VerifiedStep<IntervalD> vs = verified_step(c, wb, so);
+      if (vs.status == VStatus::freezes) {
+        min_steps = std::min(min_steps, j);
+        max_freeze = std::max(max_freeze, j + 1);
+        continue;
+      }
+      if (vs.status == VStatus::verified) {
+        work.push_back({tight_image(wb, vs), j + 1});
+        continue;
+      }
+      double lo = wb.lower(), hi = wb.upper(), mid = 0.5 * lo + 0.5 * hi;
+      if (lo == hi || !(mid > lo && mid < hi) || hi - lo < 1e-12) {
         fr.reason = "step " + std::to_string(j + 1) + ": " + to_string(vs.status) + ": " + vs.reason;
         return fr;
       }
-      box = vs.f;
+      work.push_back({IntervalD(mid, hi), j});
+      work.push_back({IntervalD(lo, mid), j});
     }
-    fr.reason = "no freeze within " + std::to_string(max_steps) + " steps";
+    fr.status = CascadeStatus::verified;
+    fr.steps = min_steps;
+    fr.reason = "the walk from w0 freezes for the whole box: at least " + std::to_string(min_steps) +
+                " proven steps, a freeze (omega reaches 0 before heel strike) at step <= " + std::to_string(max_freeze) +
+                " (" + std::to_string(pieces) + " w pieces)";
   } catch (const std::exception& e) {
     fr.status = CascadeStatus::domain_error;
     fr.reason = e.what();

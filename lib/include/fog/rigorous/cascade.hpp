@@ -10,12 +10,15 @@
 //    multiplier crosses -1 transversally. s is also enclosed explicitly (linear Krawczyk with
 //    the same preconditioner). Minimal period p is proven by disjoint boxes x_0, x_{p/2}.
 //  * prove_periodic_orbit: Krawczyk on G_i at a FIXED phase given as exact text; the multiplier
-//    is enclosed over the proven boxes, |multiplier| < 1 proves the orbit attracting.
+//    is enclosed over the proven boxes, |multiplier| < 1 proves the orbit attracting. With a
+//    parameter box (KrawczykOptions::params / phi_box) the statements hold for every parameter
+//    of the box (the proven x boxes then contain the orbit of every parameter in it).
 // Every map evaluation goes through verified_step (first crossing proven for the whole box), and
 // derivatives through the generic jet of cascade_point.hpp evaluated on the T enclosure.
 // Candidates (orbit points, phases) come in as data; nothing here trusts them.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +32,33 @@ namespace fog::rigorous {
 enum class CascadeStatus { verified, not_verified, domain_error };
 std::string to_string(CascadeStatus s);
 
+/// Closed interval [lo, hi] of double end points (exact: the box is exactly this set).
+struct ParamBounds {
+  double lo = 0, hi = 0;
+};
+/// A parameter box over (phi, tau_l, tau_r): each set component replaces the exact text value
+/// of IPParams by the box [lo, hi]; a proof given a ParamBox holds for every parameter in it.
+/// In the fixed-phase Krawczyk driver every boxed parameter enters through a multivariate
+/// mean-value form around the box centre (d/dphi, d/dtau_l, d/dtau_r of the jet, enclosed over
+/// the whole box by total derivatives that include the reset time's dependence), intersected
+/// with the plain interval evaluation.
+struct ParamBox {
+  std::optional<ParamBounds> phi, tau_l, tau_r;
+  bool any() const { return phi || tau_l || tau_r; }
+  /// "" if every set component is finite with lo <= hi, else a message naming it.
+  std::string invalid() const;
+};
+/// raw with the set components of b replaced by their boxes (I from the exact double ends).
+template <class I>
+void apply_param_box(IPRaw<I>& raw, const ParamBox& b) {
+  auto put = [](I& x, const std::optional<ParamBounds>& v) {
+    if (v) x = IV<I>::from_bounds(v->lo, v->hi);
+  };
+  put(raw.phi, b.phi);
+  put(raw.tau_l, b.tau_l);
+  put(raw.tau_r, b.tau_r);
+}
+
 struct KrawczykOptions {
   int max_refine = 30;       ///< bound on (non-rigorous) Newton refinements of the centre
   int max_iterations = 25;   ///< bound on Krawczyk / epsilon-inflation iterations
@@ -36,6 +66,13 @@ struct KrawczykOptions {
   VerifiedStepOptions step;  ///< options of every verified_step call
   bool phi_box = false;      ///< fixed-phase proofs: use the phase box [phi_lo, phi_hi] instead of P.phi
   double phi_lo = 0, phi_hi = 0;
+  ParamBox params;           ///< parameter box (phi, tau_l, tau_r); phi_box, if set, overrides params.phi
+  /// The effective parameter box: params, with phi = [phi_lo, phi_hi] when phi_box.
+  ParamBox effective_box() const {
+    ParamBox b = params;
+    if (phi_box) b.phi = ParamBounds{phi_lo, phi_hi};
+    return b;
+  }
 };
 
 /// Jet of the map over a box (w, phi box inside jc), with the first crossing proven.
@@ -133,15 +170,22 @@ struct HorseshoeProof {
 /// With phi_box, the proof holds for every phase in the box (P.phi ignored).
 HorseshoeProof prove_horseshoe(const IPParams& P, const HorseshoeCandidate& h, int max_pieces = 4096,
                                const VerifiedStepOptions& so = {}, const IntervalD* phi_box = nullptr);
+/// The same over a parameter box: the proof holds for every (phi, tau_l, tau_r) in the box.
+HorseshoeProof prove_horseshoe(const IPParams& P, const HorseshoeCandidate& h, const ParamBox& box, int max_pieces,
+                               const VerifiedStepOptions& so = {});
 
 /// The walk from w0 freezes: the first max_steps iterates are proven steps until verified_step
 /// proves a freeze, for every phase in phi_box (or the exact P.phi when null).
 struct FreezeProof {
   CascadeStatus status = CascadeStatus::not_verified;
   std::string reason;
-  int steps = 0;  ///< proven steps before the freezing step
+  int steps = 0;  ///< proven steps before the freezing step (the least over the w pieces; undecided
+                  ///< steps are bisected in w, every piece must freeze)
 };
 FreezeProof prove_freeze(const IPParams& P, const IntervalD* phi_box, double w0, int max_steps = 200,
+                         const VerifiedStepOptions& so = {});
+/// The same over a parameter box (every (phi, tau_l, tau_r) in the box freezes from w0).
+FreezeProof prove_freeze(const IPParams& P, const ParamBox& box, double w0, int max_steps = 200,
                          const VerifiedStepOptions& so = {});
 
 #define FOG_CASCADE_EXTERN(I)                                                                                   \

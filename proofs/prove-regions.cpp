@@ -1,0 +1,922 @@
+// prove-regions -- certified parameter regions: the (tau_l, tau_r) plane of Fig. 14 (phi = -pi/2)
+// or the phi axis of Fig. 9, tiled into parameter boxes, each classified by what is PROVEN for
+// every parameter in the box (interval arithmetic, fog_rigorous):
+//   (a) freezes       the walk from w0 freezes (prove_freeze over the box);
+//   (b) attracting_pP an attracting period-P orbit (Krawczyk over the parameter box, |multiplier| < 1);
+//       orbit_pP      a period-P orbit whose stability is not proven;
+//   (c) period3       a period-3 orbit exists (tau plane: roots of f^3(x) = x at the centre as candidates);
+//   (d) entropy       h_top >= log(2)/n by a 2-horseshoe of f^n (prove_horseshoe over the box);
+//   undecided         none of the above (the reason is recorded).
+// A box may carry several facts (separate columns); `class` is one label for plotting, in the
+// priority freezes > attracting_pP > entropy > period3 > orbit_pP > undecided.
+// Candidates (periods, orbit points, horseshoe intervals) are double-precision GUESSES at the box
+// centre (proofs/common/guess_search.hpp); the interval proofs accept or reject them.
+//
+// Tiling: a coarse grid (--coarse NxM, or N on the phi axis); each coarse cell is refined by
+// bisection (quadtree in the plane) up to --max-depth while the box is undecided or the
+// numerical class at a child centre differs from the box's (a rule local to the coarse cell, so
+// a cell's rows are a pure function of its index). Parallel over coarse cells (--threads),
+// shardable (--shard i/N: cells i, i+N, ...; join with --merge), resumable (--checkpoint, atomic),
+// progress with ETA on stderr. Output CSV written atomically; summary on stdout.
+// Exit: 0 run completed (undecided boxes are a result, not a failure); 2 bad input; 1 internal error.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/guess_search.hpp"
+#include "common/ip_flags.hpp"
+#include "fog/io.hpp"
+#include "fog/rigorous/cascade.hpp"
+
+namespace {
+
+using namespace fog;
+using namespace fog::rigorous;
+using fog::proofs::DStep;
+
+// ---------------------------------------------------------------------------------------------
+// configuration
+
+struct Config {
+  bool tau_plane = true;
+  double a_lo = 0, a_hi = 8, b_lo = 20, b_hi = 60;  ///< tau plane: tau_l (a) x tau_r (b); phi axis: phi (a)
+  long na = 16, nb = 16;                              ///< coarse grid (nb = 1 on the phi axis)
+  int max_depth = 3;
+  int p3_depth = 0;      ///< extra depth for boxes whose centre attractor is period 3 and p3 is not yet proven
+  int chaos_depth = 0;   ///< extra depth for boxes whose centre is chaotic and positive entropy is not yet proven
+  double w0 = -0.4;
+  std::vector<int> periods{1, 2, 3, 4, 6};
+  bool period3 = true;   ///< try to prove a period-3 orbit exists (tau plane default)
+  bool chaos = true;     ///< horseshoe search where the centre is numerically chaotic
+  int transient = 300;   ///< double steps before the period test
+  bool timing = true;    ///< seconds column (off: 0, for byte-identical reruns)
+  long shard_i = 0, shard_n = 1;
+};
+
+struct Box {
+  double a_lo, a_hi, b_lo, b_hi;
+  double ac() const { return 0.5 * a_lo + 0.5 * a_hi; }
+  double bc() const { return 0.5 * b_lo + 0.5 * b_hi; }
+};
+
+ParamBox param_box(const Config& cfg, const Box& b) {
+  ParamBox pb;
+  if (cfg.tau_plane) {
+    pb.tau_l = ParamBounds{b.a_lo, b.a_hi};
+    pb.tau_r = ParamBounds{b.b_lo, b.b_hi};
+  } else {
+    pb.phi = ParamBounds{b.a_lo, b.a_hi};
+  }
+  return pb;
+}
+
+/// Double constants at the box centre (guesses only).
+IPConstants<double> centre_constants(const IPParams& P, const Config& cfg, const Box& b) {
+  IPRaw<double> r = ip_raw<double>(P);
+  if (cfg.tau_plane) {
+    r.tau_l = b.ac();
+    r.tau_r = b.bc();
+  } else {
+    r.phi = b.ac();
+  }
+  return ip_constants(r);
+}
+
+// ---------------------------------------------------------------------------------------------
+// numerical (untrusted) probes at a parameter point
+
+DStep dstep_fast(const IPConstants<double>& c, double w) { return proofs::dstep(c, w, 30.0, 0.005); }
+
+struct Probe {
+  std::string label;  ///< "freeze", "pQ" (periodic, least period Q), "chaos"; plus "+p3" if f^3 roots of period 3
+  bool freeze = false;
+  int freeze_steps = 0;
+  int period = 0;             ///< least period detected (0: none)
+  std::vector<double> orbit;  ///< its points (rotated to the smallest)
+  bool chaotic = false;
+  std::vector<std::vector<double>> p3;  ///< period-3 candidates (f^3(x) = x, least period 3)
+};
+
+std::vector<std::vector<double>> period3_candidates(const IPConstants<double>& c) {
+  const int n = 110;
+  const double lo = -1.2, hi = -0.1;
+  auto g = [&](double x, double& out, std::vector<double>* pts) {
+    double y = x;
+    for (int k = 0; k < 3; ++k) {
+      if (pts) pts->push_back(y);
+      DStep s = dstep_fast(c, y);
+      if (!s.ok) return false;
+      y = s.f;
+    }
+    out = y - x;
+    return true;
+  };
+  std::vector<std::vector<double>> found;
+  double prev_x = 0, prev_g = 0;
+  bool prev_ok = false;
+  for (int i = 0; i <= n; ++i) {
+    double x = lo + (hi - lo) * i / n, gx = 0;
+    bool ok = g(x, gx, nullptr);
+    if (ok && prev_ok && (gx > 0) != (prev_g > 0)) {
+      double a = prev_x, b = x, ga = prev_g;
+      bool good = true;
+      for (int k = 0; k < 50 && b - a > 1e-13; ++k) {
+        double m = 0.5 * (a + b), gm = 0;
+        if (!g(m, gm, nullptr)) {
+          good = false;
+          break;
+        }
+        if ((gm > 0) == (ga > 0)) {
+          a = m;
+          ga = gm;
+        } else {
+          b = m;
+        }
+      }
+      std::vector<double> pts;
+      double gr = 0;
+      if (good && g(0.5 * (a + b), gr, &pts) && std::fabs(pts[1] - pts[0]) > 1e-6 && std::fabs(gr) < 1e-8) {
+        std::rotate(pts.begin(), std::min_element(pts.begin(), pts.end()), pts.end());
+        bool dup = false;
+        for (const auto& f : found) dup = dup || std::fabs(f[0] - pts[0]) < 1e-7;
+        if (!dup) found.push_back(pts);
+      }
+    }
+    prev_ok = ok;
+    prev_x = x;
+    prev_g = gx;
+  }
+  return found;
+}
+
+Probe probe(const IPConstants<double>& c, const Config& cfg) {
+  Probe pr;
+  const int tail = 64;
+  std::vector<double> w{cfg.w0};
+  for (int i = 0; i < cfg.transient + tail; ++i) {
+    DStep s = dstep_fast(c, w.back());
+    if (!s.ok) {
+      pr.freeze = true;
+      pr.freeze_steps = i;
+      break;
+    }
+    w.push_back(s.f);
+  }
+  if (pr.freeze) {
+    pr.label = "freeze";
+  } else {
+    const std::size_t N = w.size() - 1;
+    for (int q = 1; q <= 16 && pr.period == 0; ++q) {
+      bool same = true;
+      for (int k = 0; k < 2 * q && same; ++k) same = std::fabs(w[N - k] - w[N - k - q]) < 1e-6;
+      if (same) pr.period = q;
+    }
+    if (pr.period > 0) {
+      pr.orbit.assign(w.end() - pr.period, w.end());
+      std::rotate(pr.orbit.begin(), std::min_element(pr.orbit.begin(), pr.orbit.end()), pr.orbit.end());
+      pr.label = "p" + std::to_string(pr.period);
+    } else {
+      pr.chaotic = true;
+      pr.label = "chaos";
+    }
+  }
+  if (cfg.period3) {
+    pr.p3 = period3_candidates(c);
+    if (!pr.p3.empty()) pr.label += "+p3";
+  }
+  return pr;
+}
+
+/// 2-horseshoe search for f^n on the attractor (as experiments/cascade_search.cpp, on dstep).
+bool find_horseshoe(const IPConstants<double>& c, double w0, int n_max, int grid, HorseshoeCandidate& best) {
+  std::vector<double> orb{w0};
+  for (int i = 0; i < 800; ++i) {
+    DStep s = dstep_fast(c, orb.back());
+    if (!s.ok) return false;
+    orb.push_back(s.f);
+  }
+  double a = *std::min_element(orb.begin() + 400, orb.end()), b = *std::max_element(orb.begin() + 400, orb.end());
+  if (!(b > a)) return false;
+  std::vector<double> u(grid), F(grid);
+  std::vector<char> ok(grid, 1);
+  for (int i = 0; i < grid; ++i) u[i] = F[i] = a + (b - a) * i / (grid - 1);
+  double best_margin = 0;
+  for (int n = 1; n <= n_max; ++n) {
+    for (int i = 0; i < grid; ++i) {
+      if (!ok[i]) continue;
+      DStep r = F[i] < 0 ? dstep_fast(c, F[i]) : DStep{};
+      if (!r.ok) ok[i] = 0;
+      else F[i] = r.f;
+    }
+    const double tol = 2e-5;
+    for (int variant = 0; variant < 2; ++variant) {
+      for (int i = 0; i < grid; ++i) {
+        if (!ok[i]) continue;
+        int jbest = -1;
+        double ext = variant == 0 ? -1e9 : 1e9;
+        for (int k = i + 1; k < grid; ++k) {
+          if (!ok[k]) break;
+          if (jbest >= 0 && jbest + 1 < k) {
+            int j2 = jbest + 1;
+            double m1, m2, m3;
+            if (variant == 0) {
+              m1 = u[i] - F[i];
+              m3 = u[i] - F[k];
+              m2 = std::min(ext, F[j2]) - u[k];
+            } else {
+              m1 = F[i] - u[k];
+              m3 = F[k] - u[k];
+              m2 = u[i] - std::max(ext, F[j2]);
+            }
+            double m = std::min(m1, std::min(m2, m3));
+            if (m > tol && m > best_margin) {
+              best_margin = m;
+              best.n = n;
+              best.high = variant == 1;
+              best.u1 = u[i];
+              best.u3 = u[k];
+              best.u2m = u[jbest];
+              best.u2p = u[j2];
+            }
+          }
+          if (variant == 0 ? F[k] > ext : F[k] < ext) {
+            ext = F[k];
+            jbest = k;
+          }
+        }
+      }
+    }
+    if (best_margin > 0) return true;  // smallest n: the best entropy bound
+  }
+  return false;
+}
+
+// ---------------------------------------------------------------------------------------------
+// the certified classification of one box
+
+struct BoxResult {
+  std::string cls = "undecided";
+  bool freezes = false;
+  int freeze_steps = 0;
+  int attr_period = 0;
+  bool attracting = false;
+  IntervalD mult{0};
+  bool period3 = false, period3_attracting = false;
+  IntervalD mult3{0};
+  double entropy = 0;
+  int entropy_n = 0;
+  std::string reason;
+  double seconds = 0;
+};
+
+std::string clean(std::string s) {
+  for (char& ch : s)
+    if (ch == '"' || ch == '\n' || ch == '\r' || ch == ',') ch = ch == ',' ? ';' : ' ';
+  if (s.size() > 240) s = s.substr(0, 237) + "...";
+  return s;
+}
+
+BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const Probe& pr) {
+  auto t0 = std::chrono::steady_clock::now();
+  BoxResult r;
+  const ParamBox pb = param_box(cfg, box);
+  KrawczykOptions ko;
+  ko.params = pb;
+  std::vector<std::string> why;
+  auto orbit_proof = [&](const std::vector<double>& x) {
+    std::vector<IntervalD> xg;
+    for (double v : x) xg.push_back(IntervalD(v));
+    return prove_periodic_orbit<IntervalD>(P, xg, ko);
+  };
+  // (a) freezing
+  if (pr.freeze) {
+    FreezeProof fp = prove_freeze(P, pb, cfg.w0, pr.freeze_steps + 12, ko.step);
+    if (fp.status == CascadeStatus::verified) {
+      r.freezes = true;
+      r.freeze_steps = fp.steps;
+    } else {
+      why.push_back("freeze: " + fp.reason);
+    }
+  }
+  // (b) the attractor from w0
+  if (pr.period > 0) {
+    bool allowed = std::find(cfg.periods.begin(), cfg.periods.end(), pr.period) != cfg.periods.end();
+    if (!allowed) {
+      why.push_back("period " + std::to_string(pr.period) + " detected, not in --periods");
+    } else {
+      PeriodicOrbitProof<IntervalD> po = orbit_proof(pr.orbit);
+      if (po.status == CascadeStatus::verified && po.minimal_period) {
+        r.attr_period = po.period;
+        r.attracting = po.attracting;
+        r.mult = po.multiplier;
+        if (po.period == 3) {
+          r.period3 = true;
+          r.period3_attracting = po.attracting;
+          r.mult3 = po.multiplier;
+        }
+      } else {
+        why.push_back("period-" + std::to_string(pr.period) + ": " +
+                      (po.status == CascadeStatus::verified ? "minimal period not proven" : po.reason));
+      }
+    }
+  }
+  // (c) a period-3 orbit exists (any of the candidates)
+  if (cfg.period3 && !r.period3) {
+    for (const auto& x : pr.p3) {
+      PeriodicOrbitProof<IntervalD> po = orbit_proof(x);
+      if (po.status == CascadeStatus::verified && po.minimal_period) {
+        if (!r.period3 || (po.attracting && !r.period3_attracting)) {
+          r.period3 = true;
+          r.period3_attracting = po.attracting;
+          r.mult3 = po.multiplier;
+        }
+        if (r.period3_attracting) break;
+      } else if (!r.period3) {
+        why.push_back("period-3 candidate: " + po.reason);
+      }
+    }
+  }
+  // (d) positive entropy where the centre looks chaotic
+  if (cfg.chaos && pr.chaotic) {
+    HorseshoeCandidate h;
+    if (find_horseshoe(centre_constants(P, cfg, box), cfg.w0, 12, 400, h)) {
+      HorseshoeProof hp = prove_horseshoe(P, h, pb, 2048, ko.step);
+      if (hp.status == CascadeStatus::verified) {
+        r.entropy = hp.entropy_lower;
+        r.entropy_n = h.n;
+      } else {
+        why.push_back("horseshoe: " + hp.reason);
+      }
+    } else {
+      why.push_back("no horseshoe candidate of f^n (n <= 12) at the centre");
+    }
+  } else if (pr.chaotic) {
+    why.push_back("no period <= 16 detected at the centre");
+  }
+  if (r.freezes) r.cls = "freezes";
+  else if (r.attr_period > 0 && r.attracting) r.cls = "attracting_p" + std::to_string(r.attr_period);
+  else if (r.entropy_n > 0) r.cls = "entropy";
+  else if (r.period3) r.cls = "period3";
+  else if (r.attr_period > 0) r.cls = "orbit_p" + std::to_string(r.attr_period);
+  if (r.cls == "undecided") {
+    std::string s;
+    for (const auto& w : why) s += (s.empty() ? "" : " | ") + w;
+    r.reason = clean(s.empty() ? "no candidate" : s);
+  }
+  r.seconds = cfg.timing ? std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() : 0.0;
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// CSV
+
+std::string columns(const Config& cfg) {
+  std::string s = "cell,depth,";
+  s += cfg.tau_plane ? "tau_l_lo,tau_l_hi,tau_r_lo,tau_r_hi," : "phi_lo,phi_hi,";
+  s += "class,freezes,freeze_steps,attr_period,attracting,multiplier_lo,multiplier_hi,period3,period3_attracting,"
+       "period3_multiplier_lo,period3_multiplier_hi,entropy_lower,entropy_n,numeric,";
+  s += cfg.tau_plane ? "tau_l_lo_hex,tau_l_hi_hex,tau_r_lo_hex,tau_r_hi_hex," : "phi_lo_hex,phi_hi_hex,";
+  s += "seconds,reason\n";
+  return s;
+}
+
+std::string row(const Config& cfg, long cell, int depth, const Box& b, const Probe& pr, const BoxResult& r) {
+  std::ostringstream o;
+  o << cell << ',' << depth << ',' << fmt_double(b.a_lo) << ',' << fmt_double(b.a_hi) << ',';
+  if (cfg.tau_plane) o << fmt_double(b.b_lo) << ',' << fmt_double(b.b_hi) << ',';
+  o << r.cls << ',' << int(r.freezes) << ',' << r.freeze_steps << ',' << r.attr_period << ',' << int(r.attracting) << ',';
+  if (r.attr_period > 0) o << hex(r.mult.lower()) << ',' << hex(r.mult.upper()) << ',';
+  else o << ",,";
+  o << int(r.period3) << ',' << int(r.period3_attracting) << ',';
+  if (r.period3) o << hex(r.mult3.lower()) << ',' << hex(r.mult3.upper()) << ',';
+  else o << ",,";
+  if (r.entropy_n > 0) o << hex(r.entropy) << ',' << r.entropy_n << ',';
+  else o << ",0,";
+  o << pr.label << ',' << hex(b.a_lo) << ',' << hex(b.a_hi) << ',';
+  if (cfg.tau_plane) o << hex(b.b_lo) << ',' << hex(b.b_hi) << ',';
+  char sec[32];
+  std::snprintf(sec, sizeof sec, "%.4f", r.seconds);
+  o << sec << ",\"" << r.reason << "\"\n";
+  return o.str();
+}
+
+/// The rows of one coarse cell (a pure function of the cell index and the configuration).
+void refine(const IPParams& P, const Config& cfg, long cell, int depth, const Box& b, const Probe& pr, std::string& out,
+            long& boxes) {
+  BoxResult r = classify(P, cfg, b, pr);
+  ++boxes;
+  // period-3 proofs need small boxes (measured: tau_l width ~1e-3 near (5, 35)): the stable
+  // period-3 band gets --p3-depth extra levels
+  const bool want_p3 = cfg.period3 && pr.label.rfind("p3", 0) == 0 && !r.period3;
+  const bool want_h = cfg.chaos && pr.chaotic && r.entropy_n == 0 && r.cls == "undecided";
+  if (depth < cfg.max_depth || (want_p3 && depth < cfg.max_depth + cfg.p3_depth) ||
+      (want_h && depth < cfg.max_depth + cfg.chaos_depth)) {
+    std::vector<Box> kids;
+    kids.reserve(4);
+    const double am = b.ac(), bm = b.bc();
+    if (cfg.tau_plane) {
+      kids.push_back({b.a_lo, am, b.b_lo, bm});
+      kids.push_back({b.a_lo, am, bm, b.b_hi});
+      kids.push_back({am, b.a_hi, b.b_lo, bm});
+      kids.push_back({am, b.a_hi, bm, b.b_hi});
+    } else {
+      kids.push_back({b.a_lo, am, 0, 0});
+      kids.push_back({am, b.a_hi, 0, 0});
+    }
+    std::vector<Probe> kp;
+    bool split = depth >= cfg.max_depth || r.cls == "undecided";
+    for (const Box& k : kids) {
+      kp.push_back(probe(centre_constants(P, cfg, k), cfg));
+      split = split || kp.back().label != pr.label;
+    }
+    if (split) {
+      for (std::size_t i = 0; i < kids.size(); ++i) refine(P, cfg, cell, depth + 1, kids[i], kp[i], out, boxes);
+      return;
+    }
+  }
+  out += row(cfg, cell, depth, b, pr, r);
+}
+
+Box coarse_box(const Config& cfg, long cell) {
+  long i = cell / cfg.nb, j = cell % cfg.nb;
+  auto at = [](double lo, double hi, long k, long n) { return k == 0 ? lo : (k == n ? hi : lo + (hi - lo) * double(k) / double(n)); };
+  Box b{at(cfg.a_lo, cfg.a_hi, i, cfg.na), at(cfg.a_lo, cfg.a_hi, i + 1, cfg.na), 0, 0};
+  if (cfg.tau_plane) {
+    b.b_lo = at(cfg.b_lo, cfg.b_hi, j, cfg.nb);
+    b.b_hi = at(cfg.b_lo, cfg.b_hi, j + 1, cfg.nb);
+  }
+  return b;
+}
+
+// ---------------------------------------------------------------------------------------------
+// checkpoint, merge, summary
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char ch : s) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Checkpoint: "fingerprint <hex>\n" then per finished cell "cell <index> <bytes>\n<rows>".
+void write_checkpoint(const std::string& path, std::uint64_t fp, const std::vector<long>& cells,
+                      const std::vector<std::string>& rows, const std::vector<char>& done) {
+  std::ostringstream o;
+  o << "prove-regions checkpoint\nfingerprint " << std::hex << fp << std::dec << "\n";
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    if (done[k]) o << "cell " << cells[k] << ' ' << rows[k].size() << '\n' << rows[k];
+  write_file_atomic(path, o.str());
+}
+
+long load_checkpoint(const std::string& path, std::uint64_t fp, const std::vector<long>& cells, std::vector<std::string>& rows,
+                     std::vector<char>& done) {
+  std::string t = read_file(path);
+  if (t.empty()) return 0;
+  std::istringstream in(t);
+  std::string line, word;
+  std::getline(in, line);
+  if (line != "prove-regions checkpoint") throw std::runtime_error("checkpoint " + path + " is not a prove-regions checkpoint");
+  std::uint64_t f = 0;
+  in >> word >> std::hex >> f >> std::dec;
+  if (word != "fingerprint" || f != fp)
+    throw std::runtime_error("checkpoint " + path + " belongs to another run (parameters, grid or shard differ): delete it");
+  in.get();
+  std::map<long, std::size_t> slot;
+  for (std::size_t k = 0; k < cells.size(); ++k) slot[cells[k]] = k;
+  long loaded = 0;
+  long cell = 0;
+  std::size_t bytes = 0;
+  while (in >> word >> cell >> bytes) {
+    in.get();
+    std::string r(bytes, '\0');
+    in.read(&r[0], static_cast<std::streamsize>(bytes));
+    if (word != "cell" || !in || !slot.count(cell)) throw std::runtime_error("checkpoint " + path + " is corrupt");
+    std::size_t k = slot[cell];
+    rows[k] = r;
+    if (!done[k]) ++loaded;
+    done[k] = 1;
+  }
+  return loaded;
+}
+
+std::vector<std::string> split_csv_simple(const std::string& line) {
+  std::vector<std::string> f;
+  std::string cur;
+  bool q = false;
+  for (char ch : line) {
+    if (ch == '"') q = !q;
+    else if (ch == ',' && !q) {
+      f.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  f.push_back(cur);
+  return f;
+}
+
+/// Boxes and area fraction per class, from CSV rows.
+void print_summary(const std::string& cols, const std::string& rows, double total_area, bool tau_plane) {
+  std::vector<std::string> names = split_csv_simple(cols.substr(0, cols.size() - 1));
+  auto idx = [&](const std::string& n) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+  };
+  std::size_t ic = idx("class"), ia = tau_plane ? idx("tau_l_lo") : idx("phi_lo"), p3 = idx("period3");
+  std::map<std::string, std::pair<long, double>> by;
+  long n3 = 0;
+  double a3 = 0;
+  std::istringstream in(rows);
+  std::string line;
+  long n = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::vector<std::string> f = split_csv_simple(line);
+    double area = std::stod(f[ia + 1]) - std::stod(f[ia]);
+    if (tau_plane) area *= std::stod(f[ia + 3]) - std::stod(f[ia + 2]);
+    by[f[ic]].first += 1;
+    by[f[ic]].second += area;
+    if (f[p3] == "1") {
+      ++n3;
+      a3 += area;
+    }
+    ++n;
+  }
+  std::printf("%-18s %8s %10s\n", "class", "boxes", "area");
+  for (const auto& [k, v] : by) std::printf("%-18s %8ld %9.4f%%\n", k.c_str(), v.first, 100.0 * v.second / total_area);
+  std::printf("%-18s %8ld %9.4f%%   (period-3 orbit proven, any class)\n", "period3_exists", n3, 100.0 * a3 / total_area);
+  std::printf("%-18s %8ld\n", "total", n);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"prove-regions: certified parameter regions of the (tau_l, tau_r) plane (Fig. 14) or the phi axis (Fig. 9)"};
+  IPParams P;
+  proofs::add_ip_flags(app, P);
+  Config cfg;
+  std::string plane = "tau", coarse, out, checkpoint, shard = "0/1", periods = "1,2,3,4,6";
+  std::optional<Value> w0v, lo_a, hi_a, lo_b, hi_b;
+  int threads = 0, max_depth = -1;
+  bool quick = false, quiet = false, no_timing = false, no_period3 = false, no_chaos = false, merge = false;
+  std::vector<std::string> merge_inputs;
+  app.add_option("--plane", plane, "tau: the (tau_l, tau_r) plane at P.phi; phi: the phi axis at P.tau_l, P.tau_r")
+      ->check(CLI::IsMember({"tau", "phi"}))
+      ->capture_default_str();
+  proofs::add_optional_value_flag(app, "--tau-l-lo", lo_a, "tau plane: tau_l range start (default 0)");
+  proofs::add_optional_value_flag(app, "--tau-l-hi", hi_a, "tau plane: tau_l range end (default 8)");
+  proofs::add_optional_value_flag(app, "--tau-r-lo", lo_b, "tau plane: tau_r range start (default 20)");
+  proofs::add_optional_value_flag(app, "--tau-r-hi", hi_b, "tau plane: tau_r range end (default 60)");
+  std::optional<Value> phi_lo, phi_hi;
+  proofs::add_optional_value_flag(app, "--phi-lo", phi_lo, "phi axis: range start (default -2pi; box ends are doubles)");
+  proofs::add_optional_value_flag(app, "--phi-hi", phi_hi, "phi axis: range end (default 0)");
+  proofs::add_optional_value_flag(app, "--w0", w0v, "initial velocity of the walk (default -0.4 tau plane, -0.433 phi axis)");
+  app.add_option("--coarse", coarse, "coarse grid NxM (tau plane, default 16x16) or N (phi axis, default 256)");
+  app.add_option("--max-depth", max_depth, "bisection depth of the adaptive refinement in 0..10 (default 2 tau, 3 phi)");
+  int p3_depth = -1, chaos_depth = -1;
+  app.add_option("--chaos-depth", chaos_depth, "extra bisection depth (0..10) where the centre is numerically chaotic and "
+                 "no horseshoe is proven yet (default 0 tau, 3 phi)");
+  app.add_option("--p3-depth", p3_depth, "extra bisection depth (0..10) where the centre attractor has period 3 and no "
+                 "period-3 orbit is proven yet (default 5 tau, 0 phi)");
+  app.add_option("--periods", periods, "periods whose attracting orbits are proven, comma list in 1..16")->capture_default_str();
+  app.add_flag("--no-period3", no_period3, "do not try to prove period-3 orbits besides the attractor");
+  app.add_flag("--no-chaos", no_chaos, "no horseshoe search");
+  app.add_option("--transient", cfg.transient, "double steps from w0 before the period test, 10..100000")->capture_default_str();
+  app.add_option("--out", out, "output CSV (default regions_<plane>.csv; '-' = stdout)");
+  app.add_option("--threads", threads, "threads (0 = all cores)")->capture_default_str();
+  app.add_option("--shard", shard, "compute shard i/N only: coarse cells i, i+N, ...")->capture_default_str();
+  app.add_option("--checkpoint", checkpoint, "checkpoint path (default <out>.ckpt; 'none' disables)");
+  double ckpt_every = 2.0;
+  app.add_option("--checkpoint-every", ckpt_every, "seconds between checkpoints, in [0.05, 3600]")->capture_default_str();
+  app.add_flag("--quick", quick, "tiny grid for tests (tau 4x4 / phi 16, depth 1)");
+  app.add_flag("--no-timing", no_timing, "write 0 in the seconds column (byte-identical reruns)");
+  app.add_flag("-q,--quiet", quiet, "no progress on stderr");
+  app.add_flag("--merge", merge, "merge shard CSV files (positional) into --out and print the summary");
+  app.add_option("inputs", merge_inputs, "shard files for --merge");
+  auto body = [&]() -> int {
+    P.validate();
+    if (P.clock != ForcingClock::per_step)
+      throw ParamError("clock", "per_step (the step map restarts the forcing clock at heel strike)", to_string(P.clock));
+    cfg.tau_plane = plane == "tau";
+    auto need = [](bool ok, const char* name, const std::string& range, const std::string& got) {
+      if (!ok) throw ParamError(name, range, got);
+    };
+    if (merge) {
+      need(!merge_inputs.empty(), "inputs", "at least one shard file", "none");
+      need(!out.empty(), "out", "an output path", "none");
+    } else {
+      need(merge_inputs.empty(), "inputs", "positional files only with --merge", merge_inputs.empty() ? "" : merge_inputs[0]);
+    }
+    if (cfg.tau_plane) {
+      cfg.a_lo = lo_a ? lo_a->approx() : 0;
+      cfg.a_hi = hi_a ? hi_a->approx() : 8;
+      cfg.b_lo = lo_b ? lo_b->approx() : 20;
+      cfg.b_hi = hi_b ? hi_b->approx() : 60;
+      need(cfg.a_lo >= 0 && cfg.a_lo < cfg.a_hi && cfg.a_hi <= 1e6, "tau-l-lo/tau-l-hi", "0 <= lo < hi <= 1e6",
+           fmt_double(cfg.a_lo) + ".." + fmt_double(cfg.a_hi));
+      need(cfg.b_lo >= 0 && cfg.b_lo < cfg.b_hi && cfg.b_hi <= 1e6, "tau-r-lo/tau-r-hi", "0 <= lo < hi <= 1e6",
+           fmt_double(cfg.b_lo) + ".." + fmt_double(cfg.b_hi));
+      need(!phi_lo && !phi_hi, "phi-lo/phi-hi", "only with --plane phi", "given");
+    } else {
+      cfg.a_lo = phi_lo ? phi_lo->approx() : Value("-2pi").approx();
+      cfg.a_hi = phi_hi ? phi_hi->approx() : 0;
+      need(cfg.a_lo < cfg.a_hi && cfg.a_lo >= -100 && cfg.a_hi <= 100, "phi-lo/phi-hi", "-100 <= lo < hi <= 100",
+           fmt_double(cfg.a_lo) + ".." + fmt_double(cfg.a_hi));
+      need(!lo_a && !hi_a && !lo_b && !hi_b, "tau-l-lo/...", "only with --plane tau", "given");
+      cfg.b_lo = cfg.b_hi = 0;
+      cfg.period3 = false;
+    }
+    if (no_period3) cfg.period3 = false;
+    cfg.chaos = !no_chaos;
+    cfg.timing = !no_timing;
+    cfg.w0 = w0v ? w0v->approx() : (cfg.tau_plane ? -0.4 : -0.433);
+    need(std::isfinite(cfg.w0) && cfg.w0 < 0 && cfg.w0 >= -10, "w0", "[-10, 0)", fmt_double(cfg.w0));
+    need(cfg.transient >= 10 && cfg.transient <= 100000, "transient", "10..100000", std::to_string(cfg.transient));
+    need(ckpt_every >= 0.05 && ckpt_every <= 3600, "checkpoint-every", "[0.05, 3600] s", fmt_double(ckpt_every));
+    need(threads >= 0 && threads <= 1024, "threads", "0..1024 (0 = all cores)", std::to_string(threads));
+    // periods
+    cfg.periods.clear();
+    {
+      std::istringstream ps(periods);
+      std::string tok;
+      while (std::getline(ps, tok, ',')) {
+        char* end = nullptr;
+        long v = std::strtol(tok.c_str(), &end, 10);
+        need(!tok.empty() && end && *end == '\0' && v >= 1 && v <= 16, "periods", "comma list of integers in 1..16", periods);
+        cfg.periods.push_back(static_cast<int>(v));
+      }
+      need(!cfg.periods.empty(), "periods", "comma list of integers in 1..16", periods);
+    }
+    // coarse grid and depth
+    if (quick) {
+      cfg.na = cfg.tau_plane ? 4 : 16;
+      cfg.nb = cfg.tau_plane ? 4 : 1;
+      cfg.max_depth = 1;
+    } else {
+      cfg.na = cfg.tau_plane ? 16 : 256;
+      cfg.nb = cfg.tau_plane ? 16 : 1;
+      cfg.max_depth = cfg.tau_plane ? 2 : 3;
+      cfg.p3_depth = cfg.tau_plane ? 5 : 0;
+      cfg.chaos_depth = cfg.tau_plane ? 0 : 3;
+    }
+    if (!coarse.empty()) {
+      long n = 0, m = 1;
+      char x = 0, extra = 0;
+      int got = std::sscanf(coarse.c_str(), "%ld%c%ld%c", &n, &x, &m, &extra);
+      bool ok = cfg.tau_plane ? (got == 3 && (x == 'x' || x == 'X')) : got == 1;
+      need(ok && n >= 1 && n <= 4096 && m >= 1 && m <= 4096, "coarse",
+           cfg.tau_plane ? "NxM with 1 <= N, M <= 4096" : "N in 1..4096", coarse);
+      cfg.na = n;
+      cfg.nb = cfg.tau_plane ? m : 1;
+    }
+    if (max_depth >= 0 || app.count("--max-depth")) {
+      need(max_depth >= 0 && max_depth <= 10, "max-depth", "0..10", std::to_string(max_depth));
+      cfg.max_depth = max_depth;
+    }
+    if (chaos_depth != -1 || app.count("--chaos-depth")) {
+      need(chaos_depth >= 0 && chaos_depth <= 10, "chaos-depth", "0..10", std::to_string(chaos_depth));
+      cfg.chaos_depth = chaos_depth;
+    }
+    if (p3_depth != -1 || app.count("--p3-depth")) {
+      need(p3_depth >= 0 && p3_depth <= 10, "p3-depth", "0..10", std::to_string(p3_depth));
+      cfg.p3_depth = p3_depth;
+    }
+    {
+      long i = -1, n = 0;
+      char slash = 0, extra = 0;
+      int got = std::sscanf(shard.c_str(), "%ld%c%ld%c", &i, &slash, &n, &extra);
+      need(got == 3 && slash == '/' && n >= 1 && n <= 1000000 && i >= 0 && i < n, "shard", "i/N with 0 <= i < N <= 1e6",
+           shard);
+      cfg.shard_i = i;
+      cfg.shard_n = n;
+    }
+    // ---- header (every parameter) ----
+    ParamList pl = param_list(P);
+    for (auto& kv : pl) {
+      if (cfg.tau_plane && (kv.first == "tau_l" || kv.first == "tau_r")) kv.second = "swept (boxes)";
+      if (!cfg.tau_plane && kv.first == "phi") kv.second = "swept (boxes)";
+    }
+    pl.push_back({"plane", cfg.tau_plane ? "tau" : "phi"});
+    if (cfg.tau_plane) {
+      pl.push_back({"tau_l_range", fmt_double(cfg.a_lo) + ":" + fmt_double(cfg.a_hi)});
+      pl.push_back({"tau_r_range", fmt_double(cfg.b_lo) + ":" + fmt_double(cfg.b_hi)});
+    } else {
+      pl.push_back({"phi_range", fmt_double(cfg.a_lo) + ":" + fmt_double(cfg.a_hi) + " (double box ends, exact)"});
+    }
+    pl.push_back({"coarse", std::to_string(cfg.na) + (cfg.tau_plane ? "x" + std::to_string(cfg.nb) : "")});
+    pl.push_back({"max_depth", std::to_string(cfg.max_depth)});
+    pl.push_back({"p3_depth", std::to_string(cfg.p3_depth)});
+    pl.push_back({"chaos_depth", std::to_string(cfg.chaos_depth)});
+    pl.push_back({"w0", fmt_double(cfg.w0)});
+    pl.push_back({"periods", periods});
+    pl.push_back({"period3_search", cfg.period3 ? "on (f^3(x) = x roots on [-1.2, -0.1], 111 points)" : "off"});
+    pl.push_back({"horseshoe_search", cfg.chaos ? "on (f^n, n <= 12, 400 points)" : "off"});
+    pl.push_back({"transient", std::to_string(cfg.transient)});
+    pl.push_back({"claims", "each row: proven (outward-rounded interval arithmetic) for EVERY parameter in the box"});
+    const std::string header = csv_param_header("prove-regions", pl);
+    const std::string cols = columns(cfg);
+    const double total_area = (cfg.a_hi - cfg.a_lo) * (cfg.tau_plane ? (cfg.b_hi - cfg.b_lo) : 1.0);
+
+    if (merge) {
+      // ---- merge shard files ----
+      std::map<long, std::string> seen;
+      long count = -1;
+      std::string common, body_cols;
+      std::vector<std::pair<long, std::string>> all;  // (cell, row)
+      for (const auto& f : merge_inputs) {
+        std::string t = read_file(f);
+        if (t.empty()) throw std::invalid_argument("inputs: cannot read " + f + " (or empty)");
+        std::istringstream in(t);
+        std::string line, hdr;
+        long si = -1, sn = -1;
+        bool cols_seen = false;
+        std::string colline;
+        while (std::getline(in, line)) {
+          if (!cols_seen && line.rfind("# shard = ", 0) == 0) {
+            if (std::sscanf(line.c_str(), "# shard = %ld/%ld", &si, &sn) != 2) throw std::invalid_argument("inputs: bad shard line in " + f);
+            continue;
+          }
+          if (!cols_seen && !line.empty() && line[0] == '#') {
+            hdr += line + "\n";
+            continue;
+          }
+          if (!cols_seen) {
+            cols_seen = true;
+            colline = line + "\n";
+            continue;
+          }
+          if (line.empty()) continue;
+          all.push_back({std::stol(line.substr(0, line.find(','))), line + "\n"});
+        }
+        if (si < 0) { si = 0; sn = 1; }
+        if (count < 0) {
+          count = sn;
+          common = hdr;
+          body_cols = colline;
+        } else if (sn != count || hdr != common || colline != body_cols) {
+          throw std::invalid_argument("inputs: " + f + " is from another run (header or shard count differs)");
+        }
+        if (seen.count(si)) throw std::invalid_argument("inputs: shard " + std::to_string(si) + " given twice");
+        seen[si] = f;
+      }
+      for (long i = 0; i < count; ++i)
+        if (!seen.count(i)) throw std::invalid_argument("inputs: shard " + std::to_string(i) + "/" + std::to_string(count) + " missing");
+      std::stable_sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      std::string rows;
+      for (const auto& r : all) rows += r.second;
+      if (out == "-") std::fwrite((common + body_cols + rows).data(), 1, common.size() + body_cols.size() + rows.size(), stdout);
+      else write_file_atomic(out, common + body_cols + rows);
+      // summary (the area from the merged header's own ranges is not parsed: recompute from rows)
+      double area = 0;
+      {
+        std::vector<std::string> names = split_csv_simple(body_cols.substr(0, body_cols.size() - 1));
+        bool tau = std::find(names.begin(), names.end(), "tau_l_lo") != names.end();
+        std::size_t ia = static_cast<std::size_t>(std::find(names.begin(), names.end(), tau ? "tau_l_lo" : "phi_lo") - names.begin());
+        for (const auto& r : all) {
+          std::vector<std::string> fl = split_csv_simple(r.second.substr(0, r.second.size() - 1));
+          double a = std::stod(fl[ia + 1]) - std::stod(fl[ia]);
+          if (tau) a *= std::stod(fl[ia + 3]) - std::stod(fl[ia + 2]);
+          area += a;
+        }
+        std::printf("prove-regions --merge: %zu shard files, %zu boxes -> %s\n", merge_inputs.size(), all.size(), out.c_str());
+        if (out != "-") print_summary(body_cols, rows, area, tau);
+      }
+      return 0;
+    }
+
+    // ---- the run ----
+    if (out.empty()) out = std::string("regions_") + (cfg.tau_plane ? "tau" : "phi") +
+                           (cfg.shard_n > 1 ? ".shard" + std::to_string(cfg.shard_i) : "") + ".csv";
+    std::string shard_line = cfg.shard_n > 1 ? "# shard = " + std::to_string(cfg.shard_i) + "/" + std::to_string(cfg.shard_n) + "\n" : "";
+    if (checkpoint.empty()) checkpoint = out == "-" ? "none" : out + ".ckpt";
+    const bool use_ckpt = checkpoint != "none";
+    const std::uint64_t fp = fnv1a(header + shard_line + cols + (cfg.timing ? "timing" : "no-timing"));
+    std::vector<long> cells;
+    const long ncells = cfg.na * cfg.nb;
+    for (long c = cfg.shard_i; c < ncells; c += cfg.shard_n) cells.push_back(c);
+    std::vector<std::string> rows(cells.size());
+    std::vector<char> done(cells.size(), 0);
+    std::vector<long> nboxes(cells.size(), 0);
+    long resumed = use_ckpt ? load_checkpoint(checkpoint, fp, cells, rows, done) : 0;
+    unsigned hw = std::thread::hardware_concurrency();
+    int nt = threads > 0 ? threads : static_cast<int>(hw ? hw : 1);
+    nt = static_cast<int>(std::max<long>(1, std::min<long>(nt, static_cast<long>(cells.size()))));
+    std::vector<std::size_t> todo;
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      if (!done[k]) todo.push_back(k);
+    std::atomic<std::size_t> next{0};
+    std::atomic<long> finished{resumed};
+    std::mutex mu;
+    std::exception_ptr err;
+    std::atomic<bool> failed{false};
+    auto t0 = std::chrono::steady_clock::now();
+    auto worker = [&]() {
+      for (;;) {
+        std::size_t q = next.fetch_add(1);
+        if (q >= todo.size() || failed) return;
+        std::size_t k = todo[q];
+        try {
+          Box b = coarse_box(cfg, cells[k]);
+          Probe pr = probe(centre_constants(P, cfg, b), cfg);
+          std::string r;
+          long nb = 0;
+          refine(P, cfg, cells[k], 0, b, pr, r, nb);
+          std::lock_guard<std::mutex> lk(mu);
+          rows[k] = std::move(r);
+          nboxes[k] = nb;
+          done[k] = 1;
+          ++finished;
+        } catch (...) {
+          std::lock_guard<std::mutex> lk(mu);
+          if (!err) err = std::current_exception();
+          failed = true;
+          return;
+        }
+      }
+    };
+    Progress prog("prove-regions " + plane, static_cast<long>(cells.size()), 1.0, !quiet);
+    if (resumed > 0 && !quiet)
+      std::fprintf(stderr, "prove-regions: resumed %ld of %zu coarse cells from %s\n", resumed, cells.size(), checkpoint.c_str());
+    std::vector<std::thread> pool;
+    for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
+    auto last_ckpt = std::chrono::steady_clock::now();
+    while (finished.load() < static_cast<long>(cells.size()) && !failed) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      prog.update(finished.load());
+      if (use_ckpt && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_ckpt).count() > ckpt_every) {
+        std::lock_guard<std::mutex> lk(mu);
+        write_checkpoint(checkpoint, fp, cells, rows, done);
+        last_ckpt = std::chrono::steady_clock::now();
+      }
+    }
+    for (auto& th : pool) th.join();
+    if (err) {
+      if (use_ckpt) write_checkpoint(checkpoint, fp, cells, rows, done);
+      std::rethrow_exception(err);
+    }
+    prog.finish();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::string body;
+    for (const auto& r : rows) body += r;
+    const std::string text = header + shard_line + cols + body;
+    if (out == "-") {
+      std::fwrite(text.data(), 1, text.size(), stdout);
+    } else {
+      write_file_atomic(out, text);
+      if (use_ckpt) std::remove(checkpoint.c_str());
+    }
+    long computed = 0;
+    for (long v : nboxes) computed += v;
+    FILE* so = out == "-" ? stderr : stdout;
+    std::fprintf(so, "prove-regions --plane %s: %zu coarse cells (%ld resumed), %ld boxes evaluated in %.2f s wall on %d threads: "
+                 "%.2f boxes/s -> %s\n",
+                 plane.c_str(), cells.size(), resumed, computed, wall, nt, wall > 0 ? double(computed) / wall : 0.0, out.c_str());
+    if (out != "-") {
+      double area = total_area;
+      if (cfg.shard_n > 1) {  // a shard covers only its cells
+        area = 0;
+        for (long c : cells) {
+          Box b = coarse_box(cfg, c);
+          area += (b.a_hi - b.a_lo) * (cfg.tau_plane ? (b.b_hi - b.b_lo) : 1.0);
+        }
+      }
+      print_summary(cols, body, area, cfg.tau_plane);
+    }
+    return 0;
+  };
+  return proofs::run(app, argc, argv, [&]() -> int {
+    try {
+      return body();
+    } catch (const std::invalid_argument&) {
+      throw;  // bad input: exit 2
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "prove-regions: internal error: %s\n", e.what());
+      return 1;
+    }
+  });
+}

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# prove-regions (proofs/prove-regions.cpp): a tiny certified tiling, then
+#  1. kill -9 once the first checkpoint exists, resume (other thread count): byte-identical CSV
+#     to an uninterrupted run, the resumed run reports loaded cells, the checkpoint is removed;
+#  2. shards 0/3, 1/3, 2/3 merged (reverse order) with --merge: byte-identical to the full run;
+#     a missing shard is refused;
+#  3. a checkpoint of another run is refused (exit 1);
+#  4. bad input exits 2 with a message naming the parameter.
+# --no-timing writes 0 in the seconds column so that reruns are byte-identical.
+# Usage: bash regions.sh <bin-dir>
+set -u
+BIN="${1:?usage: $0 <bin-dir>}"
+PR="$BIN/prove-regions"
+T="$(mktemp -d)"
+PID=
+trap '[ -n "$PID" ] && kill -9 $PID 2>/dev/null; rm -rf "$T"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+ARGS=(--coarse 5x5 --max-depth 1 --p3-depth 0 --no-timing -q)
+
+"$PR" "${ARGS[@]}" --threads 2 --out "$T/ref.csv" > "$T/ref.out" || fail "reference run failed (exit $?)"
+[ -s "$T/ref.csv" ] || fail "reference output empty"
+grep -q '^cell,depth,tau_l_lo,tau_l_hi,tau_r_lo,tau_r_hi,class,' "$T/ref.csv" || fail "column line missing"
+grep -q '^# tau_l = swept' "$T/ref.csv" || fail "parameter header missing"
+grep -q 'boxes/s' "$T/ref.out" || fail "no throughput line: $(cat "$T/ref.out")"
+grep -q '^freezes ' "$T/ref.out" || fail "no proven freezing box in the tiny run: $(cat "$T/ref.out")"
+grep -q '^attracting_p1 ' "$T/ref.out" || fail "no proven attracting period-1 box in the tiny run: $(cat "$T/ref.out")"
+grep -v '^#' "$T/ref.csv" | grep -q 'nan' && fail "NaN in the output"
+
+# --- kill -9 midway, then resume ---
+"$PR" "${ARGS[@]}" --threads 1 --checkpoint-every 0.05 --out "$T/run.csv" > /dev/null &
+PID=$!
+for i in $(seq 1 600); do
+  [ -s "$T/run.csv.ckpt" ] && grep -q '^cell ' "$T/run.csv.ckpt" && break
+  kill -0 $PID 2>/dev/null || break
+  sleep 0.05
+done
+grep -q '^cell ' "$T/run.csv.ckpt" 2>/dev/null || fail "no checkpoint with a finished cell appeared before the run ended"
+kill -9 $PID 2>/dev/null
+wait $PID 2>/dev/null
+PID=
+[ -e "$T/run.csv" ] && fail "a killed run left an output file (must be atomic)"
+"$PR" --coarse 5x5 --max-depth 1 --p3-depth 0 --no-timing --threads 2 --out "$T/run.csv" > /dev/null 2> "$T/resume.err" ||
+  fail "resumed run failed: $(cat "$T/resume.err")"
+grep -q "resumed [1-9][0-9]* of 25 coarse cells" "$T/resume.err" || fail "resumed run did not load the checkpoint: $(cat "$T/resume.err")"
+cmp -s "$T/ref.csv" "$T/run.csv" || fail "resumed output differs from the uninterrupted run"
+[ -e "$T/run.csv.ckpt" ] && fail "checkpoint not removed after completion"
+
+# --- shards + merge ---
+for i in 0 1 2; do
+  "$PR" "${ARGS[@]}" --shard $i/3 --out "$T/s$i.csv" > /dev/null || fail "shard $i/3 failed"
+  grep -q "^# shard = $i/3" "$T/s$i.csv" || fail "shard line missing in shard $i"
+done
+"$PR" --merge --out "$T/merged.csv" "$T/s2.csv" "$T/s1.csv" "$T/s0.csv" > /dev/null || fail "merge failed"
+cmp -s "$T/ref.csv" "$T/merged.csv" || fail "merged shards differ from the unsharded run"
+"$PR" --merge --out "$T/bad.csv" "$T/s0.csv" "$T/s2.csv" > /dev/null 2> "$T/merge.err"
+[ $? -eq 2 ] || fail "merge with a missing shard did not exit 2"
+grep -q "shard 1/3 missing" "$T/merge.err" || fail "missing-shard message: $(cat "$T/merge.err")"
+
+# --- a checkpoint of another run is refused (exit 1, no output) ---
+printf 'prove-regions checkpoint\nfingerprint 1234\n' > "$T/other.csv.ckpt"
+"$PR" "${ARGS[@]}" --out "$T/other.csv" > /dev/null 2> "$T/other.err"
+[ $? -eq 1 ] || fail "foreign checkpoint did not exit 1"
+grep -q "belongs to another run" "$T/other.err" || fail "foreign checkpoint message: $(cat "$T/other.err")"
+[ -e "$T/other.csv" ] && fail "run with a foreign checkpoint wrote output"
+
+# --- bad input: exit 2, message names the parameter ---
+bad() {
+  local want="$1"; shift
+  "$PR" "$@" --out "$T/x.csv" > /dev/null 2> "$T/err"
+  local rc=$?
+  [ $rc -eq 2 ] || fail "'$*' exited $rc, want 2"
+  grep -q -- "$want" "$T/err" || fail "'$*' message does not name $want: $(cat "$T/err")"
+  [ -e "$T/x.csv" ] && fail "'$*' wrote output"
+  return 0
+}
+bad coarse --coarse 0x4
+bad coarse --coarse abc
+bad max-depth --max-depth 11
+bad p3-depth --p3-depth 11
+bad tau-l --tau-l-lo 5 --tau-l-hi 2
+bad shard --shard 3/3
+bad w0 --w0 0.1
+bad periods --periods 0,3
+bad plane --plane xyz
+bad phi-lo --phi-lo 1 --phi-hi 0 --plane phi
+bad theta-reset --theta-reset 0.2
+echo "regions.sh: all checks passed"

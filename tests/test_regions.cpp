@@ -1,0 +1,212 @@
+// Certified parameter regions (proofs/prove-regions.cpp, ParamBox proofs of fog/rigorous/cascade.hpp)
+// checked against an INDEPENDENT computation: the double-precision first-crossing step map of
+// fog_explore (fog::step / fog::iterate: a grid march with bracketed Newton, not the interval
+// code) at random interior parameter points of the certified boxes.
+//   * every box of a small prove-regions tiling classified "attracting_pP": the walk from w0
+//     converges (|w_n - w_{n-P}| < 1e-9 after 6000 steps, multiplier ~0.96 -> error ~1e-100) to an orbit of
+//     period dividing P whose multiplier prod f'(x_i) lies in the certified enclosure and |.| < 1
+//     (double tolerance 1e-9 on the enclosure ends, far above the double error of prod f');
+//   * every "freezes" box: the double walk from w0 freezes at every sample point;
+//   * direct ParamBox proofs (period 1 and period 3): the double orbit at random interior points
+//     lies in the proven x boxes, its multiplier in the enclosure;
+//   * a box straddling the freezing boundary (double: one sample point walks for 2000 steps, one
+//     freezes) is not proven to freeze.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fog/rigorous/cascade.hpp"
+#include "fog/step_map.hpp"
+
+namespace {
+
+using namespace fog;
+
+IPConstants<double> at(double tl, double tr) {
+  IPParams p;  // phi = -pi/2, theta_reset = -0.1, m = 70: the Fig. 14 plane
+  IPRaw<double> r = ip_raw<double>(p);
+  r.tau_l = tl;
+  r.tau_r = tr;
+  return ip_constants(r);
+}
+
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::string cur;
+  bool q = false;
+  for (char ch : line) {
+    if (ch == '"') q = !q;
+    else if (ch == ',' && !q) {
+      f.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  f.push_back(cur);
+  return f;
+}
+
+double hexd(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
+
+TEST(Regions, TilingClaimsHoldAtRandomInteriorPoints) {
+  const std::string out = ::testing::TempDir() + "regions_test.csv";
+  const std::string cmd = std::string(FOG_BIN_DIR) + "/prove-regions --coarse 4x4 --max-depth 1 --p3-depth 0 --no-timing -q --threads 2 --out " +
+                          out + " > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(out);
+  ASSERT_TRUE(in.good());
+  std::string line;
+  std::vector<std::string> cols;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (cols.empty()) cols = fields(line);
+    else rows.push_back(fields(line));
+  }
+  auto col = [&](const char* n) {
+    for (std::size_t i = 0; i < cols.size(); ++i)
+      if (cols[i] == n) return i;
+    ADD_FAILURE() << "column " << n;
+    return std::size_t(0);
+  };
+  const std::size_t ic = col("class"), ial = col("tau_l_lo_hex"), iml = col("multiplier_lo"), imh = col("multiplier_hi"),
+                    ip = col("attr_period");
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> u(0.02, 0.98);
+  int n_attr = 0, n_freeze = 0, converged = 0, samples_attr = 0;
+  for (const auto& r : rows) {
+    const double a0 = hexd(r[ial]), a1 = hexd(r[ial + 1]), b0 = hexd(r[ial + 2]), b1 = hexd(r[ial + 3]);
+    if (r[ic].rfind("attracting_p", 0) == 0) {
+      ++n_attr;
+      const int P = std::stoi(r[ip]);
+      const double mlo = hexd(r[iml]), mhi = hexd(r[imh]);
+      EXPECT_LT(mhi, 1.0);
+      EXPECT_GT(mlo, -1.0);
+      for (int s = 0; s < 3; ++s) {
+        const double tl = a0 + (a1 - a0) * u(rng), tr = b0 + (b1 - b0) * u(rng);
+        IPConstants<double> c = at(tl, tr);
+        Orbit o = iterate(c, -0.4, 6000);
+        ++samples_attr;
+        if (o.end != OrbitEnd::completed) continue;  // another basin: not a contradiction
+        const std::size_t N = o.w.size() - 1;
+        if (std::fabs(o.w[N] - o.w[N - static_cast<std::size_t>(P)]) > 1e-9) continue;
+        ++converged;
+        double mult = 1;
+        for (int i = 0; i < P; ++i) mult *= o.df_dw[o.df_dw.size() - 1 - static_cast<std::size_t>(i)];
+        EXPECT_GE(mult, mlo - 1e-9) << "tau_l=" << tl << " tau_r=" << tr;
+        EXPECT_LE(mult, mhi + 1e-9) << "tau_l=" << tl << " tau_r=" << tr;
+        EXPECT_LT(std::fabs(mult), 1.0);
+      }
+    } else if (r[ic] == "freezes") {
+      ++n_freeze;
+      for (int s = 0; s < 3; ++s) {
+        const double tl = a0 + (a1 - a0) * u(rng), tr = b0 + (b1 - b0) * u(rng);
+        Orbit o = iterate(at(tl, tr), -0.4, 2000);
+        EXPECT_EQ(o.end, OrbitEnd::freeze) << "tau_l=" << tl << " tau_r=" << tr;
+      }
+    }
+  }
+  // the tiny tiling has both kinds (measured: see the report); the claims must have been exercised
+  EXPECT_GT(n_attr, 0);
+  EXPECT_GT(n_freeze, 0);
+  EXPECT_GE(converged, (samples_attr * 4) / 5) << "most sample points of attracting boxes converge from w0";
+  std::remove(out.c_str());
+}
+
+TEST(Regions, AttractingBoxEnclosesTheOrbitOfEveryParameter) {
+  // box [1, 1.5] x [45, 47.5] (period-1 attractor; proven by the tau mean-value form)
+  rigorous::ParamBox pb;
+  pb.tau_l = rigorous::ParamBounds{1.0, 1.5};
+  pb.tau_r = rigorous::ParamBounds{45.0, 47.5};
+  Orbit oc = iterate(at(1.25, 46.25), -0.4, 6000);
+  ASSERT_EQ(oc.end, OrbitEnd::completed);
+  rigorous::KrawczykOptions ko;
+  ko.params = pb;
+  IPParams P;
+  auto pr = rigorous::prove_periodic_orbit<rigorous::IntervalD>(P, {rigorous::IntervalD(oc.w.back())}, ko);
+  ASSERT_EQ(pr.status, rigorous::CascadeStatus::verified) << pr.reason;
+  EXPECT_TRUE(pr.attracting);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int s = 0; s < 8; ++s) {
+    const double tl = 1.0 + 0.5 * u(rng), tr = 45.0 + 2.5 * u(rng);
+    Orbit o = iterate(at(tl, tr), -0.4, 6000);
+    ASSERT_EQ(o.end, OrbitEnd::completed);
+    const double x = o.w.back();
+    EXPECT_LT(std::fabs(o.w[o.w.size() - 2] - x), 1e-12);
+    EXPECT_GE(x, pr.x[0].lower()) << "fixed point at tau_l=" << tl << " tau_r=" << tr << " outside the proven box";
+    EXPECT_LE(x, pr.x[0].upper()) << "fixed point at tau_l=" << tl << " tau_r=" << tr << " outside the proven box";
+    EXPECT_GE(o.df_dw.back(), pr.multiplier.lower() - 1e-9);
+    EXPECT_LE(o.df_dw.back(), pr.multiplier.upper() + 1e-9);
+  }
+}
+
+TEST(Regions, Period3BoxEnclosesTheOrbitOfEveryParameter) {
+  // box [5, 5.001] x [35, 35.005] near the paper's default (tau_l = 5, tau_r = 35): attracting
+  // period-3 orbit proven over the whole box (box size: the largest that proves, measured)
+  rigorous::ParamBox pb;
+  pb.tau_l = rigorous::ParamBounds{5.0, 5.001};
+  pb.tau_r = rigorous::ParamBounds{35.0, 35.005};
+  Orbit oc = iterate(at(5.0005, 35.0025), -0.4, 4000);
+  ASSERT_EQ(oc.end, OrbitEnd::completed);
+  std::vector<double> g(oc.w.end() - 3, oc.w.end());
+  std::rotate(g.begin(), std::min_element(g.begin(), g.end()), g.end());
+  rigorous::KrawczykOptions ko;
+  ko.params = pb;
+  IPParams P;
+  std::vector<rigorous::IntervalD> xg;
+  for (double v : g) xg.push_back(rigorous::IntervalD(v));
+  auto pr = rigorous::prove_periodic_orbit<rigorous::IntervalD>(P, xg, ko);
+  ASSERT_EQ(pr.status, rigorous::CascadeStatus::verified) << pr.reason;
+  EXPECT_TRUE(pr.minimal_period);
+  EXPECT_TRUE(pr.attracting);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int s = 0; s < 6; ++s) {
+    const double tl = 5.0 + 0.001 * u(rng), tr = 35.0 + 0.005 * u(rng);
+    Orbit o = iterate(at(tl, tr), -0.4, 4000);
+    ASSERT_EQ(o.end, OrbitEnd::completed);
+    const std::size_t N = o.w.size() - 1;
+    EXPECT_LT(std::fabs(o.w[N] - o.w[N - 3]), 1e-12);
+    EXPECT_GT(std::fabs(o.w[N] - o.w[N - 1]), 1e-3) << "least period 3";
+    double mult = 1;
+    for (int i = 0; i < 3; ++i) {
+      const double x = o.w[N - static_cast<std::size_t>(i)];
+      bool in = false;
+      for (const auto& b : pr.x) in = in || (b.lower() <= x && x <= b.upper());
+      EXPECT_TRUE(in) << "orbit point " << x << " at tau_l=" << tl << " tau_r=" << tr << " outside the proven boxes";
+      mult *= o.df_dw[o.df_dw.size() - 1 - static_cast<std::size_t>(i)];
+    }
+    EXPECT_GE(mult, pr.multiplier.lower() - 1e-9);
+    EXPECT_LE(mult, pr.multiplier.upper() + 1e-9);
+  }
+}
+
+TEST(Regions, BoxStraddlingTheFreezingBoundaryIsNotCertifiedToFreeze) {
+  // tau_r in [20, 21]; tau_l in [3, 5]: the double walk from w0 = -0.4 walks at tau_l = 3 and
+  // freezes at tau_l = 5 (checked here first).
+  Orbit walk = iterate(at(3.0, 20.5), -0.4, 2000), frz = iterate(at(5.0, 20.5), -0.4, 2000);
+  ASSERT_EQ(walk.end, OrbitEnd::completed);
+  ASSERT_EQ(frz.end, OrbitEnd::freeze);
+  rigorous::ParamBox pb;
+  pb.tau_l = rigorous::ParamBounds{3.0, 5.0};
+  pb.tau_r = rigorous::ParamBounds{20.0, 21.0};
+  IPParams P;
+  rigorous::FreezeProof fp = rigorous::prove_freeze(P, pb, -0.4, 60);
+  EXPECT_NE(fp.status, rigorous::CascadeStatus::verified) << fp.reason;
+  // its freezing half alone is provable (so the test above can fail for the right reason)
+  pb.tau_l = rigorous::ParamBounds{4.75, 5.0};
+  pb.tau_r = rigorous::ParamBounds{20.0, 20.625};
+  EXPECT_EQ(rigorous::prove_freeze(P, pb, -0.4, 60).status, rigorous::CascadeStatus::verified);
+}
+
+}  // namespace
