@@ -314,6 +314,30 @@ def expected(D):
     E["thm.count"] = n
     if hs:
         E["thm.hs_scan_accepted"] = sum(1 for k, v in checks.items() if k.startswith("certificates/horseshoe_phi/") and v == "0")
+    # certified parameter regions (prove-regions CSVs), recomputed here from the rows
+    for plane in ("tau", "phi"):
+        rp = os.path.join(D, "regions_%s.csv" % plane)
+        if not os.path.exists(rp):
+            continue
+        h, c = cols(rp)
+        n = len(c["class"])
+        if plane == "tau":
+            sz = [(float(c["tau_l_hi"][i]) - float(c["tau_l_lo"][i])) * (float(c["tau_r_hi"][i]) - float(c["tau_r_lo"][i])) for i in range(n)]
+        else:
+            sz = [float(c["phi_hi"][i]) - float(c["phi_lo"][i]) for i in range(n)]
+        tot = sum(sz) or 1.0
+        E["regions.%s.boxes" % plane] = n
+        for k in set(c["class"]):
+            E["regions.%s.%s.boxes" % (plane, k)] = sum(1 for x in c["class"] if x == k)
+            E["regions.%s.%s.fraction" % (plane, k)] = sum(sz[i] for i in range(n) if c["class"][i] == k) / tot
+        if plane == "tau":
+            p3 = [i for i in range(n) if c["period3"][i] == "1" or c["class"][i] == "attracting_p3"]
+            E["regions.tau.p3_fraction"] = sum(sz[i] for i in p3) / tot
+            if p3:
+                E["regions.tau.p3_tl_lo"] = min(float(c["tau_l_lo"][i]) for i in p3)
+                E["regions.tau.p3_tl_hi"] = max(float(c["tau_l_hi"][i]) for i in p3)
+                E["regions.tau.p3_tr_lo"] = min(float(c["tau_r_lo"][i]) for i in p3)
+                E["regions.tau.p3_tr_hi"] = max(float(c["tau_r_hi"][i]) for i in p3)
     # sensitivity
     dm = []
     for vd in sorted(glob.glob(os.path.join(D, "sens", "*"))):

@@ -121,12 +121,12 @@ proof() {
 if [ $QUICK -eq 1 ]; then
   N_TL=31; N_TR=41; F9_STEPS=600; F10_W=301; F14=41; T1=9
   SENS_BIF=321; SENS_W=251; HS_PHIS=$(seq -2.2 0.1 -0.6); CASCADE=(--levels 3 --no-chaos)
-  CERT_H=0.025; CERT_PHIS="-pi/2"
+  CERT_H=0.025; CERT_PHIS="-pi/2"; REGIONS=(--quick)
   SENS_M="60 70 80"
 else
   N_TL=121; N_TR=161; F9_STEPS=2000; F10_W=901; F14=81; T1=21
   SENS_BIF=1601; SENS_W=1001; HS_PHIS=$(seq -2.2 0.02 -0.6); CASCADE=()
-  CERT_H=0.01; CERT_PHIS="-2 -pi/2 -1.37 -1"
+  CERT_H=0.01; CERT_PHIS="-2 -pi/2 -1.37 -1"; REGIONS=()
   SENS_M="60 65 70 75 80"
 fi
 echo "sens_m = $SENS_M" >> "$OUT/run_info.txt"
@@ -155,6 +155,10 @@ else
   echo "[make_all] proof    prove-cascade                      not available (proofs/data/cascade_guess.json missing)"
   echo "prove-cascade,proof,not_available,,0" >> "$STATUS"
 fi
+# certified parameter regions: every box of the (tau_l, tau_r) plane of Fig. 14 and of the phi axis
+# of Fig. 9 classified by what is proven for every parameter in it (prove-regions; CSV, not JSON)
+proof prove-regions-tau prove-regions --plane tau "${REGIONS[@]}" --out "$OUT/regions_tau.csv" --checkpoint none --quiet
+proof prove-regions-phi prove-regions --plane phi "${REGIONS[@]}" --out "$OUT/regions_phi.csv" --checkpoint none --quiet
 # entropy over phi: prove-horseshoe at each phi of a grid (a failed search is "no bound", not an error)
 if [ -x "$BIN/prove-horseshoe" ]; then
   printf '[make_all] %-8s %-34s ' proof "prove-horseshoe over phi"
@@ -283,6 +287,9 @@ plot plot_fig14 plot_fig14.py "$OUT/fig14_period3.csv" "$FG/fig14_period3.png"
 for what in lyapunov entropy certified sensitivity; do
   plot "plot_$what" plot_extra.py "$what" --dir "$OUT"
 done
+if [ -f "$OUT/regions_tau.csv" ] && [ -f "$OUT/regions_phi.csv" ]; then
+  plot plot_regions plot_regions.py --csv "$OUT/regions_tau.csv" --csv "$OUT/regions_phi.csv" --out "$FG"
+fi
 set +e
 "$PY" "$HERE/plot_extra.py" batch --dpi 110 "$BATCH" 2> "$OUT/logs/plots.log"
 rc=$?

@@ -36,6 +36,28 @@ def read_csv(path):
     return params, list(csv.DictReader(lines))
 
 
+def regions_summary(path):
+    """Class -> (boxes, area fraction) of a prove-regions CSV, plus the hull of the boxes with a proven
+    period-3 orbit (tau plane) and the plane's parameters."""
+    P, rows = read_csv(path)
+    tau = "tau_l_lo" in (rows[0] if rows else {})
+    def size(r):
+        if tau:
+            return (float(r["tau_l_hi"]) - float(r["tau_l_lo"])) * (float(r["tau_r_hi"]) - float(r["tau_r_lo"]))
+        return float(r["phi_hi"]) - float(r["phi_lo"])
+    tot = sum(size(r) for r in rows) or 1.0
+    cls = {}
+    for r in rows:
+        n, a = cls.get(r["class"], (0, 0.0))
+        cls[r["class"]] = (n + 1, a + size(r) / tot)
+    p3 = [r for r in rows if r.get("period3") == "1" or r["class"] == "attracting_p3"]
+    hull = None
+    if tau and p3:
+        hull = (min(float(r["tau_l_lo"]) for r in p3), max(float(r["tau_l_hi"]) for r in p3),
+                min(float(r["tau_r_lo"]) for r in p3), max(float(r["tau_r_hi"]) for r in p3))
+    return P, rows, cls, sum(size(r) for r in p3) / tot, hull
+
+
 def hexf(s):
     s = str(s)
     return float.fromhex(s) if "0x" in s else float(s)
@@ -482,6 +504,37 @@ def main():
                  N("certified.mbox_decided", len(mf) + len(ms)), N("certified.mbox_boxes", len(mb)), N("certified.mbox_step_min", min(-b[2] for b in ms) if ms else None, "%.2f")))
     else:
         w("- `prove-step` not available in this run.\n")
+
+    # ---------------------------------------------------------- certified parameter regions
+    w("\n## New: certified parameter regions (Fig. 14 plane and Fig. 9 axis)\n")
+    if have("regions_tau.csv") and have("regions_phi.csv"):
+        for plane, figname, what in (("tau", "regions_tau", "the (tau_l, tau_r) plane of Fig. 14 (phi = -pi/2, w0 = -0.4 rad/s)"),
+                                     ("phi", "regions_phi", "the phi axis of Fig. 9 (tau_l = 5 N m, tau_r = 35 N, w0 = -0.433 rad/s)")):
+            P, rows, cls, p3_area, hull = regions_summary(os.path.join(D, "%s.csv" % figname))
+            fig("figures/%s.png" % figname, figname, "`prove-regions --plane %s`: %s tiled into parameter boxes (coarse grid %s, refinement depth %s); each colour "
+                "is PROVEN for every parameter in the box (outward-rounded interval arithmetic: Krawczyk with parameter boxes and a centred form, verified steps, "
+                "horseshoes); grey: undecided. theta_reset = -0.1 rad, m = 70 kg." % (plane, what, P.get("coarse", "?"), P.get("max_depth", "?")))
+            order = sorted(cls, key=lambda c: -cls[c][1])
+            w("- %s: %s boxes; %s.\n" % (what, N("regions.%s.boxes" % plane, len(rows)),
+                                         "; ".join("%s %s boxes, %s of the %s" % (c, N("regions.%s.%s.boxes" % (plane, c), cls[c][0]),
+                                                                                 N("regions.%s.%s.fraction" % (plane, c), cls[c][1], "%.4f"),
+                                                                                 "area" if plane == "tau" else "length") for c in order)))
+            if plane == "tau":
+                if hull:
+                    w("- A period-3 orbit is proven on %s of the plane's area, all inside tau_l in [%s, %s] N m, tau_r in [%s, %s] N (attracting on the "
+                      "`attracting_p3` boxes); the numerical Fig. 14 grid above has stable period-3 points on a thin diagonal band, of which only the "
+                      "patch around the paper's (5, 35) is certified here: period-3 proofs need boxes of about 0.004 N m x 0.02 N because the orbit "
+                      "passes close to the freezing boundary, and the refinement spends that depth only where the box centre's attractor has period 3. "
+                      "The undecided band between the walking (period-1) and freezing regions holds walks that freeze only after many steps on an "
+                      "expanding map (|f'| ~ 20), where interval images of these box sizes blow up.\n"
+                      % (N("regions.tau.p3_fraction", p3_area, "%.5f"), N("regions.tau.p3_tl_lo", hull[0], "%.4f"), N("regions.tau.p3_tl_hi", hull[1], "%.4f"),
+                         N("regions.tau.p3_tr_lo", hull[2], "%.3f"), N("regions.tau.p3_tr_hi", hull[3], "%.3f")))
+                else:
+                    w("- No period-3 orbit proven on this tiling (quick grids are too coarse for period-3 proofs).\n")
+        w("- The region CSVs record the exact hex endpoints of every box with its proven facts; they are re-derivable by re-running `prove-regions` "
+          "(deterministic; `--shard i/N` + `--merge` for clusters) but are not re-checked by the independent certificate checker.\n")
+    else:
+        w("- `prove-regions` not available in this run.\n")
 
     # ---------------------------------------------------------- theorems
     w("\n## Theorems proven (with certificates)\n")
