@@ -16,17 +16,13 @@
 #include <sstream>
 #include <sys/stat.h>
 
+#include "common/walk_run.hpp"
 #include "fog/io.hpp"
 #include "fog/simulate.hpp"
 
 using namespace fog;
 
 namespace {
-std::string row(const std::vector<double>& v) {
-  std::string s;
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + fmt_double(v[i]);
-  return s;
-}
 BipedParams fig5_params(SwingAngle sw, HipAngleRule hr, ForcingClock ck) {
   BipedParams p;
   p.ip.tau_l = "2.3";
@@ -54,7 +50,7 @@ int main(int argc, char** argv) {
   app.add_option("--t-end", t_end, "simulation end, s")->capture_default_str();
   app.add_option("--dt", dt, "sample spacing, s")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  try {
+  return experiments::run_experiment("fig05_biped", [&] {
     ::mkdir(out.c_str(), 0755);
     const BipedState<double> x0 = {0.1, -0.1, -0.6, 2.0};
     SimOptions so;
@@ -71,21 +67,8 @@ int main(int argc, char** argv) {
     pl.push_back({"method", "integrator (dopri5 dense output + RKF78 event location)"});
     pl.push_back({"rtol", fmt_double(so.rtol)});
     pl.push_back({"atol", fmt_double(so.atol)});
-    pl.push_back({"t_end", fmt_double(t_end)});
-    pl.push_back({"dt", fmt_double(dt)});
-    pl.push_back({"end", to_string(r.end)});
-    pl.push_back({"walking_time", fmt_double(r.walking_time)});
-    pl.push_back({"t_final", fmt_double(r.t_final)});
-    pl.push_back({"heel_strikes", std::to_string(r.heel_strikes())});
-    std::ostringstream ts;
-    ts << csv_param_header("fig05_biped", pl) << "t,theta1,theta2,omega1,omega2\n";
-    for (size_t i = 0; i < r.t.size(); ++i) ts << fmt_double(r.t[i]) << "," << row(r.x[i]) << "\n";
-    write_file_atomic(out + "/fig05_biped.csv", ts.str());
-    std::ostringstream ev;
-    ev << csv_param_header("fig05_biped events", pl)
-       << "t,kind,theta1_before,theta2_before,omega1_before,omega2_before,theta1_after,theta2_after,omega1_after,omega2_after\n";
-    for (auto& e : r.events) ev << fmt_double(e.t) << "," << e.kind << "," << row(e.before) << "," << row(e.after) << "\n";
-    write_file_atomic(out + "/fig05_biped_events.csv", ev.str());
+    experiments::add_run_summary(pl, t_end, dt, r);
+    experiments::write_run_csvs(out, "fig05_biped", pl, r, {"theta1", "theta2", "omega1", "omega2"});
 
     std::ostringstream rd;
     ParamList base = param_list(fig5_params(SwingAngle::inertial, HipAngleRule::twice_step, ForcingClock::per_step));
@@ -117,12 +100,5 @@ int main(int argc, char** argv) {
           }
     write_file_atomic(out + "/fig05_readings.csv", rd.str());
     std::printf("wrote %s/fig05_biped.csv, %s/fig05_biped_events.csv, %s/fig05_readings.csv\n", out.c_str(), out.c_str(), out.c_str());
-  } catch (const std::invalid_argument& e) {  // ParamError and unparsable numbers
-    std::fprintf(stderr, "fig05_biped: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fig05_biped: failed: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  });
 }

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <sys/stat.h>
 
+#include "common/landscape_run.hpp"
 #include "fog/bvp.hpp"
 #include "fog/io.hpp"
 #include "fog/sweep.hpp"
@@ -30,12 +31,7 @@ int main(int argc, char** argv) {
   int threads = 0;
   bool quiet = false;
   app.add_option("--out", out, "output directory")->capture_default_str();
-  app.add_option("--n-tau-l", job.grid.n_tau_l, "tau_l values")->capture_default_str();
-  app.add_option("--n-tau-r", job.grid.n_tau_r, "tau_r values")->capture_default_str();
-  app.add_option("--tau-l-min", job.grid.tau_l_min, "N m")->capture_default_str();
-  app.add_option("--tau-l-max", job.grid.tau_l_max, "N m ([reading])")->capture_default_str();
-  app.add_option("--tau-r-min", job.grid.tau_r_min, "N")->capture_default_str();
-  app.add_option("--tau-r-max", job.grid.tau_r_max, "N ([reading])")->capture_default_str();
+  experiments::add_landscape_grid_flags(app, job.grid);
   app.add_option("--rk-step", job.hybrid.h, "RK4 step of the hybrid shooting, s")->capture_default_str();
   app.add_option("--threads", threads, "worker threads (0 = all cores)")->capture_default_str();
   app.add_option("--clock", clock, "forcing clock of panel A (panel B: per_step; a strike inside [0, 0.5] is rare)")
@@ -49,7 +45,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"inertial", "relative"}));
   app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   CLI11_PARSE(app, argc, argv);
-  try {
+  return experiments::run_landscape("fig06_biped_landscapes", [&] {
     ::mkdir(out.c_str(), 0755);
     job.p.ip.phi = "-pi/2";
     job.p.ip.theta_reset = "-0.1";
@@ -57,28 +53,8 @@ int main(int argc, char** argv) {
     job.p.swing = parse_swing_angle(swing);
     job.walking.x0 = {0.1, -0.1, -0.6, 1.0};
     job.walking.reset_factor = parse_reset_factor(rf);
-    if (threads < 0 || threads > 4096) throw ParamError("threads", "[0, 4096]", std::to_string(threads));
-    auto run = [&](sweep::SweepSpec s, const std::string& path) {
-      s.output = path;
-      s.threads = threads;
-      s.progress = !quiet;
-      sweep::SweepReport r = sweep::run_sweep(s);
-      std::fprintf(stderr, "%s: %ld points (%ld resumed) in %.2f s on %d threads\n", path.c_str(), r.total, r.resumed,
-                   r.seconds, r.threads);
-    };
-    for (const char* ck : {"per_step", "global"}) {
-      if (clock != "both" && clock != ck) continue;
-      job.p.ip.clock = parse_forcing_clock(ck);
-      run(walking_time_sweep(job), out + "/fig06A_walking_time_" + ck + ".csv");
-    }
+    experiments::run_walking_panels(job, clock, out + "/fig06A_walking_time_", threads, quiet);
     job.p.ip.clock = ForcingClock::per_step;
-    run(speed_diff_sweep(job), out + "/fig06B_speed_diff.csv");
-  } catch (const ParamError& e) {
-    std::fprintf(stderr, "fig06_biped_landscapes: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fig06_biped_landscapes: failed: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    experiments::run_landscape_sweep(speed_diff_sweep(job), out + "/fig06B_speed_diff.csv", threads, quiet);
+  });
 }

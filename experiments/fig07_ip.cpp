@@ -14,17 +14,13 @@
 #include <sstream>
 #include <sys/stat.h>
 
+#include "common/walk_run.hpp"
 #include "fog/io.hpp"
 #include "fog/simulate.hpp"
 
 using namespace fog;
 
 namespace {
-std::string row(const std::vector<double>& v) {
-  std::string s;
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + fmt_double(v[i]);
-  return s;
-}
 IPParams fig7_params(const std::string& m, ForcingClock clock) {
   IPParams p;
   p.tau_l = "2";
@@ -51,7 +47,7 @@ int main(int argc, char** argv) {
   app.add_option("--t-end", t_end, "simulation end, s")->capture_default_str();
   app.add_option("--dt", dt, "sample spacing, s")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  try {
+  return experiments::run_experiment("fig07_ip", [&] {
     ::mkdir(out.c_str(), 0755);
     const double theta0 = 0.1, omega0 = -1.0;
     SimOptions so;
@@ -66,20 +62,8 @@ int main(int argc, char** argv) {
     pl.push_back({"omega0", fmt_double(omega0)});
     pl.push_back({"reset_factor", rf});
     pl.push_back({"method", "closed-form"});
-    pl.push_back({"t_end", fmt_double(t_end)});
-    pl.push_back({"dt", fmt_double(dt)});
-    pl.push_back({"end", to_string(r.end)});
-    pl.push_back({"walking_time", fmt_double(r.walking_time)});
-    pl.push_back({"t_final", fmt_double(r.t_final)});
-    pl.push_back({"heel_strikes", std::to_string(r.heel_strikes())});
-    std::ostringstream ts;
-    ts << csv_param_header("fig07_ip", pl) << "t,theta,omega\n";
-    for (size_t i = 0; i < r.t.size(); ++i) ts << fmt_double(r.t[i]) << "," << row(r.x[i]) << "\n";
-    write_file_atomic(out + "/fig07_ip.csv", ts.str());
-    std::ostringstream ev;
-    ev << csv_param_header("fig07_ip events", pl) << "t,kind,theta_before,omega_before,theta_after,omega_after\n";
-    for (auto& e : r.events) ev << fmt_double(e.t) << "," << e.kind << "," << row(e.before) << "," << row(e.after) << "\n";
-    write_file_atomic(out + "/fig07_ip_events.csv", ev.str());
+    experiments::add_run_summary(pl, t_end, dt, r);
+    experiments::write_run_csvs(out, "fig07_ip", pl, r, {"theta", "omega"});
 
     // every reading, both methods
     std::ostringstream rd;
@@ -116,12 +100,5 @@ int main(int argc, char** argv) {
         }
     write_file_atomic(out + "/fig07_readings.csv", rd.str());
     std::printf("wrote %s/fig07_ip.csv, %s/fig07_ip_events.csv, %s/fig07_readings.csv\n", out.c_str(), out.c_str(), out.c_str());
-  } catch (const std::invalid_argument& e) {  // ParamError and unparsable numbers
-    std::fprintf(stderr, "fig07_ip: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fig07_ip: failed: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  });
 }

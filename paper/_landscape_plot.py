@@ -85,3 +85,24 @@ def speed_panel(ax, path, fig, flag_col, flag_pred, flag_label):
     ax.set_xlabel(r"$\tau_l$ (N m)")
     ax.set_ylabel(r"$\tau_r$ (N)")
     return meta
+
+
+def landscape_main(doc, fig, stem, model, flag_col, flag_pred, flag_label, b_title):
+    """The whole figure script: --dir/--png flags, one walking-time panel per clock whose CSV
+    <dir>/<fig>A_walking_time_<clock>.csv exists, then the speed-difference panel of <dir>/<fig>B_speed_diff.csv."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--dir", default="out")
+    ap.add_argument("--png", default=None)
+    a = ap.parse_args()
+    png = a.png or os.path.join(a.dir, f"{stem}.png")
+    clocks = [c for c in ("per_step", "global") if os.path.exists(os.path.join(a.dir, f"{fig}A_walking_time_{c}.csv"))]
+    n = len(clocks) + 1
+    f, axes = plt.subplots(1, n, figsize=(5.2 * n, 4.4))
+    for ax, c in zip(axes, clocks):
+        walking_panel(ax, os.path.join(a.dir, f"{fig}A_walking_time_{c}.csv"),
+                      f"(A) {model} walking time in 10 s, {c} clock\n(//: froze in the window, xx: fell over)", f)
+    speed_panel(axes[-1], os.path.join(a.dir, f"{fig}B_speed_diff.csv"), f, flag_col, flag_pred, flag_label)
+    axes[-1].set_title(b_title)
+    f.tight_layout()
+    f.savefig(png, dpi=130)
+    print(png)

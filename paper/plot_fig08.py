@@ -8,32 +8,17 @@ usage: plot_fig08.py [--dir out] [--png out/fig08_ip_landscapes.png]
     zero contour bold (speed loss to its right: higher tau_l, lower tau_r), points where the BVP solution
     moves backwards at some time (omega >= 0, "not monotone") dotted.
 """
-import argparse
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from _landscape_plot import plt, speed_panel, walking_panel  # noqa: E402
+from _landscape_plot import landscape_main  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--dir", default="out")
-    ap.add_argument("--png", default=None)
-    a = ap.parse_args()
-    png = a.png or os.path.join(a.dir, "fig08_ip_landscapes.png")
-    clocks = [c for c in ("per_step", "global") if os.path.exists(os.path.join(a.dir, f"fig08A_walking_time_{c}.csv"))]
-    n = len(clocks) + 1
-    fig, axes = plt.subplots(1, n, figsize=(5.2 * n, 4.4))
-    for ax, c in zip(axes, clocks):
-        walking_panel(ax, os.path.join(a.dir, f"fig08A_walking_time_{c}.csv"),
-                      f"(A) IP walking time in 10 s, {c} clock\n(//: froze in the window, xx: fell over)", fig)
-    speed_panel(axes[-1], os.path.join(a.dir, "fig08B_speed_diff.csv"), fig, "monotone", lambda v: v == "0",
-                "solution not monotone (omega >= 0 somewhere)")
-    axes[-1].set_title("(B) IP BVP speed difference\n" r"$\theta(0)=0,\ \theta(0.5)=-0.1,\ \phi=-\pi/2$")
-    fig.tight_layout()
-    fig.savefig(png, dpi=130)
-    print(png)
+    landscape_main(__doc__, "fig08", "fig08_ip_landscapes", "IP", "monotone", lambda v: v == "0",
+                   "solution not monotone (omega >= 0 somewhere)",
+                   "(B) IP BVP speed difference\n" r"$\theta(0)=0,\ \theta(0.5)=-0.1,\ \phi=-\pi/2$")
 
 
 if __name__ == "__main__":

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "common/fd_newton.hpp"
 #include "fog/rigorous/cascade.hpp"
 
 using namespace fog;
@@ -107,43 +108,8 @@ std::vector<mp> residual(RefModel& R, const std::vector<mp>& X) {
 // Newton with a forward-difference Jacobian and Gaussian elimination (partial pivoting).
 std::vector<mp> reference_period_doubling(std::vector<mp> X) {
   RefModel R;
-  const std::size_t n = X.size();
-  const mp h("1e-35");
-  for (int it = 0; it < 30; ++it) {
-    std::vector<mp> G = residual(R, X);
-    std::vector<std::vector<mp>> J(n, std::vector<mp>(n));
-    for (std::size_t j = 0; j < n; ++j) {
-      std::vector<mp> Xh = X;
-      Xh[j] += h;
-      std::vector<mp> Gh = residual(R, Xh);
-      for (std::size_t i = 0; i < n; ++i) J[i][j] = (Gh[i] - G[i]) / h;
-    }
-    std::vector<mp> r(n);
-    for (std::size_t i = 0; i < n; ++i) r[i] = -G[i];
-    for (std::size_t k = 0; k < n; ++k) {
-      std::size_t piv = k;
-      for (std::size_t i = k + 1; i < n; ++i)
-        if (abs(J[i][k]) > abs(J[piv][k])) piv = i;
-      std::swap(J[k], J[piv]);
-      std::swap(r[k], r[piv]);
-      for (std::size_t i = k + 1; i < n; ++i) {
-        mp l = J[i][k] / J[k][k];
-        for (std::size_t j = k; j < n; ++j) J[i][j] -= l * J[k][j];
-        r[i] -= l * r[k];
-      }
-    }
-    std::vector<mp> d(n);
-    mp nrm = 0;
-    for (std::size_t k = n; k-- > 0;) {
-      mp s = r[k];
-      for (std::size_t j = k + 1; j < n; ++j) s -= J[k][j] * d[j];
-      d[k] = s / J[k][k];
-      nrm = std::max(nrm, abs(d[k]));
-    }
-    for (std::size_t i = 0; i < n; ++i) X[i] += d[i];
-    if (nrm < mp("1e-45")) return X;
-  }
-  throw std::runtime_error("reference Newton did not converge");
+  return test::fd_newton([&R](const std::vector<mp>& Y) { return residual(R, Y); }, std::move(X), mp("1e-35"), mp("1e-45"),
+                         30);
 }
 
 json guess_file() {

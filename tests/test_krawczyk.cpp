@@ -10,45 +10,16 @@
 #include <boost/multiprecision/mpfr.hpp>
 #include <cmath>
 
+#include "common/mp_math.hpp"
 #include "fog/ip_model.hpp"
 #include "fog/rigorous/krawczyk.hpp"
 #include "fog/step_map.hpp"
 
 namespace {
-// A fixed-precision mpfr type private to this test (61 decimal digits ~ 203 bits), so that its
-// Math specialisation cannot clash with any library one.
-using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<61>,
-                                         boost::multiprecision::et_off>;
+// A fixed-precision mpfr type private to the tests (61 decimal digits ~ 203 bits; its fog::Math is
+// tests/common/mp_math.hpp, plain mpfr), so that it cannot clash with any library one.
+using Mp = fog::test::MpFixed<61>;
 }  // namespace
-
-namespace fog {
-template <>
-struct Math<Mp> {
-  static constexpr bool rigorous = false;
-  static Mp from_value(const Value& v) {
-    Mp x = Mp(v.num()) / Mp(v.den());  // decimal strings, correctly rounded at ~203 bits
-    if (v.has_pi()) x *= boost::math::constants::pi<Mp>();
-    return v.negative() ? Mp(-x) : x;
-  }
-  static Mp from_int(long n) { return Mp(n); }
-  static Mp pi() { return boost::math::constants::pi<Mp>(); }
-  static Mp exp(const Mp& x) { return boost::multiprecision::exp(x); }
-  static Mp sin(const Mp& x) { return boost::multiprecision::sin(x); }
-  static Mp cos(const Mp& x) { return boost::multiprecision::cos(x); }
-  static Mp sinh(const Mp& x) { return boost::multiprecision::sinh(x); }
-  static Mp cosh(const Mp& x) { return boost::multiprecision::cosh(x); }
-  static Mp sqrt(const Mp& x) { return boost::multiprecision::sqrt(x); }
-  static Mp abs(const Mp& x) { return boost::multiprecision::abs(x); }
-  static void sincos(const Mp& x, Mp& s, Mp& c) {
-    s = sin(x);
-    c = cos(x);
-  }
-  static void sinhcosh(const Mp& x, Mp& s, Mp& c) {
-    s = sinh(x);
-    c = cosh(x);
-  }
-};
-}  // namespace fog
 
 namespace {
 

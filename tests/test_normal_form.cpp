@@ -25,45 +25,17 @@
 #include <string>
 #include <vector>
 
+#include "common/fd_newton.hpp"
+#include "common/mp_math.hpp"
 #include "fog/rigorous/cascade.hpp"
 #include "fog/rigorous/flip_normal_form.hpp"
 #include "fog/taylor.hpp"
 
 namespace {
-// 77 decimal digits (~256 bits), fixed: a type private to this test, so that its Math
-// specialisation cannot clash with a library one.
-using mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<77>,
-                                         boost::multiprecision::et_off>;
+// 77 decimal digits (~256 bits), fixed: a type private to the tests (its fog::Math is
+// tests/common/mp_math.hpp, plain mpfr), so that it cannot clash with a library one.
+using mp = fog::test::MpFixed<77>;
 }  // namespace
-
-namespace fog {
-template <>
-struct Math<mp> {
-  static constexpr bool rigorous = false;
-  static mp from_value(const Value& v) {
-    mp x = mp(v.num()) / mp(v.den());
-    if (v.has_pi()) x *= boost::math::constants::pi<mp>();
-    return v.negative() ? mp(-x) : x;
-  }
-  static mp from_int(long n) { return mp(n); }
-  static mp pi() { return boost::math::constants::pi<mp>(); }
-  static mp exp(const mp& x) { return boost::multiprecision::exp(x); }
-  static mp sin(const mp& x) { return boost::multiprecision::sin(x); }
-  static mp cos(const mp& x) { return boost::multiprecision::cos(x); }
-  static mp sinh(const mp& x) { return boost::multiprecision::sinh(x); }
-  static mp cosh(const mp& x) { return boost::multiprecision::cosh(x); }
-  static mp sqrt(const mp& x) { return boost::multiprecision::sqrt(x); }
-  static mp abs(const mp& x) { return boost::multiprecision::abs(x); }
-  static void sincos(const mp& x, mp& s, mp& c) {
-    s = sin(x);
-    c = cos(x);
-  }
-  static void sinhcosh(const mp& x, mp& s, mp& c) {
-    s = sinh(x);
-    c = cosh(x);
-  }
-};
-}  // namespace fog
 
 namespace {
 
@@ -311,42 +283,8 @@ std::vector<mp> reference_flip_point(std::vector<mp> X) {
     G[p] = prod + 1;
     return G;
   };
-  const mp h("1e-25");
-  for (int it = 0; it < 20; ++it) {
-    std::vector<mp> G = residual(X);
-    std::vector<std::vector<mp>> J(n, std::vector<mp>(n));
-    for (std::size_t j = 0; j < n; ++j) {
-      std::vector<mp> Xh = X;
-      Xh[j] += h;
-      std::vector<mp> Gh = residual(Xh);
-      for (std::size_t i = 0; i < n; ++i) J[i][j] = (Gh[i] - G[i]) / h;
-    }
-    std::vector<mp> r(n);
-    for (std::size_t i = 0; i < n; ++i) r[i] = -G[i];
-    for (std::size_t kk = 0; kk < n; ++kk) {
-      std::size_t piv = kk;
-      for (std::size_t i = kk + 1; i < n; ++i)
-        if (abs(J[i][kk]) > abs(J[piv][kk])) piv = i;
-      std::swap(J[kk], J[piv]);
-      std::swap(r[kk], r[piv]);
-      for (std::size_t i = kk + 1; i < n; ++i) {
-        mp l = J[i][kk] / J[kk][kk];
-        for (std::size_t j = kk; j < n; ++j) J[i][j] -= l * J[kk][j];
-        r[i] -= l * r[kk];
-      }
-    }
-    std::vector<mp> d(n);
-    mp nrm = 0;
-    for (std::size_t kk = n; kk-- > 0;) {
-      mp s = r[kk];
-      for (std::size_t j = kk + 1; j < n; ++j) s -= J[kk][j] * d[j];
-      d[kk] = s / J[kk][kk];
-      nrm = std::max(nrm, mp(abs(d[kk])));
-    }
-    for (std::size_t i = 0; i < n; ++i) X[i] += d[i];
-    if (nrm < mp("1e-22")) return X;  // the FD Jacobian limits convergence to ~linear 1e-25 steps
-  }
-  throw std::runtime_error("reference Newton did not converge");
+  // the FD Jacobian limits convergence to ~linear 1e-25 steps: stop at steps below 1e-22
+  return test::fd_newton(residual, std::move(X), mp("1e-25"), mp("1e-22"), 20);
 }
 
 /// Richardson-extrapolated central differences of a function F at x: second and third

@@ -8,6 +8,7 @@
 
 #include "cli.hpp"
 #include "fog/bvp.hpp"
+#include "fog/landscape_verified.hpp"
 #include "fog/rigorous/bvp_verified.hpp"
 #include "fog/sweep.hpp"
 #include "sweep_flags.hpp"
@@ -186,25 +187,6 @@ Registrar bvp_reg("bvp",
     return 0;
   };
 });
-
-/// Adds the verified IP enclosure columns (fog/rigorous/bvp_verified.hpp) to an IP speed-diff sweep.
-void add_verified_columns(sweep::SweepSpec& s, const LandscapeJob& job, const rigorous::VerifiedIPBvpSpec& vs) {
-  sweep::Grid2D g;
-  g.a1 = {job.grid.tau_l_min, job.grid.tau_l_max, job.grid.n_tau_l};
-  g.a2 = {job.grid.tau_r_min, job.grid.tau_r_max, job.grid.n_tau_r};
-  auto inner = s.point;
-  IPParams p = job.p.ip;
-  s.point = [inner, g, p, vs](long i) {
-    std::string row = inner(i);
-    auto [tl, tr] = g.at(i);
-    row.pop_back();  // '\n'
-    return row + "," + rigorous::verified_ip_bvp_row(p, vs, tl, tr) + "\n";
-  };
-  s.columns.pop_back();
-  s.columns += "," + rigorous::verified_ip_bvp_columns() + "\n";
-  s.comments += "# verified = interval enclosure of the exact closed-form solution (IntervalD, MPFR transcendentals);"
-                " verdict verified = omega < 0 on [0, T] proven\n";
-}
 
 struct GridOpts {
   std::string model = "ip";

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "fog/cli_flags.hpp"
 
 namespace fog::cli {
 
@@ -18,42 +19,12 @@ struct Reader {
 }  // namespace
 
 void add_value(CLI::App& app, const std::string& flag, Value& v, const std::string& help) {
-  std::string name = flag;
-  app.add_option_function<std::string>(
-         flag,
-         [&v, name](const std::string& s) {
-           try {
-             v = Value(s);
-           } catch (const std::invalid_argument& e) {
-             throw CLI::ValidationError(name, e.what());
-           }
-         },
-         help)
-      ->default_str(v.text())
-      ->type_name("NUM");
+  flags::add_value_flag(app, flag, v, help);
 }
 
 void add_ip_params(CLI::App& app, IPParams& p) {
-  add_value(app, "--g", p.g, "gravity g, m/s^2, in (0, 1000]");
-  add_value(app, "--l", p.l, "leg length l, m, in (0, 100]");
-  add_value(app, "--m", p.m, "body mass m, kg, in (0, 1e6] ([reading]: unstated in the paper)");
-  add_value(app, "--theta-reset", p.theta_reset, "heel-strike angle theta_reset, rad, in [-1, 0)");
-  add_value(app, "--f1", p.f1, "leading-leg torque frequency f1, Hz, in (0, 1000]");
-  add_value(app, "--f2", p.f2, "push-off force frequency f2, Hz, in (0, 1000]");
-  add_value(app, "--tau-l", p.tau_l, "leading-leg plantar-flexor torque amplitude tau_l, N m, in [0, 1e6]");
-  add_value(app, "--tau-r", p.tau_r, "ankle push-off force amplitude tau_r, N, in [0, 1e6]");
-  add_value(app, "--phi", p.phi, "phase phi of the leading-leg torque, rad (decimal or e.g. -pi/2)");
-  app.add_option_function<std::string>(
-         "--hip-rule", [&p](const std::string& s) { p.hip_rule = parse_hip_angle_rule(s); },
-         "theta_h rule: twice_step (2|theta_reset|), fixed (--theta-h), actual_at_strike (biped)")
-      ->default_str(to_string(p.hip_rule))
-      ->check(CLI::IsMember({"twice_step", "fixed", "actual_at_strike"}));
-  add_value(app, "--theta-h", p.theta_h, "hip angle theta_h, rad, used with --hip-rule fixed, in [0, 1.5]");
-  app.add_option_function<std::string>(
-         "--clock", [&p](const std::string& s) { p.clock = parse_forcing_clock(s); },
-         "forcing clock: per_step (restart at heel strike; the map's) or global")
-      ->default_str(to_string(p.clock))
-      ->check(CLI::IsMember({"per_step", "global"}));
+  flags::add_ip_flags(app, p, "theta_h rule: twice_step (2|theta_reset|), fixed (--theta-h), actual_at_strike (biped)",
+                      "forcing clock: per_step (restart at heel strike; the map's) or global");
 }
 
 void add_biped_params(CLI::App& app, BipedParams& p) {
@@ -67,19 +38,8 @@ void add_biped_params(CLI::App& app, BipedParams& p) {
 }
 
 CLI::Option* add_finite(CLI::App& app, const std::string& flag, double& x, const std::string& help) {
-  std::string name = flag;
-  return app.add_option_function<std::string>(
-                flag,
-                [&x, name](const std::string& s) {
-                  try {
-                    x = Value(s).approx();
-                  } catch (const std::invalid_argument& e) {
-                    throw CLI::ValidationError(name, e.what());
-                  }
-                },
-                help)
-      ->default_str(fmt_double(x))
-      ->type_name("NUM");
+  return flags::add_parsed_flag(app, flag, [&x](const std::string& s) { x = Value(s).approx(); }, help)
+      ->default_str(fmt_double(x));
 }
 
 std::string json_number(double x) {

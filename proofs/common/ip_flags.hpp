@@ -1,5 +1,6 @@
 // proofs/common/ip_flags.hpp -- shared command-line handling of the proof executables
-// (header-only; proofs must not link fog_explore or apps/fog, so this mirrors apps/fog/cli.hpp).
+// (header-only; proofs must not link fog_explore or apps/fog: the parameter flags themselves are
+// fog/cli_flags.hpp, shared with `fog`).
 //
 //   CLI::App app{"prove-xyz: ..."};
 //   fog::IPParams p;                       // defaults of MODEL.md
@@ -25,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fog/cli_flags.hpp"
 #include "fog/ip_model.hpp"
 #include "fog/params.hpp"
 #include "fog/value.hpp"
@@ -36,65 +38,16 @@ struct NotProven : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Adds a flag holding an exact Value (decimal, hex float, or multiple of pi such as -pi/2).
-inline CLI::Option* add_value_flag(CLI::App& app, const std::string& flag, Value& v, const std::string& help) {
-  std::string name = flag;
-  return app
-      .add_option_function<std::string>(
-          flag,
-          [&v, name](const std::string& s) {
-            try {
-              v = Value(s);
-            } catch (const std::invalid_argument& e) {
-              throw CLI::ValidationError(name, e.what());
-            }
-          },
-          help)
-      ->default_str(v.text())
-      ->type_name("NUM");
-}
+/// Adds a flag holding an exact Value (decimal, hex float, or multiple of pi such as -pi/2), and the
+/// optional Value flag (no default: set only when given). Shared with `fog` (fog/cli_flags.hpp).
+using fog::flags::add_optional_value_flag;
+using fog::flags::add_value_flag;
 
-/// Optional Value flag (no default): set only when given.
-inline CLI::Option* add_optional_value_flag(CLI::App& app, const std::string& flag, std::optional<Value>& v,
-                                            const std::string& help) {
-  std::string name = flag;
-  return app
-      .add_option_function<std::string>(
-          flag,
-          [&v, name](const std::string& s) {
-            try {
-              v = Value(s);
-            } catch (const std::invalid_argument& e) {
-              throw CLI::ValidationError(name, e.what());
-            }
-          },
-          help)
-      ->type_name("NUM");
-}
-
-/// Every IP parameter flag of `fog` (same names, same meaning), bound to p (defaults kept).
-/// Call p.validate() after parsing (run() does not know which params you use).
+/// Every IP parameter flag of `fog` (same names, same meaning; fog/cli_flags.hpp), bound to p
+/// (defaults kept). Call p.validate() after parsing (run() does not know which params you use).
 inline void add_ip_flags(CLI::App& app, IPParams& p) {
-  add_value_flag(app, "--g", p.g, "gravity g, m/s^2, in (0, 1000]");
-  add_value_flag(app, "--l", p.l, "leg length l, m, in (0, 100]");
-  add_value_flag(app, "--m", p.m, "body mass m, kg, in (0, 1e6] ([reading]: unstated in the paper)");
-  add_value_flag(app, "--theta-reset", p.theta_reset, "heel-strike angle theta_reset, rad, in [-1, 0)");
-  add_value_flag(app, "--f1", p.f1, "leading-leg torque frequency f1, Hz, in (0, 1000]");
-  add_value_flag(app, "--f2", p.f2, "push-off force frequency f2, Hz, in (0, 1000]");
-  add_value_flag(app, "--tau-l", p.tau_l, "leading-leg plantar-flexor torque amplitude tau_l, N m, in [0, 1e6]");
-  add_value_flag(app, "--tau-r", p.tau_r, "ankle push-off force amplitude tau_r, N, in [0, 1e6]");
-  add_value_flag(app, "--phi", p.phi, "phase phi of the leading-leg torque, rad (decimal or e.g. -pi/2)");
-  app.add_option_function<std::string>(
-         "--hip-rule", [&p](const std::string& s) { p.hip_rule = parse_hip_angle_rule(s); },
-         "theta_h rule: twice_step (2|theta_reset|) or fixed (--theta-h)")
-      ->default_str(to_string(p.hip_rule))
-      ->check(CLI::IsMember({"twice_step", "fixed", "actual_at_strike"}));
-  add_value_flag(app, "--theta-h", p.theta_h, "hip angle theta_h, rad, used with --hip-rule fixed, in [0, 1.5]");
-  app.add_option_function<std::string>(
-         "--clock", [&p](const std::string& s) { p.clock = parse_forcing_clock(s); },
-         "forcing clock: per_step (the map's; the only one a step proof uses) or global")
-      ->default_str(to_string(p.clock))
-      ->check(CLI::IsMember({"per_step", "global"}));
+  fog::flags::add_ip_flags(app, p, "theta_h rule: twice_step (2|theta_reset|) or fixed (--theta-h)",
+                           "forcing clock: per_step (the map's; the only one a step proof uses) or global");
 }
 
 /// Convenience: parameters owned by the returned pointer.
