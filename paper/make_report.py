@@ -525,8 +525,11 @@ def main():
                       "`attracting_p3` boxes); the numerical Fig. 14 grid above has stable period-3 points on a thin diagonal band, of which only the "
                       "patch around the paper's (5, 35) is certified here: period-3 proofs need boxes of about 0.004 N m x 0.02 N because the orbit "
                       "passes close to the freezing boundary, and the refinement spends that depth only where the box centre's attractor has period 3. "
-                      "The undecided band between the walking (period-1) and freezing regions holds walks that freeze only after many steps on an "
-                      "expanding map (|f'| ~ 20), where interval images of these box sizes blow up.\n"
+                      "The undecided band between the walking (period-1) and freezing regions holds walks whose box centre freezes within a few "
+                      "steps but passes within ~1e-3 rad/s of the stall boundary of the step map (the w at which the pendulum barely clears the "
+                      "top: T and |f'| grow without bound there), so interval images over these box sizes straddle it; the freeze proof there "
+                      "needs boxes of about 0.002 N m x 0.01 N, and bisecting the undecided boxes further (`--undecided-depth`) removes little "
+                      "of the band (README, Performance).\n"
                       % (N("regions.tau.p3_fraction", p3_area, "%.5f"), N("regions.tau.p3_tl_lo", hull[0], "%.4f"), N("regions.tau.p3_tl_hi", hull[1], "%.4f"),
                          N("regions.tau.p3_tr_lo", hull[2], "%.3f"), N("regions.tau.p3_tr_hi", hull[3], "%.3f")))
                 else:

@@ -59,6 +59,7 @@ struct Config {
   int max_depth = 3;
   int p3_depth = 0;      ///< extra depth for boxes whose centre attractor is period 3 and p3 is not yet proven
   int chaos_depth = 0;   ///< extra depth for boxes whose centre is chaotic and positive entropy is not yet proven
+  int undecided_depth = 0;  ///< extra depth for any undecided box (near the boundaries of the proven classes)
   double w0 = -0.4;
   std::vector<int> periods{1, 2, 3, 4, 6};
   bool period3 = true;   ///< try to prove a period-3 orbit exists (tau plane default)
@@ -424,8 +425,9 @@ void refine(const IPParams& P, const Config& cfg, long cell, int depth, const Bo
   // period-3 band gets --p3-depth extra levels
   const bool want_p3 = cfg.period3 && pr.label.rfind("p3", 0) == 0 && !r.period3;
   const bool want_h = cfg.chaos && pr.chaotic && r.entropy_n == 0 && r.cls == "undecided";
+  const bool want_u = r.cls == "undecided";
   if (depth < cfg.max_depth || (want_p3 && depth < cfg.max_depth + cfg.p3_depth) ||
-      (want_h && depth < cfg.max_depth + cfg.chaos_depth)) {
+      (want_h && depth < cfg.max_depth + cfg.chaos_depth) || (want_u && depth < cfg.max_depth + cfg.undecided_depth)) {
     std::vector<Box> kids;
     kids.reserve(4);
     const double am = b.ac(), bm = b.bc();
@@ -598,7 +600,9 @@ int main(int argc, char** argv) {
   proofs::add_optional_value_flag(app, "--w0", w0v, "initial velocity of the walk (default -0.4 tau plane, -0.433 phi axis)");
   app.add_option("--coarse", coarse, "coarse grid NxM (tau plane, default 16x16) or N (phi axis, default 256)");
   app.add_option("--max-depth", max_depth, "bisection depth of the adaptive refinement in 0..10 (default 2 tau, 3 phi)");
-  int p3_depth = -1, chaos_depth = -1;
+  int p3_depth = -1, chaos_depth = -1, undecided_depth = -1;
+  app.add_option("--undecided-depth", undecided_depth, "extra bisection depth (0..10) for any box still undecided (the "
+                 "boundaries between the proven classes; default 0)");
   app.add_option("--chaos-depth", chaos_depth, "extra bisection depth (0..10) where the centre is numerically chaotic and "
                  "no horseshoe is proven yet (default 0 tau, 3 phi)");
   app.add_option("--p3-depth", p3_depth, "extra bisection depth (0..10) where the centre attractor has period 3 and no "
@@ -702,6 +706,10 @@ int main(int argc, char** argv) {
       need(chaos_depth >= 0 && chaos_depth <= 10, "chaos-depth", "0..10", std::to_string(chaos_depth));
       cfg.chaos_depth = chaos_depth;
     }
+    if (undecided_depth != -1 || app.count("--undecided-depth")) {
+      need(undecided_depth >= 0 && undecided_depth <= 10, "undecided-depth", "0..10", std::to_string(undecided_depth));
+      cfg.undecided_depth = undecided_depth;
+    }
     if (p3_depth != -1 || app.count("--p3-depth")) {
       need(p3_depth >= 0 && p3_depth <= 10, "p3-depth", "0..10", std::to_string(p3_depth));
       cfg.p3_depth = p3_depth;
@@ -732,6 +740,7 @@ int main(int argc, char** argv) {
     pl.push_back({"max_depth", std::to_string(cfg.max_depth)});
     pl.push_back({"p3_depth", std::to_string(cfg.p3_depth)});
     pl.push_back({"chaos_depth", std::to_string(cfg.chaos_depth)});
+    pl.push_back({"undecided_depth", std::to_string(cfg.undecided_depth)});
     pl.push_back({"w0", fmt_double(cfg.w0)});
     pl.push_back({"periods", periods});
     pl.push_back({"period3_search", cfg.period3 ? "on (f^3(x) = x roots on [-1.2, -0.1], 111 points)" : "off"});

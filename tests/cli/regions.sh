@@ -5,7 +5,8 @@
 #  2. shards 0/3, 1/3, 2/3 merged (reverse order) with --merge: byte-identical to the full run;
 #     a missing shard is refused;
 #  3. a checkpoint of another run is refused (exit 1);
-#  4. bad input exits 2 with a message naming the parameter.
+#  4. --undecided-depth refines only the undecided boxes;
+#  5. bad input exits 2 with a message naming the parameter.
 # --no-timing writes 0 in the seconds column so that reruns are byte-identical.
 # Usage: bash regions.sh <bin-dir>
 set -u
@@ -26,6 +27,22 @@ grep -q 'boxes/s' "$T/ref.out" || fail "no throughput line: $(cat "$T/ref.out")"
 grep -q '^freezes ' "$T/ref.out" || fail "no proven freezing box in the tiny run: $(cat "$T/ref.out")"
 grep -q '^attracting_p1 ' "$T/ref.out" || fail "no proven attracting period-1 box in the tiny run: $(cat "$T/ref.out")"
 grep -v '^#' "$T/ref.csv" | grep -q 'nan' && fail "NaN in the output"
+
+# --- --undecided-depth 1 refines exactly the undecided boxes: more rows, every proven box of the
+#     reference run is still there, and the undecided area does not grow ---
+"$PR" "${ARGS[@]}" --undecided-depth 1 --out "$T/ud.csv" > /dev/null || fail "--undecided-depth 1 run failed"
+grep -q '^# undecided_depth = 1' "$T/ud.csv" || fail "undecided_depth missing from the header"
+awk -F, -v ref="$T/ref.csv" '
+  function area(a, b, c, d) { return (b - a) * (d - c) }
+  BEGIN { while ((getline l < ref) > 0) { if (l ~ /^#/ || l ~ /^cell/) continue; split(l, f, ",");
+          if (f[7] == "undecided") u0 += area(f[3], f[4], f[5], f[6]); else proven[f[3] "," f[4] "," f[5] "," f[6]] = f[7]; n0++ } }
+  /^#/ || /^cell/ { next }
+  { n1++; if ($7 == "undecided") u1 += area($3, $4, $5, $6); k = $3 "," $4 "," $5 "," $6; if (k in proven) seen++ }
+  END { np = length(proven);
+        if (n1 <= n0) { print "no more rows (" n1 " vs " n0 ")"; exit 1 }
+        if (seen != np) { print "proven boxes changed: " seen " of " np " kept"; exit 1 }
+        if (u1 > u0 + 1e-9) { print "undecided area grew: " u1 " > " u0; exit 1 } }' "$T/ud.csv" ||
+  fail "--undecided-depth 1 is not a refinement of the undecided boxes"
 
 # --- kill -9 midway, then resume ---
 "$PR" "${ARGS[@]}" --threads 1 --checkpoint-every 0.05 --out "$T/run.csv" > /dev/null &
@@ -78,6 +95,7 @@ bad coarse --coarse 0x4
 bad coarse --coarse abc
 bad max-depth --max-depth 11
 bad p3-depth --p3-depth 11
+bad undecided-depth --undecided-depth 11
 bad tau-l --tau-l-lo 5 --tau-l-hi 2
 bad shard --shard 3/3
 bad w0 --w0 0.1
