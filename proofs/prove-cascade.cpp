@@ -169,7 +169,7 @@ void normal_form_into(const IPParams& P, const std::vector<I>& Xd, const Verifie
 /// Proves level k with arithmetic I; the certified box is the verification box rounded outward to
 /// doubles and re-checked (so that the certificate states exactly what was checked).
 template <class I>
-LevelResult prove_level(const IPParams& P, const json& L, const KrawczykOptions& opt) {
+LevelResult prove_level(const IPParams& P, const json& L, const CascadeKrawczykOptions& opt) {
   LevelResult r;
   r.k = L.at("k").get<int>();
   r.arithmetic = IV<I>::name;
@@ -216,7 +216,7 @@ struct WindowResult {
   double seconds = 0;
 };
 
-WindowResult prove_window(IPParams P, const json& W, const std::vector<LevelResult>& levels, const KrawczykOptions& opt) {
+WindowResult prove_window(IPParams P, const json& W, const std::vector<LevelResult>& levels, const CascadeKrawczykOptions& opt) {
   WindowResult r;
   r.window = W.at("window").get<int>();
   r.phi_text = W.at("phi").get<std::string>();
@@ -226,7 +226,7 @@ WindowResult prove_window(IPParams P, const json& W, const std::vector<LevelResu
   r.period = static_cast<int>(xg.size());
   if (r.period != (1 << r.window)) throw ParamError("guess window", "period 2^window", std::to_string(r.period));
   auto t0 = std::chrono::steady_clock::now();
-  PeriodicOrbitProof<IntervalD> pr = prove_periodic_orbit<IntervalD>(P, xg, opt);
+  CascadeOrbitProof<IntervalD> pr = prove_periodic_orbit<IntervalD>(P, xg, opt);
   r.reason = pr.reason;
   if (pr.status == CascadeStatus::verified) {
     r.box = pr.box;
@@ -441,7 +441,7 @@ int main(int argc, char** argv) {
       throw ParamError("levels", "at most " + std::to_string(GL.size()) + " (levels in the guess file)",
                        std::to_string(total));
     set_mp_precision_bits(mp_bits);
-    KrawczykOptions opt;
+    CascadeKrawczykOptions opt;
     auto t_start = std::chrono::steady_clock::now();
 
     std::vector<LevelResult> res;
@@ -511,13 +511,13 @@ int main(int argc, char** argv) {
         // certify one phase box; returns the status text ("undecided" on failure)
         auto certify = [&](const IntervalD& pb, json& detail) -> std::string {
           if (kind == "orbit") {
-            KrawczykOptions ro = opt;
+            CascadeKrawczykOptions ro = opt;
             ro.phi_box = true;
             ro.phi_lo = pb.lower();
             ro.phi_hi = pb.upper();
             std::vector<IntervalD> xg;
             for (const auto& v : R.at("x")) xg.push_back(from_text<IntervalD>(v.get<std::string>()));
-            PeriodicOrbitProof<IntervalD> po = prove_periodic_orbit<IntervalD>(P, xg, ro);
+            CascadeOrbitProof<IntervalD> po = prove_periodic_orbit<IntervalD>(P, xg, ro);
             if (po.status == CascadeStatus::verified && po.minimal_period) {
               detail["multiplier"] = hex_iv(po.multiplier);
               return std::string(po.attracting ? "attracting " : "") + "period-" + std::to_string(po.period) + " orbit";

@@ -296,7 +296,7 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
   auto t0 = std::chrono::steady_clock::now();
   BoxResult r;
   const ParamBox pb = param_box(cfg, box);
-  KrawczykOptions ko;
+  CascadeKrawczykOptions ko;
   ko.params = pb;
   std::vector<std::string> why;
   auto orbit_proof = [&](const std::vector<double>& x) {
@@ -320,7 +320,7 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
     if (!allowed) {
       why.push_back("period " + std::to_string(pr.period) + " detected, not in --periods");
     } else {
-      PeriodicOrbitProof<IntervalD> po = orbit_proof(pr.orbit);
+      CascadeOrbitProof<IntervalD> po = orbit_proof(pr.orbit);
       if (po.status == CascadeStatus::verified && po.minimal_period) {
         r.attr_period = po.period;
         r.attracting = po.attracting;
@@ -339,7 +339,7 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
   // (c) a period-3 orbit exists (any of the candidates)
   if (cfg.period3 && !r.period3) {
     for (const auto& x : pr.p3) {
-      PeriodicOrbitProof<IntervalD> po = orbit_proof(x);
+      CascadeOrbitProof<IntervalD> po = orbit_proof(x);
       if (po.status == CascadeStatus::verified && po.minimal_period) {
         if (!r.period3 || (po.attracting && !r.period3_attracting)) {
           r.period3 = true;

@@ -243,7 +243,7 @@ TEST(Cascade, WindowOrbitAttractingAndMultiprecisionLevel) {
   const json& W = g["windows"][2];
   IPParams P = default_params();
   P.phi = Value(W["phi"].get<std::string>());
-  PeriodicOrbitProof<IntervalD> po = prove_periodic_orbit<IntervalD>(P, points<IntervalD>(W["x"]));
+  CascadeOrbitProof<IntervalD> po = prove_periodic_orbit<IntervalD>(P, points<IntervalD>(W["x"]));
   ASSERT_EQ(po.status, CascadeStatus::verified) << po.reason;
   EXPECT_EQ(po.period, 4);
   EXPECT_TRUE(po.attracting);
@@ -252,7 +252,7 @@ TEST(Cascade, WindowOrbitAttractingAndMultiprecisionLevel) {
   IPParams Q = P;
   Q.phi = "-1.3477";  // just beyond phi_3 = -1.347635...: the period-4 orbit has |multiplier| > 1
   const json& L3 = g["levels"][2];
-  PeriodicOrbitProof<IntervalD> pq = prove_periodic_orbit<IntervalD>(Q, points<IntervalD>(L3["x"]));
+  CascadeOrbitProof<IntervalD> pq = prove_periodic_orbit<IntervalD>(Q, points<IntervalD>(L3["x"]));
   ASSERT_EQ(pq.status, CascadeStatus::verified) << pq.reason;
   EXPECT_FALSE(pq.attracting);
   EXPECT_TRUE(IV<IntervalD>::certainly_lt(pq.multiplier, IntervalD(-1)));

@@ -129,7 +129,7 @@ TEST(Regions, AttractingBoxEnclosesTheOrbitOfEveryParameter) {
   pb.tau_r = rigorous::ParamBounds{45.0, 47.5};
   Orbit oc = iterate(at(1.25, 46.25), -0.4, 6000);
   ASSERT_EQ(oc.end, OrbitEnd::completed);
-  rigorous::KrawczykOptions ko;
+  rigorous::CascadeKrawczykOptions ko;
   ko.params = pb;
   IPParams P;
   auto pr = rigorous::prove_periodic_orbit<rigorous::IntervalD>(P, {rigorous::IntervalD(oc.w.back())}, ko);
@@ -160,7 +160,7 @@ TEST(Regions, Period3BoxEnclosesTheOrbitOfEveryParameter) {
   ASSERT_EQ(oc.end, OrbitEnd::completed);
   std::vector<double> g(oc.w.end() - 3, oc.w.end());
   std::rotate(g.begin(), std::min_element(g.begin(), g.end()), g.end());
-  rigorous::KrawczykOptions ko;
+  rigorous::CascadeKrawczykOptions ko;
   ko.params = pb;
   IPParams P;
   std::vector<rigorous::IntervalD> xg;

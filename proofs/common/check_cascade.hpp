@@ -1,8 +1,7 @@
 // proofs/common/check_cascade.hpp -- independent re-verification of a prove-cascade certificate
 // (kind "fog.cascade_certificate") for check-certificate. The implementation is its own
-// translation unit (check_cascade.cpp, compiled into check-certificate only) because
-// fog/rigorous/cascade.hpp and fog/rigorous/krawczyk.hpp both define
-// fog::rigorous::KrawczykOptions / PeriodicOrbitProof and cannot be included together.
+// translation unit (check_cascade.cpp, compiled into check-certificate only), which keeps the
+// cascade checks apart from the certificate.hpp checks of the other kinds.
 //
 // Everything is re-derived in IntervalMP (MPFI, precision of the caller's ScopedMpPrecision) from
 // the certificate's INPUTS (the exact parameter texts, the exact window / chaos phase texts) and

@@ -392,7 +392,7 @@ struct KrawczykOutcome {
 /// interval Jacobian over the last (larger) box.
 template <class I>
 KrawczykOutcome krawczyk(const IPParams& P, bool with_phi, std::vector<I>& m, std::vector<I>& X, std::vector<I>& Xv,
-                         Border<I>& Bx, Eigen::MatrixXd& C, const KrawczykOptions& opt, long& calls) {
+                         Border<I>& Bx, Eigen::MatrixXd& C, const CascadeKrawczykOptions& opt, long& calls) {
   using V = IV<I>;
   KrawczykOutcome out;
   const std::size_t n = m.size();
@@ -513,7 +513,7 @@ BoxJet<I> box_jet(const JetConstants<I>& jc, const I& w, const VerifiedStepOptio
 
 template <class I>
 PeriodDoublingProof<I> prove_period_doubling(const IPParams& P, const std::vector<I>& x_guess, const I& phi_guess,
-                                             const KrawczykOptions& opt) {
+                                             const CascadeKrawczykOptions& opt) {
   using V = IV<I>;
   auto t0 = std::chrono::steady_clock::now();
   PeriodDoublingProof<I> pr;
@@ -575,10 +575,10 @@ PeriodDoublingProof<I> prove_period_doubling(const IPParams& P, const std::vecto
 }
 
 template <class I>
-PeriodicOrbitProof<I> prove_periodic_orbit(const IPParams& P, const std::vector<I>& x_guess, const KrawczykOptions& opt) {
+CascadeOrbitProof<I> prove_periodic_orbit(const IPParams& P, const std::vector<I>& x_guess, const CascadeKrawczykOptions& opt) {
   using V = IV<I>;
   auto t0 = std::chrono::steady_clock::now();
-  PeriodicOrbitProof<I> pr;
+  CascadeOrbitProof<I> pr;
   const std::size_t p = x_guess.size();
   pr.period = static_cast<int>(p);
   if (p == 0) {
@@ -853,9 +853,9 @@ FreezeProof prove_freeze(const IPParams& P, const ParamBox& box, double w0, int 
 #define FOG_CASCADE_INSTANTIATE(I)                                                                       \
   template BoxJet<I> box_jet<I>(const JetConstants<I>&, const I&, const VerifiedStepOptions&);         \
   template PeriodDoublingProof<I> prove_period_doubling<I>(const IPParams&, const std::vector<I>&,    \
-                                                           const I&, const KrawczykOptions&);         \
-  template PeriodicOrbitProof<I> prove_periodic_orbit<I>(const IPParams&, const std::vector<I>&,      \
-                                                         const KrawczykOptions&);                     \
+                                                           const I&, const CascadeKrawczykOptions&);         \
+  template CascadeOrbitProof<I> prove_periodic_orbit<I>(const IPParams&, const std::vector<I>&,      \
+                                                         const CascadeKrawczykOptions&);                     \
   template KrawczykCheck<I> krawczyk_check<I>(const IPParams&, bool, const std::vector<I>&,            \
                                               const VerifiedStepOptions&);
 FOG_CASCADE_INSTANTIATE(IntervalD)

@@ -11,7 +11,7 @@
 //    the same preconditioner). Minimal period p is proven by disjoint boxes x_0, x_{p/2}.
 //  * prove_periodic_orbit: Krawczyk on G_i at a FIXED phase given as exact text; the multiplier
 //    is enclosed over the proven boxes, |multiplier| < 1 proves the orbit attracting. With a
-//    parameter box (KrawczykOptions::params / phi_box) the statements hold for every parameter
+//    parameter box (CascadeKrawczykOptions::params / phi_box) the statements hold for every parameter
 //    of the box (the proven x boxes then contain the orbit of every parameter in it).
 // Every map evaluation goes through verified_step (first crossing proven for the whole box), and
 // derivatives through the generic jet of cascade_point.hpp evaluated on the T enclosure.
@@ -59,7 +59,7 @@ void apply_param_box(IPRaw<I>& raw, const ParamBox& b) {
   put(raw.tau_r, b.tau_r);
 }
 
-struct KrawczykOptions {
+struct CascadeKrawczykOptions {
   int max_refine = 30;       ///< bound on (non-rigorous) Newton refinements of the centre
   int max_iterations = 25;   ///< bound on Krawczyk / epsilon-inflation iterations
   double inflation = 1.5;    ///< epsilon-inflation factor
@@ -105,10 +105,10 @@ struct PeriodDoublingProof {
 /// (P.phi is ignored: phi is an unknown).
 template <class I>
 PeriodDoublingProof<I> prove_period_doubling(const IPParams& P, const std::vector<I>& x_guess, const I& phi_guess,
-                                             const KrawczykOptions& opt = {});
+                                             const CascadeKrawczykOptions& opt = {});
 
 template <class I>
-struct PeriodicOrbitProof {
+struct CascadeOrbitProof {
   CascadeStatus status = CascadeStatus::not_verified;
   std::string reason;
   int period = 0;
@@ -124,8 +124,8 @@ struct PeriodicOrbitProof {
 
 /// Proves a period-p orbit of the map at the exact phase P.phi near the candidate points.
 template <class I>
-PeriodicOrbitProof<I> prove_periodic_orbit(const IPParams& P, const std::vector<I>& x_guess,
-                                           const KrawczykOptions& opt = {});
+CascadeOrbitProof<I> prove_periodic_orbit(const IPParams& P, const std::vector<I>& x_guess,
+                                           const CascadeKrawczykOptions& opt = {});
 
 /// Independent re-check of a stored verification box X (x..., phi if with_phi): evaluates the
 /// Krawczyk operator with centre mid(X) and a fresh preconditioner. inside == true proves a
@@ -191,9 +191,9 @@ FreezeProof prove_freeze(const IPParams& P, const ParamBox& box, double w0, int 
 #define FOG_CASCADE_EXTERN(I)                                                                                   \
   extern template BoxJet<I> box_jet<I>(const cascade::JetConstants<I>&, const I&, const VerifiedStepOptions&); \
   extern template PeriodDoublingProof<I> prove_period_doubling<I>(const IPParams&, const std::vector<I>&,    \
-                                                                  const I&, const KrawczykOptions&);         \
-  extern template PeriodicOrbitProof<I> prove_periodic_orbit<I>(const IPParams&, const std::vector<I>&,      \
-                                                                const KrawczykOptions&);                     \
+                                                                  const I&, const CascadeKrawczykOptions&);         \
+  extern template CascadeOrbitProof<I> prove_periodic_orbit<I>(const IPParams&, const std::vector<I>&,      \
+                                                                const CascadeKrawczykOptions&);                     \
   extern template KrawczykCheck<I> krawczyk_check<I>(const IPParams&, bool, const std::vector<I>&,            \
                                                      const VerifiedStepOptions&);
 FOG_CASCADE_EXTERN(IntervalD)
