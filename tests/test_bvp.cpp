@@ -274,25 +274,41 @@ TEST(BipedBvp, HeelStrikeInsideWindowAgainstDirectSimulation) {
 TEST(BipedBvp, DualJacobianThroughStrikeMatchesFiniteDifferences) {
   // The saltation/jump correction: d theta1(T)/d omega1(0) across a heel strike from the duals
   // (event time by the implicit function theorem) against central differences of the value-only flow.
-  BipedParams p = biped_at(2.3, 15.74);
-  auto cd = biped_constants<double>(p);
-  auto cu = biped_constants<Dual<double>>(p);
-  for (double w : {-0.48, -0.4, -0.3}) {
-    using D = Dual<double>;
-    auto hd = biped_hybrid_flow(cu, p.ip.clock, {D(0.0), D(-0.1), D(w, 1.0), D(1.0)}, 0.8);
-    ASSERT_EQ(hd.status, HybridStatus::ok);
-    ASSERT_EQ(hd.strike_times.size(), 1u);
-    const double dw = 1e-6;
-    auto hp = biped_hybrid_flow(cd, p.ip.clock, {0.0, -0.1, w + dw, 1.0}, 0.8);
-    auto hm = biped_hybrid_flow(cd, p.ip.clock, {0.0, -0.1, w - dw, 1.0}, 0.8);
-    ASSERT_EQ(hp.strike_times.size(), 1u);
-    ASSERT_EQ(hm.strike_times.size(), 1u);
-    for (int k = 0; k < 4; ++k) {
-      double fd = (hp.x[k] - hm.x[k]) / (2 * dw);
-      EXPECT_NEAR(hd.x[k].d, fd, 1e-6 * std::max(1.0, std::fabs(fd))) << "w " << w << " component " << k;
-      EXPECT_NEAR(hd.x[k].v, biped_hybrid_flow(cd, p.ip.clock, {0.0, -0.1, w, 1.0}, 0.8).x[k], 1e-15);
+  // Both hip rules: actual_at_strike takes |theta1 - psi| at the strike (Math<Dual>::abs, the one
+  // biped_reset for doubles and duals).
+  for (HipAngleRule hr : {HipAngleRule::twice_step, HipAngleRule::actual_at_strike}) {
+    BipedParams p = biped_at(2.3, 15.74);
+    p.ip.hip_rule = hr;
+    auto cd = biped_constants<double>(p);
+    auto cu = biped_constants<Dual<double>>(p);
+    for (double w : {-0.48, -0.4, -0.3}) {
+      using D = Dual<double>;
+      auto hd = biped_hybrid_flow(cu, p.ip.clock, {D(0.0), D(-0.1), D(w, 1.0), D(1.0)}, 0.8);
+      ASSERT_EQ(hd.status, HybridStatus::ok);
+      ASSERT_EQ(hd.strike_times.size(), 1u);
+      const double dw = 1e-6;
+      auto hp = biped_hybrid_flow(cd, p.ip.clock, {0.0, -0.1, w + dw, 1.0}, 0.8);
+      auto hm = biped_hybrid_flow(cd, p.ip.clock, {0.0, -0.1, w - dw, 1.0}, 0.8);
+      ASSERT_EQ(hp.strike_times.size(), 1u);
+      ASSERT_EQ(hm.strike_times.size(), 1u);
+      for (int k = 0; k < 4; ++k) {
+        double fd = (hp.x[k] - hm.x[k]) / (2 * dw);
+        EXPECT_NEAR(hd.x[k].d, fd, 1e-6 * std::max(1.0, std::fabs(fd))) << "w " << w << " component " << k;
+        EXPECT_NEAR(hd.x[k].v, biped_hybrid_flow(cd, p.ip.clock, {0.0, -0.1, w, 1.0}, 0.8).x[k], 1e-15);
+      }
     }
   }
+}
+
+TEST(Dual, AbsHasTheDerivativeOfTheSign) {
+  using D = Dual<double>;
+  D a = Math<D>::abs(D(-0.3, 2.0)), b = Math<D>::abs(D(0.25, 2.0)), z = Math<D>::abs(D(0.0, 2.0));
+  EXPECT_EQ(a.v, 0.3);
+  EXPECT_EQ(a.d, -2.0);
+  EXPECT_EQ(b.v, 0.25);
+  EXPECT_EQ(b.d, 2.0);
+  EXPECT_EQ(z.v, 0.0);
+  EXPECT_EQ(z.d, 2.0);  // the right derivative at the kink
 }
 
 TEST(BipedBvp, GlobalClockAndTwoUnknowns) {

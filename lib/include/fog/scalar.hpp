@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "fog/value.hpp"
 
@@ -105,6 +106,13 @@ struct Math<Dual<S>> {
     M::sinhcosh(x.v, sv, cv);
     s = D(sv, cv * x.d);
     c = D(cv, sv * x.d);
+  }
+  /// |x|, derivative sign(x) x.d (at x = 0, where |.| has no derivative, the right derivative
+  /// x.d). Point scalars only: over an interval containing 0 the derivative is not a single
+  /// number, so Dual<interval>::abs is deliberately not defined (a compile error, not a guess).
+  template <class T = S, class = std::enable_if_t<std::is_floating_point_v<T>>>
+  static D abs(const D& x) {
+    return x.v < 0 ? D(-x.v, -x.d) : x;
   }
 };
 

@@ -359,22 +359,6 @@ BipedConstants<double> values_of(const BipedConstants<Dual<double>>& c) {
 BipedState<double> values_of(const BipedState<double>& x) { return x; }
 BipedState<double> values_of(const BipedState<Dual<double>>& x) { return {x[0].v, x[1].v, x[2].v, x[3].v}; }
 
-/// Reset map. For doubles biped_reset itself; for duals a copy of biped_reset (biped.hpp) because
-/// Math<Dual<S>> has no abs (needed by HipAngleRule::actual_at_strike). Keep the two in step.
-BipedState<double> apply_reset(const BipedConstants<double>& c, const BipedState<double>& x) {
-  return biped_reset(c, x);
-}
-BipedState<Dual<double>> apply_reset(const BipedConstants<Dual<double>>& c, const BipedState<Dual<double>>& x) {
-  using D = Dual<double>;
-  D cos_h = c.ip.cos_th;
-  if (c.hip_rule == HipAngleRule::actual_at_strike) {
-    D diff = x[0] - biped_swing_inertial(c, x);
-    if (diff.v < 0) diff = -diff;  // |.| on a dual (derivative undefined only at 0)
-    cos_h = Math<D>::cos(diff);
-  }
-  return {-x[0], -x[1], x[2] * cos_h, c.omega2_0};
-}
-
 /// The event step length as an S: for duals, the implicit-function-theorem derivative
 /// ds/dp = -(dG/dp at fixed s) / (dG/ds).
 double event_step(double, double s, double) { return s; }
@@ -480,7 +464,7 @@ HybridResult<S> hybrid_flow(const BipedConstants<S>& c, ForcingClock clock, cons
           r.reason = "more than " + std::to_string(opt.max_strikes) + " heel strikes in [0, " + fmt_double(T) + "]";
           return r;
         }
-        x = apply_reset(c, xs);
+        x = biped_reset(c, xs);
         ts = tstrike;
         struck = true;
         break;
