@@ -23,12 +23,26 @@ double checking_reject::empty_upper() { throw DomainError("empty interval (lower
 
 namespace {
 
+// MPFR keeps per-thread caches (constants such as pi and log 2, and the cache of mpfr_const_*
+// results) that are freed only by mpfr_free_cache*: without this, every worker thread that
+// evaluated a transcendental leaks them (LeakSanitizer: ~2 KB per thread). Every function of this
+// file that may fill those caches calls mpfr_thread_cache_guard() first; the guard's destructor
+// runs at thread exit and frees the calling thread's caches.
+struct MpfrThreadCacheGuard {
+  ~MpfrThreadCacheGuard() { mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE); }
+};
+inline void mpfr_thread_cache_guard() {
+  thread_local MpfrThreadCacheGuard g;
+  (void)g;
+}
+
 // Per-thread MPFR scratch variables (53-bit for function values, 128-bit for argument reduction
 // decisions, 256-bit for exact constants).
 struct Scratch {
   mpfr_t x, y, z;           // 53 bits
   mpfr_t q, p_lo, p_hi;     // 128 bits
   Scratch() {
+    mpfr_thread_cache_guard();  // constructed first, so destroyed after this Scratch
     mpfr_inits2(53, x, y, z, static_cast<mpfr_ptr>(nullptr));
     mpfr_inits2(128, q, p_lo, p_hi, static_cast<mpfr_ptr>(nullptr));
     mpfr_const_pi(p_lo, MPFR_RNDD);
@@ -254,6 +268,7 @@ void enclose_value_fr(const Value& v, mpfr_ptr lo, mpfr_ptr hi) {
   if (!bad) {
     // all of num, den >= 0 (den > 0): lo = num_lo (* pi_lo) / den_hi, hi = num_hi (* pi_hi) / den_lo
     if (v.has_pi()) {
+      mpfr_thread_cache_guard();
       mpfr_const_pi(pl, MPFR_RNDD);
       mpfr_const_pi(ph, MPFR_RNDU);
       mpfr_mul(nl, nl, pl, MPFR_RNDD);
@@ -289,6 +304,7 @@ IntervalD enclose_d(const Value& v) {
 
 const IntervalD& pi_d() {
   static const IntervalD p = [] {
+    mpfr_thread_cache_guard();
     mpfr_t a;
     mpfr_init2(a, 53);
     mpfr_const_pi(a, MPFR_RNDD);
@@ -362,6 +378,7 @@ IntervalMP enclose_mp(const Value& v) {
 }
 
 IntervalMP pi_mp() {
+  mpfr_thread_cache_guard();
   IntervalMP r;
   mpfi_const_pi(raw(r));
   return r;
@@ -370,6 +387,7 @@ IntervalMP pi_mp() {
 #define FOG_MPFI_UNARY(NAME, FN)               \
   IntervalMP NAME(const IntervalMP& x) {       \
     check_mp(x, #NAME);                        \
+    mpfr_thread_cache_guard();                 \
     IntervalMP r;                              \
     FN(raw(r), raw(x));                        \
     return checked(r, #NAME);                  \
