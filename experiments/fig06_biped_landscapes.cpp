@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"inertial", "relative"}));
   app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   CLI11_PARSE(app, argc, argv);
-  return experiments::run_landscape("fig06_biped_landscapes", [&] {
+  return experiments::run_experiment("fig06_biped_landscapes", [&] {
     ::mkdir(out.c_str(), 0755);
     job.p.ip.phi = "-pi/2";
     job.p.ip.theta_reset = "-0.1";

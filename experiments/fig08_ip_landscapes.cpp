@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "no progress on stderr");
   app.add_flag("--no-verified", no_verified, "panel B without the interval enclosure columns (faster)");
   CLI11_PARSE(app, argc, argv);
-  return experiments::run_landscape("fig08_ip_landscapes", [&] {
+  return experiments::run_experiment("fig08_ip_landscapes", [&] {
     ::mkdir(out.c_str(), 0755);
     job.p.ip.phi = "-pi/2";
     job.p.ip.theta_reset = "-0.1";

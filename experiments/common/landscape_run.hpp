@@ -1,8 +1,7 @@
 // experiments/common/landscape_run.hpp -- shared command line and driver of the (tau_l, tau_r)
 // landscape experiments (fig06_biped_landscapes, fig08_ip_landscapes): the grid flags, the
 // --threads check, one sweep run with its summary line, the walking-time panels of the chosen
-// clocks, and the exit-code mapping of main(). Header-only (experiments/CMakeLists.txt makes one
-// executable per experiments/*.cpp).
+// clocks. Header-only (experiments/CMakeLists.txt makes one executable per experiments/*.cpp).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -11,6 +10,7 @@
 #include <functional>
 #include <string>
 
+#include "run_main.hpp"
 #include "fog/bvp.hpp"
 #include "fog/params.hpp"
 #include "fog/sweep.hpp"
@@ -49,21 +49,6 @@ inline void run_walking_panels(LandscapeJob& job, const std::string& clock, cons
     job.p.ip.clock = parse_forcing_clock(ck);
     run_landscape_sweep(walking_time_sweep(job), prefix + ck + ".csv", threads, quiet);
   }
-}
-
-/// Runs body; ParamError -> "<prog>: error: ..." and exit code 2, any other failure ->
-/// "<prog>: failed: ..." and 1.
-inline int run_landscape(const char* prog, const std::function<void()>& body) {
-  try {
-    body();
-  } catch (const ParamError& e) {
-    std::fprintf(stderr, "%s: error: %s\n", prog, e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: failed: %s\n", prog, e.what());
-    return 1;
-  }
-  return 0;
 }
 
 }  // namespace fog::experiments

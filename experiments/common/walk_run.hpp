@@ -1,7 +1,6 @@
 // experiments/common/walk_run.hpp -- shared output of the walking-and-freezing time-series
 // experiments (fig05_biped, fig07_ip): the run summary in the '#' header, the time-series and
-// events CSVs, and the exit-code mapping of main(). Header-only (experiments/CMakeLists.txt makes
-// one executable per experiments/*.cpp).
+// events CSVs. Header-only (experiments/CMakeLists.txt makes one executable per experiments/*.cpp).
 #pragma once
 
 #include <cstdio>
@@ -12,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "run_main.hpp"
 #include "fog/io.hpp"
 #include "fog/simulate.hpp"
 
@@ -53,21 +53,6 @@ inline void write_run_csvs(const std::string& dir, const std::string& name, cons
   ev << csv_param_header(name + " events", pl) << "t,kind" << before << after << "\n";
   for (auto& e : r.events) ev << fmt_double(e.t) << "," << e.kind << "," << csv_row(e.before) << "," << csv_row(e.after) << "\n";
   write_file_atomic(dir + "/" + name + "_events.csv", ev.str());
-}
-
-/// Runs body; bad input (ParamError, unparsable numbers: std::invalid_argument) -> "<prog>: error: ..."
-/// and exit code 2, any other failure -> "<prog>: failed: ..." and 1.
-inline int run_experiment(const char* prog, const std::function<void()>& body) {
-  try {
-    body();
-  } catch (const std::invalid_argument& e) {  // ParamError and unparsable numbers
-    std::fprintf(stderr, "%s: error: %s\n", prog, e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: failed: %s\n", prog, e.what());
-    return 1;
-  }
-  return 0;
 }
 
 }  // namespace fog::experiments
