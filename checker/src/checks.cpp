@@ -1,0 +1,599 @@
+// checker/src/checks.cpp -- step, periodic-orbit and covering certificates.
+#include <flint/fmpq.h>
+#include <flint/fmpz.h>
+#include <flint/fmpz_mat.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "model.hpp"
+#include "orbit.hpp"
+#include "report.hpp"
+
+namespace fogcheck {
+
+namespace {
+
+/// params with the optional parameter box object merged in ({"tau_l_hi": "5.01", ...}).
+json merged_params(const json& inputs, const std::string& where) {
+  json p = field(inputs, "params", where);
+  if (inputs.contains("param_box")) {
+    const json& b = inputs["param_box"];
+    if (!b.is_object()) throw BadInput(where + ".param_box: must be an object");
+    for (auto it = b.begin(); it != b.end(); ++it) p[it.key()] = it.value();
+  }
+  return p;
+}
+
+/// Covers the exact interval D by N overlapping balls.
+std::vector<Ball> pieces_of(const Interval& D, int N) {
+  std::vector<Ball> pts(size_t(N) + 1);
+  Ball lo = D.lo_ball(), hi = D.hi_ball();
+  for (int i = 0; i <= N; ++i) {
+    if (i == 0) pts[0] = lo;
+    else if (i == N) pts[size_t(N)] = hi;
+    else pts[size_t(i)] = lo + (hi - lo) * Ball(i) / Ball(N);
+  }
+  std::vector<Ball> out;
+  for (int i = 0; i < N; ++i) out.push_back(union_of(pts[size_t(i)], pts[size_t(i) + 1]));
+  return out;
+}
+
+}  // namespace
+
+void check_stated_checks(const json& j, const std::vector<std::string>& known, const std::vector<std::string>& confirmed,
+                         Report& r) {
+  const char* key = j.contains("checks") ? "checks" : (j.contains("verdicts") ? "verdicts" : nullptr);
+  if (!key) return;
+  const json& c = j[key];
+  if (!c.is_object()) throw BadInput(std::string(key) + ": must be an object");
+  for (auto it = c.begin(); it != c.end(); ++it) {
+    if (!it.value().is_string()) throw BadInput(std::string(key) + "." + it.key() + ": must be a string");
+    std::string v = it.value().get<std::string>();
+    if (v.rfind("proven", 0) != 0) continue;  // not claimed
+    bool is_known = std::find(known.begin(), known.end(), it.key()) != known.end();
+    bool is_conf = std::find(confirmed.begin(), confirmed.end(), it.key()) != confirmed.end();
+    if (!is_known) r.fail(it.key(), "", "stated " + v + " but fog-check knows no such check (cannot re-prove it)");
+    else if (!is_conf) r.fail(it.key(), "", "stated " + v + " but not confirmed (see above)");
+  }
+}
+
+// ======================================================================== step
+
+void check_step(const json& j, Report& r) {
+  const json& in = field(j, "inputs", "certificate");
+  Params P = params_from_json(merged_params(in, "inputs"), true, "inputs.params");
+  Consts c = make_consts(P);
+  Ball w = parse_value(str_field(in, "w", "inputs"), "inputs.w"), w_hi = w;
+  if (in.contains("w_hi") && !in["w_hi"].is_null()) {
+    w_hi = parse_value(str_field(in, "w_hi", "inputs"), "inputs.w_hi");
+    if (gt(w, w_hi)) throw BadInput("inputs.w_hi: below inputs.w");
+  }
+  Interval D = interval_of(field(j, "w_enclosure", "certificate"), "w_enclosure");
+  const std::string box = "w in " + D.str();
+  // [w, w_hi] is inside the exact interval D iff both (enclosed) ends are
+  if (!D.contains(w) || !D.contains(w_hi)) {
+    r.fail("w_enclosure", box, "does not contain the stated w box [" + w.str(20) + ", " + w_hi.str(20) + "]");
+    return;
+  }
+  r.pass("w_enclosure", "contains the exact w box [" + w.str(20) + ", " + w_hi.str(20) + "]");
+  std::string verdict = str_field(j, "verdict", "certificate");
+  const json empty = json::object();
+  const json& enc = j.contains("enclosures") ? j["enclosures"] : empty;
+  const json& encf = j.contains("enclosures_full_precision") ? j["enclosures_full_precision"] : empty;
+  if (verdict != "verified" && verdict != "freezes") {
+    r.fail("verdict", box, "\"" + verdict + "\": the certificate proves nothing");
+    return;
+  }
+  const bool want_step = verdict == "verified";
+  std::vector<std::string> names = want_step ? std::vector<std::string>{"T", "f", "df_dw", "dT_dw"}
+                                             : std::vector<std::string>{"t_freeze_window"};
+  std::map<std::string, std::vector<Interval>> claims;
+  for (const auto& n : names) {
+    if (!enc.contains(n)) {
+      r.fail(n, box, "missing enclosure");
+      return;
+    }
+    claims[n].push_back(interval_of(enc[n], "enclosures." + n));
+    if (encf.contains(n)) claims[n].push_back(interval_of(encf[n], "enclosures_full_precision." + n));
+  }
+  for (auto it = enc.begin(); it != enc.end(); ++it)
+    if (!claims.count(it.key())) r.fail("enclosures." + it.key(), box, "not a claim of a " + verdict + " step (cannot re-prove it)");
+  // prove over the whole stated domain D, refining until every claim contains the checker's enclosure
+  std::string last_why;
+  for (int N = 1; N <= 256; N *= 4) {
+    std::vector<Ball> P_ = pieces_of(D, N);
+    std::map<std::string, Ball> mine;
+    bool all = true, contradiction = false;
+    std::string why;
+    for (const Ball& piece : P_) {
+      StepBox s = step_box(c, piece, true);
+      if (s.status != (want_step ? StepStatus::step : StepStatus::freeze)) {
+        all = false;
+        if (s.status != StepStatus::undecided) {
+          contradiction = true;
+          why = "proven to " + std::string(s.status == StepStatus::step ? "step" : "freeze") + " for w in " + piece.str(17);
+        } else {
+          why = "undecided for w in " + piece.str(17) + ": " + s.why;
+        }
+        break;
+      }
+      std::map<std::string, Ball> v;
+      if (want_step) {
+        v["T"] = s.T;
+        v["f"] = s.f;
+        v["df_dw"] = s.df;
+        v["dT_dw"] = s.dT;
+      } else {
+        v["t_freeze_window"] = s.t_freeze;
+      }
+      for (auto& kv : v) mine[kv.first] = mine.count(kv.first) ? union_of(mine[kv.first], kv.second) : kv.second;
+    }
+    if (contradiction) {
+      r.fail("verdict", box, "stated " + verdict + " but " + why);
+      return;
+    }
+    if (!all) {
+      last_why = why;
+      continue;
+    }
+    bool contained = true;
+    for (auto& kv : claims)
+      for (auto& I : kv.second) contained = contained && I.contains(mine[kv.first]);
+    if (contained || N == 256) {
+      r.pass("verdict", std::string(want_step ? "a unique first heel strike with omega < 0 before it" : "a freeze (omega reaches 0 while theta > theta_reset)") +
+                            " for every w in the stated domain (" + std::to_string(N) + " piece(s))");
+      for (auto& kv : claims)
+        for (size_t i = 0; i < kv.second.size(); ++i) {
+          std::string nm = (i == 0 ? "enclosures." : "enclosures_full_precision.") + kv.first;
+          if (kv.second[i].contains(mine[kv.first])) r.pass(nm, kv.second[i].str() + " contains the checker's " + mine[kv.first].str(20));
+          else r.fail(nm, box, "stated " + kv.second[i].str() + " does not contain the checker's enclosure " + mine[kv.first].str(20));
+        }
+      return;
+    }
+  }
+  r.fail("verdict", box, "stated " + verdict + " not re-proven: " + last_why);
+}
+
+// ======================================================================== periodic orbit
+
+void check_periodic_orbit(const json& j, Report& r) {
+  const json& in = field(j, "inputs", "certificate");
+  Params P = params_from_json(merged_params(in, "inputs"), true, "inputs.params");
+  const json& cl = field(j, "claims", "certificate");
+  const int p = static_cast<int>(int_field(cl, "period", "claims", 1, 64));
+  const json& bx = field(j, "boxes", "certificate");
+  std::vector<Interval> U = intervals_of(field(bx, "uniqueness", "boxes"), "boxes.uniqueness");
+  std::vector<Interval> E = intervals_of(field(bx, "enclosure", "boxes"), "boxes.enclosure");
+  std::vector<std::string> conf;
+  if (int(U.size()) != p || int(E.size()) != p) {
+    r.fail("period", "", "claims.period = " + std::to_string(p) + " but the boxes have " + std::to_string(U.size()) + " / " +
+                             std::to_string(E.size()) + " components");
+    check_stated_checks(j, {"krawczyk_uniqueness_box", "krawczyk_enclosure", "enclosure_inside_uniqueness", "minimal_period", "stability"}, conf, r);
+    return;
+  }
+  auto boxes_text = [](const std::vector<Interval>& X) {
+    std::string s;
+    for (auto& I : X) s += (s.empty() ? "" : " x ") + I.str();
+    return s;
+  };
+  auto run_k = [&](const std::vector<Interval>& X, const char* name, std::vector<Ball>& K) -> bool {
+    std::vector<Ball> B;
+    for (auto& I : X) B.push_back(I.ball());
+    KrawczykResult k = krawczyk(P, B, false);
+    if (!k.ok) {
+      r.fail(name, boxes_text(X), "Krawczyk operator not computable: " + k.why);
+      return false;
+    }
+    for (int i = 0; i < p; ++i)
+      if (!X[size_t(i)].contains_interior(k.K[size_t(i)])) {
+        r.fail(name, boxes_text(X), "K(X) not inside the interior of X in component " + std::to_string(i + 1) + ": K = " + k.K[size_t(i)].str(20));
+        return false;
+      }
+    K = k.K;
+    r.pass(name, "K(X) inside int(X): a unique period-" + std::to_string(p) + " point of the multiple-shooting system in " + boxes_text(X));
+    conf.push_back(name);
+    return true;
+  };
+  std::vector<Ball> KU, KE;
+  bool u_ok = run_k(U, "krawczyk_uniqueness_box", KU);
+  bool e_ok = run_k(E, "krawczyk_enclosure", KE);
+  bool inside = true;
+  for (int i = 0; i < p; ++i) inside = inside && U[size_t(i)].contains(E[size_t(i)]);
+  if (inside) {
+    r.pass("enclosure_inside_uniqueness", "E inside U");
+    conf.push_back("enclosure_inside_uniqueness");
+  } else {
+    r.fail("enclosure_inside_uniqueness", boxes_text(E), "E is not inside U");
+  }
+  if (cl.contains("unique_in_box") && bool_field(cl, "unique_in_box", "claims") && !u_ok)
+    r.fail("unique_in_box", boxes_text(U), "claimed but the Krawczyk test over U failed");
+  if (!e_ok) {
+    check_stated_checks(j, {"krawczyk_uniqueness_box", "krawczyk_enclosure", "enclosure_inside_uniqueness", "minimal_period", "stability"}, conf, r);
+    return;
+  }
+  std::vector<Ball> Z(static_cast<size_t>(p));
+  for (int i = 0; i < p; ++i) intersect(KE[size_t(i)], E[size_t(i)].ball(), Z[size_t(i)]);
+  tighten(P, Z, false, 2);
+  // minimal period
+  long mp = int_field(cl, "minimal_period", "claims", 0, 64);
+  if (mp != 0) {
+    std::string why;
+    if (mp != p) r.fail("minimal_period", boxes_text(E), "claims.minimal_period = " + std::to_string(mp) + " but the orbit is a zero of the period-" + std::to_string(p) + " system");
+    else if (!minimal_period(Z, p, why)) r.fail("minimal_period", boxes_text(E), why);
+    else {
+      r.pass("minimal_period", "every proper divisor of " + std::to_string(p) + " excluded (disjoint orbit boxes)");
+      conf.push_back("minimal_period");
+    }
+  }
+  // multiplier and stability
+  Ball mult;
+  std::string why;
+  if (!multiplier(P, Z, mult, why)) {
+    r.fail("multiplier", boxes_text(E), why);
+  } else {
+    const json empty = json::object();
+    const json& res = j.contains("results") ? j["results"] : empty;
+    bool mult_ok = true;
+    if (res.contains("multiplier")) {
+      Interval M = interval_of(res["multiplier"], "results.multiplier");
+      if (M.contains(mult)) r.pass("results.multiplier", M.str() + " contains the checker's (f^p)' = " + mult.str(20));
+      else {
+        mult_ok = false;
+        r.fail("results.multiplier", boxes_text(E), "stated " + M.str() + " does not contain the checker's (f^p)' = " + mult.str(20));
+      }
+    }
+    std::string st = cl.contains("stability") ? str_field(cl, "stability", "claims") : "unknown";
+    Ball am = abs(mult);
+    if (st == "attracting" || st == "repelling") {
+      bool ok = st == "attracting" ? lt(am, Ball(1)) : gt(am, Ball(1));
+      if (ok && mult_ok) {
+        r.pass("stability", st + ": |(f^p)'| " + (st == "attracting" ? "< 1" : "> 1") + " proven");
+        conf.push_back("stability");
+      } else if (!ok) {
+        r.fail("stability", boxes_text(E), "claimed " + st + " but |(f^p)'| in " + am.str(20));
+      }
+    } else if (st != "unknown") {
+      r.fail("stability", "", "unknown stability claim \"" + st + "\"");
+    }
+  }
+  check_stated_checks(j, {"krawczyk_uniqueness_box", "krawczyk_enclosure", "enclosure_inside_uniqueness", "minimal_period", "stability"}, conf, r);
+  if (j.contains("verdict") && j["verdict"] == "proven") {
+    bool all = true;
+    for (const char* n : {"krawczyk_uniqueness_box", "krawczyk_enclosure", "enclosure_inside_uniqueness", "minimal_period"})
+      all = all && std::find(conf.begin(), conf.end(), n) != conf.end();
+    if (!all) r.fail("verdict", "", "\"proven\" needs uniqueness, enclosure, E in U and the minimal period");
+  }
+}
+
+// ======================================================================== covering
+
+namespace {
+
+struct IMat {
+  fmpz_mat_t m;
+  explicit IMat(slong n) { fmpz_mat_init(m, n, n); }
+  IMat(slong r, slong c) { fmpz_mat_init(m, r, c); }
+  ~IMat() { fmpz_mat_clear(m); }
+  IMat(const IMat&) = delete;
+  IMat& operator=(const IMat&) = delete;
+};
+
+/// primitive necklaces L_n = (1/n) sum_{d | n} mu(n/d) tr(A^d), exactly.
+void necklaces(const std::vector<std::vector<int>>& A, int n, fmpz_t out) {
+  const slong k = slong(A.size());
+  auto mobius = [](int x) {
+    int mu = 1;
+    for (int q = 2; q * q <= x; ++q)
+      if (x % q == 0) {
+        x /= q;
+        if (x % q == 0) return 0;
+        mu = -mu;
+      }
+    if (x > 1) mu = -mu;
+    return mu;
+  };
+  fmpz_zero(out);
+  IMat M(k), P(k), T(k);
+  for (slong i = 0; i < k; ++i)
+    for (slong jj = 0; jj < k; ++jj) fmpz_set_si(fmpz_mat_entry(M.m, i, jj), A[size_t(i)][size_t(jj)]);
+  fmpz_mat_one(P.m);
+  fmpz_t tr;
+  fmpz_init(tr);
+  for (int d = 1; d <= n; ++d) {
+    fmpz_mat_mul(T.m, P.m, M.m);
+    fmpz_mat_set(P.m, T.m);
+    if (n % d) continue;
+    fmpz_mat_trace(tr, P.m);
+    int mu = mobius(n / d);
+    if (mu > 0) fmpz_add(out, out, tr);
+    if (mu < 0) fmpz_sub(out, out, tr);
+  }
+  fmpz_fdiv_q_ui(out, out, static_cast<ulong>(n));
+  fmpz_clear(tr);
+}
+
+}  // namespace
+
+void check_covering(const json& j, Report& r) {
+  const json& in = field(j, "inputs", "certificate");
+  Params P = params_from_json(merged_params(in, "inputs"), true, "inputs.params");
+  Consts c = make_consts(P);
+  std::vector<Interval> I = intervals_of(field(j, "intervals", "certificate"), "intervals");
+  const size_t k = I.size();
+  if (k == 0) throw BadInput("intervals: empty");
+  const json& cl = field(j, "claims", "certificate");
+  const json& ej = field(cl, "edges", "claims");
+  std::vector<std::vector<int>> A(k, std::vector<int>(k, 0));
+  if (!ej.is_array() || ej.size() != k) throw BadInput("claims.edges: must be a " + std::to_string(k) + " x " + std::to_string(k) + " matrix");
+  for (size_t a = 0; a < k; ++a) {
+    if (!ej[a].is_array() || ej[a].size() != k) throw BadInput("claims.edges[" + std::to_string(a) + "]: wrong length");
+    for (size_t b = 0; b < k; ++b) {
+      if (!ej[a][b].is_number_integer() || (ej[a][b] != 0 && ej[a][b] != 1)) throw BadInput("claims.edges: entries must be 0 or 1");
+      A[a][b] = ej[a][b].get<int>();
+    }
+  }
+  std::vector<std::string> conf;
+  auto name_of = [&](size_t i) { return "I_" + std::to_string(i + 1) + " = " + I[i].str(); };
+  // order and disjoint interiors
+  bool order = true;
+  for (size_t i = 0; i < k; ++i) {
+    order = order && arf_cmp(I[i].lo(), I[i].hi()) < 0 && arf_sgn(I[i].hi()) < 0;
+    if (i + 1 < k) order = order && arf_cmp(I[i].hi(), I[i + 1].lo()) <= 0;
+  }
+  if (!order) {
+    r.fail("intervals", "", "need lo < hi < 0, sorted, with disjoint interiors");
+    return;
+  }
+  // continuity: verified steps on a cover of each interval
+  bool cont = true;
+  for (size_t i = 0; i < k && cont; ++i) {
+    std::vector<Ball> stack = {I[i].ball()};
+    int pieces = 0;
+    bool ok = true;
+    std::string why;
+    while (!stack.empty() && ok) {
+      Ball b = stack.back();
+      stack.pop_back();
+      if (++pieces > 20000) {
+        ok = false;
+        why = "piece limit reached: " + why;
+        break;
+      }
+      StepProof sp = prove_step(c, b);
+      if (sp.status == StepStatus::step) continue;
+      if (sp.status == StepStatus::freeze) {
+        ok = false;
+        why = "proven to freeze for w in " + b.str(17);
+        break;
+      }
+      why = sp.why;
+      if (b.rad_d() < 1e-15) {
+        ok = false;
+        break;
+      }
+      arf_t lo, hi;
+      arf_init(lo);
+      arf_init(hi);
+      arb_get_lbound_arf(lo, b.get(), prec());
+      arb_get_ubound_arf(hi, b.get(), prec());
+      Ball m = b.mid(), L = Ball::exact(lo), H = Ball::exact(hi);
+      stack.push_back(union_of(m, H));
+      stack.push_back(union_of(L, m));
+      arf_clear(lo);
+      arf_clear(hi);
+    }
+    if (ok) r.pass("continuity " + name_of(i), "f continuous: every w verified to step (" + std::to_string(pieces) + " piece(s))");
+    else {
+      r.fail("continuity", name_of(i), why);
+      cont = false;
+    }
+  }
+  if (cont) conf.push_back("continuity");
+  // f at the end points
+  std::vector<StepBox> Fa(k), Fb(k);
+  bool ends = true;
+  for (size_t i = 0; i < k; ++i) {
+    Fa[i] = step_box(c, I[i].lo_ball(), true);
+    Fb[i] = step_box(c, I[i].hi_ball(), true);
+    if (Fa[i].status != StepStatus::step || Fb[i].status != StepStatus::step) {
+      r.fail("continuity", name_of(i), "step at an end point not verified");
+      ends = false;
+    }
+  }
+  if (!ends) {
+    check_stated_checks(j, {"continuity", "coverings", "endpoint_condition", "entropy_bound", "periods"}, conf, r);
+    return;
+  }
+  if (j.contains("results") && j["results"].contains("interval_info")) {
+    const json& info = j["results"]["interval_info"];
+    if (!info.is_array() || info.size() != k) throw BadInput("results.interval_info: must have one entry per interval");
+    for (size_t i = 0; i < k; ++i) {
+      for (const char* key : {"f_lo", "f_hi"}) {
+        if (!info[i].contains(key)) continue;
+        Interval S = interval_of(info[i][key], "results.interval_info." + std::string(key));
+        const Ball& mine = std::string(key) == "f_lo" ? Fa[i].f : Fb[i].f;
+        if (S.contains(mine)) r.pass(std::string("results.interval_info[") + std::to_string(i + 1) + "]." + key, S.str() + " contains f = " + mine.str(20));
+        else r.fail(std::string("results.interval_info.") + key, name_of(i), "stated " + S.str() + " does not contain the checker's f = " + mine.str(20));
+      }
+      if (info[i].contains("continuous") && info[i]["continuous"] == true && !cont)
+        r.fail("results.interval_info.continuous", name_of(i), "claimed but not confirmed");
+    }
+  }
+  // coverings
+  auto covers = [&](size_t a, size_t b) {
+    Ball aj = I[b].lo_ball(), bj = I[b].hi_ball();
+    return (le(Fa[a].f, aj) && le(bj, Fb[a].f)) || (le(Fb[a].f, aj) && le(bj, Fa[a].f));
+  };
+  bool cov = cont;
+  for (size_t a = 0; a < k; ++a)
+    for (size_t b = 0; b < k; ++b)
+      if (A[a][b]) {
+        if (cont && covers(a, b)) r.pass("covering I_" + std::to_string(a + 1) + " => I_" + std::to_string(b + 1), "f(I_" + std::to_string(a + 1) + ") contains I_" + std::to_string(b + 1) + " (end point images, intermediate value theorem)");
+        else {
+          cov = false;
+          r.fail("coverings", "I_" + std::to_string(a + 1) + " => I_" + std::to_string(b + 1), "f(end points) do not straddle the target (or f not continuous)");
+        }
+      }
+  if (j.contains("results") && j["results"].contains("proven_edges")) {
+    const json& pe = j["results"]["proven_edges"];
+    if (!pe.is_array() || pe.size() != k) throw BadInput("results.proven_edges: must be a k x k matrix");
+    for (size_t a = 0; a < k; ++a)
+      for (size_t b = 0; b < k; ++b) {
+        if (!pe[a].is_array() || pe[a].size() != k) throw BadInput("results.proven_edges: must be a k x k matrix");
+        if (pe[a][b] == 1 && !(cont && covers(a, b))) {
+          cov = false;
+          r.fail("results.proven_edges", "I_" + std::to_string(a + 1) + " => I_" + std::to_string(b + 1), "stated proven, not confirmed");
+        }
+      }
+  }
+  if (cov) conf.push_back("coverings");
+  // endpoint condition: every shared end point maps outside the union
+  bool endpoint = true;
+  for (size_t i = 0; i + 1 < k; ++i) {
+    if (arf_cmp(I[i].hi(), I[i + 1].lo()) != 0) continue;
+    const Ball& fe = Fb[i].f;
+    for (size_t q = 0; q < k; ++q)
+      if (!(lt(fe, I[q].lo_ball()) || gt(fe, I[q].hi_ball()))) endpoint = false;
+  }
+  if (endpoint) {
+    r.pass("endpoint_condition", "every shared end point is mapped outside the union of the intervals");
+    conf.push_back("endpoint_condition");
+  } else {
+    r.fail("endpoint_condition", "", "a shared end point may map into the union");
+  }
+  // entropy bound: rho(A) >= c^(1/n) by A^n v >= c v (v = (A^m + ... + A^(m+s-1)) 1), exact integers
+  bool entropy = false;
+  if (cl.contains("log_entropy_lower")) {
+    Ball L = hex_ball(cl["log_entropy_lower"], "claims.log_entropy_lower");
+    const json& sp = field(cl, "spectral", "claims");
+    long m = int_field(sp, "m", "claims.spectral", 0, 10000), n = int_field(sp, "n", "claims.spectral", 1, 10000);
+    long s = sp.contains("s") ? int_field(sp, "s", "claims.spectral", 1, 10000) : 1;
+    std::string cn = str_field(sp, "c_num", "claims.spectral"), cd = str_field(sp, "c_den", "claims.spectral");
+    fmpz_t num, den;
+    fmpz_init(num);
+    fmpz_init(den);
+    if (fmpz_set_str(num, cn.c_str(), 10) != 0 || fmpz_set_str(den, cd.c_str(), 10) != 0 || fmpz_sgn(den) <= 0)
+      throw BadInput("claims.spectral.c_num/c_den: must be decimal integers, c_den > 0");
+    const slong kk = slong(k);
+    IMat M(kk), Pw(kk), T(kk), V(kk, 1), one(kk, 1), Bv(kk, 1), tmpv(kk, 1);
+    for (slong a = 0; a < kk; ++a) {
+      fmpz_one(fmpz_mat_entry(one.m, a, 0));
+      for (slong b = 0; b < kk; ++b) fmpz_set_si(fmpz_mat_entry(M.m, a, b), A[size_t(a)][size_t(b)]);
+    }
+    fmpz_mat_one(Pw.m);
+    for (long q = 0; q < m; ++q) {
+      fmpz_mat_mul(T.m, Pw.m, M.m);
+      fmpz_mat_set(Pw.m, T.m);
+    }
+    fmpz_mat_zero(V.m);
+    for (long q = 0; q < s; ++q) {  // V += A^(m+q) 1
+      fmpz_mat_mul(tmpv.m, Pw.m, one.m);
+      fmpz_mat_add(V.m, V.m, tmpv.m);
+      fmpz_mat_mul(T.m, Pw.m, M.m);
+      fmpz_mat_set(Pw.m, T.m);
+    }
+    fmpz_mat_set(Bv.m, V.m);
+    for (long q = 0; q < n; ++q) {
+      fmpz_mat_mul(tmpv.m, M.m, Bv.m);
+      fmpz_mat_set(Bv.m, tmpv.m);
+    }
+    bool sub = !fmpz_mat_is_zero(V.m) && fmpz_sgn(num) > 0;
+    fmpz_t lhs, rhs;
+    fmpz_init(lhs);
+    fmpz_init(rhs);
+    for (slong a = 0; a < kk && sub; ++a) {
+      fmpz_mul(lhs, fmpz_mat_entry(Bv.m, a, 0), den);
+      fmpz_mul(rhs, fmpz_mat_entry(V.m, a, 0), num);
+      sub = fmpz_cmp(lhs, rhs) >= 0;
+    }
+    Ball cb;
+    arb_fmpz_div_fmpz(cb.get(), num, den, prec());
+    fmpz_clear(lhs);
+    fmpz_clear(rhs);
+    fmpz_clear(num);
+    fmpz_clear(den);
+    Ball bound = cb.pos() ? log(cb) / Ball(n) : Ball(0);
+    bool need_end = false;
+    for (size_t i = 0; i + 1 < k; ++i) need_end = need_end || arf_cmp(I[i].hi(), I[i + 1].lo()) == 0;
+    if (!sub) r.fail("entropy_bound", "", "A^n v >= c v does not hold for the stated c = " + cn + "/" + cd);
+    else if (!le(L, bound)) r.fail("entropy_bound", "", "stated log_entropy_lower " + L.str(20) + " exceeds log(c)/n = " + bound.str(20));
+    else if (!(cont && cov)) r.fail("entropy_bound", "", "needs continuity and every covering");
+    else if (need_end && !endpoint) r.fail("entropy_bound", "", "needs the endpoint condition (intervals share end points)");
+    else {
+      entropy = true;
+      r.pass("entropy_bound", "h_top >= log rho(A) >= log(" + cn + "/" + cd + ")/" + std::to_string(n) + " in " + bound.str(20) + " >= stated " + L.str(20));
+      conf.push_back("entropy_bound");
+    }
+  }
+  // periods forced by the graph
+  bool periods_ok = true;
+  bool exact = cl.contains("exact_periods") && bool_field(cl, "exact_periods", "claims");
+  if (exact && !endpoint) {
+    periods_ok = false;
+    r.fail("exact_periods", "", "minimal periods need the endpoint condition");
+  }
+  if (cl.contains("periods")) {
+    const json& ps = cl["periods"];
+    if (!ps.is_array()) throw BadInput("claims.periods: must be an array");
+    for (size_t q = 0; q < ps.size(); ++q) {
+      const std::string where = "claims.periods[" + std::to_string(q) + "]";
+      int n = static_cast<int>(int_field(ps[q], "n", where, 1, 1000));
+      const json& loop = field(ps[q], "loop", where);
+      if (!loop.is_array()) throw BadInput(where + ".loop: must be an array");
+      std::vector<int> L;
+      for (auto& v : loop) {
+        if (!v.is_number_integer() || v.get<int>() < 1 || v.get<int>() > int(k)) throw BadInput(where + ".loop: 1-based interval indices");
+        L.push_back(v.get<int>() - 1);
+      }
+      bool ok = int(L.size()) == n && cov;
+      for (size_t a = 0; ok && a < L.size(); ++a) ok = A[size_t(L[a])][size_t(L[(a + 1) % L.size()])] == 1;
+      bool primitive = true;
+      for (int d = 1; d < n && ok; ++d) {
+        if (n % d) continue;
+        bool rep = true;
+        for (int a = 0; a < n && rep; ++a) rep = L[size_t(a)] == L[size_t((a + d) % n)];
+        if (rep) primitive = false;
+      }
+      if (!ok) {
+        periods_ok = false;
+        r.fail("periods", "n = " + std::to_string(n), "the loop is not a closed walk of length n in the confirmed covering graph");
+        continue;
+      }
+      if (exact && !primitive) {
+        periods_ok = false;
+        r.fail("periods", "n = " + std::to_string(n), "the loop is a power of a shorter word: it does not force minimal period n");
+        continue;
+      }
+      if (ps[q].contains("orbit_count_lower_bound")) {
+        std::string cnt = str_field(ps[q], "orbit_count_lower_bound", where);
+        fmpz_t claimed, mine;
+        fmpz_init(claimed);
+        fmpz_init(mine);
+        if (fmpz_set_str(claimed, cnt.c_str(), 10) != 0) throw BadInput(where + ".orbit_count_lower_bound: decimal integer");
+        necklaces(A, n, mine);
+        bool good = fmpz_cmp(claimed, mine) <= 0 && (exact || fmpz_cmp_ui(claimed, 1) <= 0);
+        char* ms = fmpz_get_str(nullptr, 10, mine);
+        std::string mstr = ms;
+        flint_free(ms);
+        fmpz_clear(claimed);
+        fmpz_clear(mine);
+        if (!good) {
+          periods_ok = false;
+          r.fail("periods", "n = " + std::to_string(n), "stated " + cnt + " orbits, the graph forces " + mstr + " primitive necklaces" + (exact ? "" : " (and counts need exact periods)"));
+          continue;
+        }
+      }
+    }
+    if (periods_ok) {
+      r.pass("periods", std::to_string(ps.size()) + " loop(s): closed walks of the covering graph" + std::string(exact ? ", primitive: minimal periods, orbit counts <= primitive necklaces" : ""));
+      conf.push_back("periods");
+    }
+  }
+  check_stated_checks(j, {"continuity", "coverings", "endpoint_condition", "entropy_bound", "periods"}, conf, r);
+  if (j.contains("verdict") && j["verdict"] == "proven" && !(cont && cov && entropy))
+    r.fail("verdict", "", "\"proven\" needs continuity, the coverings and the entropy bound");
+}
+
+}  // namespace fogcheck

@@ -1,0 +1,411 @@
+// checker/src/model.cpp -- see model.hpp.
+#include "model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fogcheck {
+
+using nlohmann::json;
+
+std::string to_string(StepStatus s) {
+  switch (s) {
+    case StepStatus::step: return "step";
+    case StepStatus::freeze: return "freeze";
+    case StepStatus::undecided: return "undecided";
+  }
+  return "?";
+}
+
+// ------------------------------------------------------------------ parameters
+
+Params params_from_json(const json& j, bool phi_required, const std::string& field) {
+  if (!j.is_object()) throw BadInput(field + ": not an object");
+  if (j.contains("model") && j["model"] != "inverted_pendulum")
+    throw BadInput(field + ".model: must be \"inverted_pendulum\"");
+  auto text = [&](const char* k) -> std::string {
+    if (!j.contains(k)) throw BadInput(field + "." + k + ": missing");
+    if (!j[k].is_string()) throw BadInput(field + "." + k + ": must be exact text (a JSON string)");
+    return j[k].get<std::string>();
+  };
+  auto value = [&](const char* k) -> Ball {
+    Ball b = parse_value(text(k), field + "." + k);
+    std::string hk = std::string(k) + "_hi";
+    if (j.contains(hk)) {
+      if (!j[hk].is_string()) throw BadInput(field + "." + hk + ": must be exact text");
+      Ball hi = parse_value(j[hk].get<std::string>(), field + "." + hk);
+      if (gt(b, hi)) throw BadInput(field + "." + hk + ": below " + k);
+      b = union_of(b, hi);
+    }
+    return b;
+  };
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    static const char* known[] = {"model", "g", "l", "m", "theta_reset", "f1", "f2", "tau_l", "tau_r", "phi", "hip_rule",
+                                  "theta_h", "clock", "g_hi", "l_hi", "m_hi", "theta_reset_hi", "f1_hi", "f2_hi",
+                                  "tau_l_hi", "tau_r_hi", "phi_hi"};
+    bool ok = false;
+    for (const char* k : known) ok = ok || it.key() == k;
+    if (!ok) throw BadInput(field + "." + it.key() + ": unknown parameter");
+  }
+  Params p;
+  p.g = value("g");
+  p.l = value("l");
+  p.m = value("m");
+  p.theta_reset = value("theta_reset");
+  p.f1 = value("f1");
+  p.f2 = value("f2");
+  p.tau_l = value("tau_l");
+  p.tau_r = value("tau_r");
+  if (j.contains("phi")) {
+    if (!phi_required) throw BadInput(field + ".phi: must not be fixed (phi is the unknown here)");
+    p.phi = value("phi");
+    p.has_phi = true;
+  } else if (phi_required) {
+    throw BadInput(field + ".phi: missing");
+  }
+  std::string hip = j.contains("hip_rule") ? text("hip_rule") : std::string("twice_step");
+  if (hip == "twice_step") {
+    p.theta_h = Ball(-2) * p.theta_reset;
+  } else if (hip == "fixed") {
+    p.theta_h = value("theta_h");
+  } else {
+    throw BadInput(field + ".hip_rule: \"" + hip + "\" (the step map knows twice_step and fixed)");
+  }
+  std::string clock = j.contains("clock") ? text("clock") : std::string("per_step");
+  if (clock != "per_step") throw BadInput(field + ".clock: \"" + clock + "\" (the step map needs per_step)");
+  auto positive = [&](const Ball& b, const char* k) {
+    if (!b.pos()) throw BadInput(field + "." + k + ": must be > 0");
+  };
+  positive(p.g, "g");
+  positive(p.l, "l");
+  positive(p.m, "m");
+  positive(p.f1, "f1");
+  positive(p.f2, "f2");
+  if (!p.theta_reset.neg()) throw BadInput(field + ".theta_reset: must be < 0");
+  if (p.tau_l.neg()) throw BadInput(field + ".tau_l: must be >= 0");
+  if (p.tau_r.neg()) throw BadInput(field + ".tau_r: must be >= 0");
+  p.text = "tau_l=" + text("tau_l") + " tau_r=" + text("tau_r") + (p.has_phi ? " phi=" + text("phi") : "");
+  return p;
+}
+
+Consts make_consts(const Params& p) {
+  Consts c;
+  c.k2 = p.g / p.l;
+  c.k = sqrt(c.k2);
+  Ball sth, cth;
+  sin_cos(p.theta_h, sth, cth);
+  c.cos_th = cth;
+  c.A = p.tau_l / (p.m * p.l * p.l);
+  c.B = p.tau_r * sth / (p.m * p.l);
+  Ball two_pi = Ball(2) * pi_ball();
+  c.W1 = two_pi * p.f1;
+  c.W2 = two_pi * p.f2;
+  c.a1 = c.A / (c.k2 + c.W1 * c.W1);
+  c.b2 = c.B / (c.k2 + c.W2 * c.W2);
+  c.c_over_k2 = (c.A - c.B) / c.k2;
+  c.phi = p.phi;
+  c.theta_reset = p.theta_reset;
+  c.theta0 = -p.theta_reset;
+  return c;
+}
+
+// ------------------------------------------------------------------ series
+
+Ser operator+(const Ser& a, const Ser& b) {
+  Ser r(std::max(a.n(), b.n()));
+  arb_poly_add(r.get(), a.get(), b.get(), prec());
+  return r;
+}
+Ser operator-(const Ser& a, const Ser& b) {
+  Ser r(std::max(a.n(), b.n()));
+  arb_poly_sub(r.get(), a.get(), b.get(), prec());
+  return r;
+}
+Ser operator*(const Ser& a, const Ser& b) {
+  Ser r(std::max(a.n(), b.n()));
+  arb_poly_mullow(r.get(), a.get(), b.get(), r.n(), prec());
+  return r;
+}
+Ser operator*(const Ball& s, const Ser& a) {
+  Ser r(a.n());
+  arb_poly_scalar_mul(r.get(), a.get(), s.get(), prec());
+  return r;
+}
+Ser operator/(const Ser& a, const Ser& b) {
+  Ser r(std::max(a.n(), b.n()));
+  arb_poly_div_series(r.get(), a.get(), b.get(), r.n(), prec());
+  return r;
+}
+
+namespace {
+Ser cst(const Ball& b, slong n) { return Ser(b, n); }
+void sincos_ser(const Ser& x, Ser& s, Ser& c) {
+  s = Ser(x.n());
+  c = Ser(x.n());
+  arb_poly_sin_cos_series(s.get(), c.get(), x.get(), x.n(), prec());
+}
+void sinhcosh_ser(const Ser& x, Ser& s, Ser& c) {
+  s = Ser(x.n());
+  c = Ser(x.n());
+  arb_poly_sinh_cosh_series(s.get(), c.get(), x.get(), x.n(), prec());
+}
+}  // namespace
+
+FlowSer flow(const Consts& c, const Ser& w, const Ser& phi, const Ser& t) {
+  const slong n = std::max(w.n(), std::max(phi.n(), t.n()));
+  FlowSer F;
+  sinhcosh_ser(c.k * t, F.sh, F.ch);
+  Ser s1, c1, s2, c2, s10, c10;
+  sincos_ser(c.W1 * t + phi, s1, c1);
+  sincos_ser(c.W2 * t, s2, c2);
+  sincos_ser(phi, s10, c10);  // the forcing phase at t = 0
+  const Ser minus_ck2 = cst(-c.c_over_k2, n);
+  // particular solution and its derivatives at t, and at 0
+  Ser p = minus_ck2 - c.a1 * s1 + c.b2 * s2;
+  Ser dp = (c.b2 * c.W2) * c2 - (c.a1 * c.W1) * c1;
+  Ser ddp = (c.a1 * c.W1 * c.W1) * s1 - (c.b2 * c.W2 * c.W2) * s2;
+  Ser p0 = minus_ck2 - c.a1 * s10;
+  Ser dp0 = cst(c.b2 * c.W2, n) - (c.a1 * c.W1) * c10;
+  Ser a = cst(c.theta0, n) - p0;
+  Ser b = (Ball(1) / c.k) * (w - dp0);
+  Ser hom = a * F.ch + b * F.sh;
+  F.theta = hom + p;
+  F.omega = c.k * (a * F.sh + b * F.ch) + dp;
+  F.alpha = c.k2 * hom + ddp;
+  return F;
+}
+
+FlowAt flow_at(const Consts& c, const Ball& w, const Ball& t) {
+  // scalar version of flow() (same formulas, no series overhead)
+  Ball sh, ch, s1, c1, s2, c2, s10, c10;
+  sinh_cosh(c.k * t, sh, ch);
+  sin_cos(c.W1 * t + c.phi, s1, c1);
+  sin_cos(c.W2 * t, s2, c2);
+  sin_cos(c.phi, s10, c10);
+  Ball p = -c.c_over_k2 - c.a1 * s1 + c.b2 * s2;
+  Ball dp = c.b2 * c.W2 * c2 - c.a1 * c.W1 * c1;
+  Ball ddp = c.a1 * c.W1 * c.W1 * s1 - c.b2 * c.W2 * c.W2 * s2;
+  Ball p0 = -c.c_over_k2 - c.a1 * s10;
+  Ball dp0 = c.b2 * c.W2 - c.a1 * c.W1 * c10;
+  Ball a = c.theta0 - p0;
+  Ball b = (w - dp0) / c.k;
+  Ball hom = a * ch + b * sh;
+  FlowAt F;
+  F.theta = hom + p;
+  F.omega = c.k * (a * sh + b * ch) + dp;
+  F.alpha = c.k2 * hom + ddp;
+  return F;
+}
+
+// ------------------------------------------------------------------ the step proof
+
+namespace {
+
+Ball cell_ball(double a, double b) {
+  arf_t x, y;
+  arf_init(x);
+  arf_init(y);
+  arf_set_d(x, a);
+  arf_set_d(y, b);
+  Ball r = Ball::hull(x, y);
+  arf_clear(x);
+  arf_clear(y);
+  return r;
+}
+
+/// omega over the cell (mean-value form around the exact midpoint, with the naive alpha).
+Ball omega_cell(const Consts& c, const Ball& W, const Ball& cell, FlowAt* at_cell = nullptr) {
+  Ball m = cell.mid();
+  FlowAt fm = flow_at(c, W, m);
+  FlowAt fc = flow_at(c, W, cell);
+  if (at_cell) *at_cell = fc;
+  Ball mv = fm.omega + fc.alpha * (cell - m), r;
+  if (intersect(mv, fc.omega, r)) return r;
+  return mv;
+}
+
+/// theta over the cell (mean-value form with the given omega enclosure on the cell).
+Ball theta_cell(const Consts& c, const Ball& W, const Ball& cell, const Ball& om_cell) {
+  Ball m = cell.mid();
+  FlowAt fm = flow_at(c, W, m);
+  return fm.theta + om_cell * (cell - m);
+}
+
+}  // namespace
+
+StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
+  StepProof r;
+  if (!W.finite()) {
+    r.why = "w is not finite";
+    return r;
+  }
+  double tA = 0, tP = 0;  // omega < 0 on [0, tA] for all w; theta > theta_reset on [0, tP]
+  double h = 1.0 / 32;
+  const double h_min = std::ldexp(1.0, -40), h_max = 1.0 / 8;
+  Ball om_hull;  // hull of omega over [tP, tA] (cells after the last certain theta > theta_reset)
+  bool have_hull = false;
+  long evals = 0;
+  while (tA < t_max && evals < 200000) {
+    double tB = tA + h;
+    Ball cell = cell_ball(tA, tB);
+    FlowAt fc;
+    Ball om = omega_cell(c, W, cell, &fc);
+    evals += 3;
+    if (om.neg()) {
+      Ball gB = flow_at(c, W, Ball::exact_d(tB)).theta - c.theta_reset;
+      ++evals;
+      have_hull = have_hull ? true : true;
+      om_hull = (tP == tA) ? om : union_of(om_hull, om);
+      if (gB.pos()) {
+        tA = tP = tB;
+        h = std::min(2 * h, h_max);
+        continue;
+      }
+      tA = tB;
+      if (!gB.neg()) continue;  // the crossings of the w ball are not all before tB yet
+      // every w crosses in (tP, tB], omega < 0 (in om_hull) there: interval Newton on theta - theta_reset
+      Ball T = cell_ball(tP, tB);
+      for (int it = 0; it < 80; ++it) {
+        Ball m = T.mid();
+        Ball g = flow_at(c, W, m).theta - c.theta_reset;
+        Ball d = om_hull, d2;
+        Ball omT = omega_cell(c, W, T);
+        if (omT.neg() && intersect(d, omT, d2)) d = d2;
+        Ball N = m - g / d, Tn;
+        if (!intersect(N, T, Tn)) {
+          r.why = "internal: Newton image disjoint from the bracket";
+          return r;
+        }
+        bool stalled = !(Tn.rad_d() < 0.9 * T.rad_d());
+        T = Tn;
+        if (stalled) break;
+      }
+      Ball omT = omega_cell(c, W, T), tmp;
+      if (intersect(omT, om_hull, tmp)) omT = tmp;
+      if (!omT.neg()) {
+        r.why = "omega(T) not proven < 0";
+        return r;
+      }
+      r.status = StepStatus::step;
+      r.T = T;
+      r.omT = omT;
+      r.why = "omega < 0 on [0, " + std::to_string(tB) + "], unique first crossing";
+      return r;
+    }
+    // omega not certainly < 0 on the cell: a freeze (omega > 0 somewhere, theta > theta_reset up to there)?
+    if (tP == tA) {
+      double probes[8];
+      int np = 0;
+      Ball m = cell.mid();
+      FlowAt fm = flow_at(c, W, m);
+      double om_m = fm.omega.mid_d(), al_m = fm.alpha.mid_d(), tm = m.mid_d();
+      if (al_m > 0 && om_m < 0) {
+        probes[np++] = tm - 1.05 * om_m / al_m;
+        probes[np++] = tm - 2.0 * om_m / al_m;
+      }
+      for (double mult : {0.5, 1.0, 2.0, 4.0, 8.0}) probes[np++] = tA + h * mult;
+      for (int ip = 0; ip < np; ++ip) {
+        double ts = probes[ip];
+        if (!(ts > tA) || !(ts <= tA + 1.0)) continue;
+        FlowAt fs = flow_at(c, W, Ball::exact_d(ts));
+        ++evals;
+        if (!fs.omega.pos()) continue;
+        Ball sub = cell_ball(tA, ts);
+        FlowAt fsub = flow_at(c, W, sub);
+        Ball omsub = fsub.omega;
+        Ball th = theta_cell(c, W, sub, omsub), tmp;
+        if (intersect(th, fsub.theta, tmp)) th = tmp;
+        if (!(th - c.theta_reset).pos()) break;
+        // the first zero of omega: interval Newton on omega over [tA, ts] when alpha > 0 there
+        Ball Z = sub;
+        if (fsub.alpha.pos()) {
+          for (int it = 0; it < 80; ++it) {
+            Ball zm = Z.mid();
+            Ball om_z = flow_at(c, W, zm).omega;
+            Ball al = flow_at(c, W, Z).alpha;
+            Ball N = zm - om_z / al, Zn;
+            if (!intersect(N, Z, Zn)) break;
+            bool stalled = !(Zn.rad_d() < 0.9 * Z.rad_d());
+            Z = Zn;
+            if (stalled) break;
+          }
+        }
+        r.status = StepStatus::freeze;
+        r.t_freeze = Z;
+        r.why = "omega < 0 on [0, " + std::to_string(tA) + "], omega(" + std::to_string(ts) +
+                ") > 0, theta > theta_reset on [0, " + std::to_string(ts) + "]";
+        return r;
+      }
+    }
+    if (h * 0.5 >= h_min) {
+      h *= 0.5;
+      continue;
+    }
+    r.why = "cannot decide near t = " + std::to_string(tA) + " (omega may vanish while theta may cross)";
+    return r;
+  }
+  r.why = "no decision before t_max";
+  return r;
+}
+
+Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, bool along_phi) {
+  Ser w(W, n), ph(c.phi, n);
+  if (along_phi) ph.set_coeff(1, Ball(1));
+  else w.set_coeff(1, Ball(1));
+  Ser T(sp.T, n);
+  for (slong j = 1; j < n; ++j) {
+    FlowSer F = flow(c, w, ph, T);
+    Ball R = F.theta.coeff(j);
+    T.set_coeff(j, -R / sp.omT);
+  }
+  FlowSer F = flow(c, w, ph, T);
+  // omega(T(e)): its constant term is also enclosed by the proof's omT
+  Ball o0 = F.omega.coeff(0), tmp;
+  if (intersect(o0, sp.omT, tmp)) F.omega.set_coeff(0, tmp);
+  Jet J;
+  J.T = T;
+  J.f = c.cos_th * F.omega;
+  Ser Tp = Ser(cst(Ball(0), n)) - (Ball(1) / c.k) * (F.sh / F.omega);
+  J.fp = c.cos_th * (F.ch + F.alpha * Tp);
+  return J;
+}
+
+StepBox step_box(const Consts& c, const Ball& W, bool tight) {
+  StepBox b;
+  StepProof sp = prove_step(c, W);
+  b.status = sp.status;
+  b.why = sp.why;
+  if (sp.status == StepStatus::freeze) {
+    b.t_freeze = sp.t_freeze;
+    return b;
+  }
+  if (sp.status != StepStatus::step) return b;
+  const bool point = W.rad_d() == 0;
+  Jet J = step_jet(c, W, sp, (tight && !point) ? 3 : 2);
+  b.T = sp.T;
+  b.f = J.f.coeff(0);
+  b.df = J.fp.coeff(0);
+  b.dT = J.T.coeff(1);
+  if (!(tight && !point)) return b;
+  Ball m = W.mid();
+  StepProof sm = prove_step(c, m);
+  if (sm.status != StepStatus::step) return b;
+  Jet Jm = step_jet(c, m, sm, 2);
+  Ball dW = W - m, tmp;
+  // mean-value forms: f(W) in f(m) + f'(W)(W - m); f'(W) in f'(m) + f''(W)(W - m), f'' = 2 f_2
+  Ball f_mv = Jm.f.coeff(0) + J.fp.coeff(0) * dW;
+  if (intersect(f_mv, b.f, tmp)) b.f = tmp;
+  Ball df_mv = Jm.fp.coeff(0) + Ball(2) * J.f.coeff(2) * dW;
+  // fp's own first coefficient is f'' as well (two enclosures of the same number)
+  Ball f2b = J.fp.coeff(1);
+  Ball df_mv2 = Jm.fp.coeff(0) + f2b * dW;
+  if (intersect(df_mv, b.df, tmp)) b.df = tmp;
+  if (intersect(df_mv2, b.df, tmp)) b.df = tmp;
+  Ball T_mv = Jm.T.coeff(0) + J.T.coeff(1) * dW;
+  if (intersect(T_mv, b.T, tmp)) b.T = tmp;
+  Ball dT_mv = Jm.T.coeff(1) + Ball(2) * J.T.coeff(2) * dW;
+  if (intersect(dT_mv, b.dT, tmp)) b.dT = tmp;
+  return b;
+}
+
+}  // namespace fogcheck

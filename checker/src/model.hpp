@@ -1,0 +1,129 @@
+// checker/src/model.hpp -- the forced inverted pendulum and its step map, written from the
+// equations (../shared/MODEL.md, Eqs. (19)-(22) of the paper), in Arb ball arithmetic.
+//
+//   theta'' = k^2 theta + A (sin(W1 t + phi) + 1) - B (sin(W2 t) + 1)
+//   k^2 = g/l, A = tau_l/(m l^2), B = tau_r sin(theta_h)/(m l), W_i = 2 pi f_i,
+//   theta_h = 2 |theta_reset| (hip rule twice_step) or given (fixed).
+// Particular solution p(t) = -(A-B)/k^2 - A/(k^2+W1^2) sin(W1 t + phi) + B/(k^2+W2^2) sin(W2 t)
+// (p'' - k^2 p = forcing), so theta(t) = a cosh(kt) + b sinh(kt) + p(t) with
+// a = theta0 - p(0), b = (omega0 - p'(0))/k.
+// A step starts at theta0 = -theta_reset, omega0 = w; T(w) is the first t > 0 with
+// theta = theta_reset, proven by omega < 0 on [0, T]; f(w) = omega(T) cos(theta_h). A freeze:
+// omega reaches 0 while theta > theta_reset.
+// Derivatives: every quantity is also evaluated on truncated power series (arb_poly) in one
+// direction e of (w, phi); the reset time's series follows from theta(T(e), e) = theta_reset
+// order by order: T_j = -[theta(T_0 + ... + T_{j-1} e^{j-1}, e)]_j / omega(T_0) (implicit
+// function theorem), f = cos(theta_h) omega(T(e), e), and
+// f'(w) = cos(theta_h) [cosh(kT) + alpha(T) T'(w)], T'(w) = -sinh(kT) / (k omega(T)).
+#pragma once
+
+#include <arb_poly.h>
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ball.hpp"
+#include "parse.hpp"
+
+namespace fogcheck {
+
+/// The model's parameters as balls (a parameter box is the ball hull of its two ends).
+struct Params {
+  Ball g, l, m, theta_reset, theta_h, f1, f2, tau_l, tau_r, phi;
+  bool has_phi = false;
+  std::string text;  ///< short description for messages
+};
+
+/// Parses certificate params (exact texts; optional "<name>_hi" box ends; hip_rule, clock).
+/// `phi_required`: false for the cascade (phi is an unknown there).
+Params params_from_json(const nlohmann::json& j, bool phi_required, const std::string& field = "params");
+
+/// Derived constants.
+struct Consts {
+  Ball k, k2, A, B, a1, b2, W1, W2, phi, theta_reset, theta0, cos_th, c_over_k2;
+};
+Consts make_consts(const Params& p);
+
+/// Truncated power series (length n) over Arb balls.
+class Ser {
+ public:
+  explicit Ser(slong n = 1) : n_(n) { arb_poly_init(p_); }
+  Ser(const Ball& c0, slong n) : n_(n) {
+    arb_poly_init(p_);
+    arb_poly_set_coeff_arb(p_, 0, c0.get());
+  }
+  Ser(const Ser& o) : n_(o.n_) {
+    arb_poly_init(p_);
+    arb_poly_set(p_, o.p_);
+  }
+  Ser& operator=(const Ser& o) {
+    n_ = o.n_;
+    arb_poly_set(p_, o.p_);
+    return *this;
+  }
+  ~Ser() { arb_poly_clear(p_); }
+  slong n() const { return n_; }
+  Ball coeff(slong i) const {
+    Ball b;
+    arb_poly_get_coeff_arb(b.get(), p_, i);
+    return b;
+  }
+  void set_coeff(slong i, const Ball& b) { arb_poly_set_coeff_arb(p_, i, b.get()); }
+  arb_poly_struct* get() { return p_; }
+  const arb_poly_struct* get() const { return p_; }
+
+ private:
+  arb_poly_t p_;
+  slong n_;
+};
+Ser operator+(const Ser& a, const Ser& b);
+Ser operator-(const Ser& a, const Ser& b);
+Ser operator*(const Ser& a, const Ser& b);
+Ser operator*(const Ball& s, const Ser& a);
+Ser operator/(const Ser& a, const Ser& b);
+
+/// theta, omega = theta', alpha = theta'' and sinh/cosh(kt) at time t (series) from
+/// theta0 = -theta_reset, omega0 = w(e), phase phi(e).
+struct FlowSer {
+  Ser theta, omega, alpha, sh, ch;
+};
+FlowSer flow(const Consts& c, const Ser& w, const Ser& phi, const Ser& t);
+
+/// Scalar flow state (series of length 1).
+struct FlowAt {
+  Ball theta, omega, alpha;
+};
+FlowAt flow_at(const Consts& c, const Ball& w, const Ball& t);
+
+enum class StepStatus { step, freeze, undecided };
+
+/// The first-crossing proof for every w in the ball W (and every parameter in the balls of c).
+struct StepProof {
+  StepStatus status = StepStatus::undecided;
+  Ball T;         ///< step: every T(w) lies here
+  Ball omT;       ///< step: omega(T(w), w) (proven < 0)
+  Ball t_freeze;  ///< freeze: the first zero of omega lies here (omega < 0 before, theta > theta_reset up to its end)
+  std::string why;
+};
+StepProof prove_step(const Consts& c, const Ball& W, double t_max = 30.0);
+
+/// Taylor coefficients (length n) along e: w = W + dw e, phi = Phi + dphi e; coefficient i of
+/// T, f, fp (= f'(w)) enclose d^i/de^i / i! over the balls. Needs the step proof (T0, omega(T0)).
+struct Jet {
+  Ser T, f, fp;
+};
+Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, bool along_phi = false);
+
+/// A step over a w ball with tight enclosures (mean-value forms around the centre).
+struct StepBox {
+  StepStatus status = StepStatus::undecided;
+  Ball T, f, df, dT, t_freeze;
+  std::string why;
+};
+StepBox step_box(const Consts& c, const Ball& W, bool tight = true);
+
+std::string to_string(StepStatus s);
+
+}  // namespace fogcheck
