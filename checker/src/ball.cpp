@@ -1,6 +1,7 @@
 // checker/src/ball.cpp -- see ball.hpp.
 #include "ball.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 
 namespace fogcheck {
@@ -29,10 +30,10 @@ double Ball::hi_d() const {
 }
 
 std::string Ball::str(slong digits) const {
-  char* s = arb_get_str(x_, digits, 0);
-  std::string r = s;
-  flint_free(s);
-  return r;
+  // [lo, hi] with both ends rounded outward to doubles, printed with `digits` significant digits
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "[%.*g, %.*g]", int(digits), lo_d(), int(digits), hi_d());
+  return buf;
 }
 
 bool Interval::contains(const Ball& b) const {

@@ -74,10 +74,10 @@ void check_step(const json& j, Report& r) {
   const std::string box = "w in " + D.str();
   // [w, w_hi] is inside the exact interval D iff both (enclosed) ends are
   if (!D.contains(w) || !D.contains(w_hi)) {
-    r.fail("w_enclosure", box, "does not contain the stated w box [" + w.str(20) + ", " + w_hi.str(20) + "]");
+    r.fail("w_enclosure", box, "does not contain the stated w box [" + w.str(17) + ", " + w_hi.str(17) + "]");
     return;
   }
-  r.pass("w_enclosure", "contains the exact w box [" + w.str(20) + ", " + w_hi.str(20) + "]");
+  r.pass("w_enclosure", "contains the exact w box [" + w.str(17) + ", " + w_hi.str(17) + "]");
   std::string verdict = str_field(j, "verdict", "certificate");
   const json empty = json::object();
   const json& enc = j.contains("enclosures") ? j["enclosures"] : empty;
@@ -105,6 +105,7 @@ void check_step(const json& j, Report& r) {
   for (int N = 1; N <= 256; N *= 4) {
     std::vector<Ball> P_ = pieces_of(D, N);
     std::map<std::string, Ball> mine;
+    std::map<std::string, std::vector<Ball>> parts;  // containment is tested per piece (no ball hull rounding)
     bool all = true, contradiction = false;
     std::string why;
     for (const Ball& piece : P_) {
@@ -128,7 +129,10 @@ void check_step(const json& j, Report& r) {
       } else {
         v["t_freeze_window"] = s.t_freeze;
       }
-      for (auto& kv : v) mine[kv.first] = mine.count(kv.first) ? union_of(mine[kv.first], kv.second) : kv.second;
+      for (auto& kv : v) {
+        mine[kv.first] = mine.count(kv.first) ? union_of(mine[kv.first], kv.second) : kv.second;
+        parts[kv.first].push_back(kv.second);
+      }
     }
     if (contradiction) {
       r.fail("verdict", box, "stated " + verdict + " but " + why);
@@ -138,17 +142,22 @@ void check_step(const json& j, Report& r) {
       last_why = why;
       continue;
     }
+    auto inside = [&](const Interval& I, const std::string& nm) {
+      for (const Ball& b : parts[nm])
+        if (!I.contains(b)) return false;
+      return true;
+    };
     bool contained = true;
     for (auto& kv : claims)
-      for (auto& I : kv.second) contained = contained && I.contains(mine[kv.first]);
+      for (auto& I : kv.second) contained = contained && inside(I, kv.first);
     if (contained || N == 256) {
       r.pass("verdict", std::string(want_step ? "a unique first heel strike with omega < 0 before it" : "a freeze (omega reaches 0 while theta > theta_reset)") +
                             " for every w in the stated domain (" + std::to_string(N) + " piece(s))");
       for (auto& kv : claims)
         for (size_t i = 0; i < kv.second.size(); ++i) {
           std::string nm = (i == 0 ? "enclosures." : "enclosures_full_precision.") + kv.first;
-          if (kv.second[i].contains(mine[kv.first])) r.pass(nm, kv.second[i].str() + " contains the checker's " + mine[kv.first].str(20));
-          else r.fail(nm, box, "stated " + kv.second[i].str() + " does not contain the checker's enclosure " + mine[kv.first].str(20));
+          if (inside(kv.second[i], kv.first)) r.pass(nm, kv.second[i].str() + " contains the checker's " + mine[kv.first].str(17));
+          else r.fail(nm, box, "stated " + kv.second[i].str() + " does not contain the checker's enclosure " + mine[kv.first].str(17));
         }
       return;
     }
@@ -188,7 +197,7 @@ void check_periodic_orbit(const json& j, Report& r) {
     }
     for (int i = 0; i < p; ++i)
       if (!X[size_t(i)].contains_interior(k.K[size_t(i)])) {
-        r.fail(name, boxes_text(X), "K(X) not inside the interior of X in component " + std::to_string(i + 1) + ": K = " + k.K[size_t(i)].str(20));
+        r.fail(name, boxes_text(X), "K(X) not inside the interior of X in component " + std::to_string(i + 1) + ": K = " + k.K[size_t(i)].str(17));
         return false;
       }
     K = k.K;
@@ -238,10 +247,10 @@ void check_periodic_orbit(const json& j, Report& r) {
     bool mult_ok = true;
     if (res.contains("multiplier")) {
       Interval M = interval_of(res["multiplier"], "results.multiplier");
-      if (M.contains(mult)) r.pass("results.multiplier", M.str() + " contains the checker's (f^p)' = " + mult.str(20));
+      if (M.contains(mult)) r.pass("results.multiplier", M.str() + " contains the checker's (f^p)' = " + mult.str(17));
       else {
         mult_ok = false;
-        r.fail("results.multiplier", boxes_text(E), "stated " + M.str() + " does not contain the checker's (f^p)' = " + mult.str(20));
+        r.fail("results.multiplier", boxes_text(E), "stated " + M.str() + " does not contain the checker's (f^p)' = " + mult.str(17));
       }
     }
     std::string st = cl.contains("stability") ? str_field(cl, "stability", "claims") : "unknown";
@@ -252,7 +261,7 @@ void check_periodic_orbit(const json& j, Report& r) {
         r.pass("stability", st + ": |(f^p)'| " + (st == "attracting" ? "< 1" : "> 1") + " proven");
         conf.push_back("stability");
       } else if (!ok) {
-        r.fail("stability", boxes_text(E), "claimed " + st + " but |(f^p)'| in " + am.str(20));
+        r.fail("stability", boxes_text(E), "claimed " + st + " but |(f^p)'| in " + am.str(17));
       }
     } else if (st != "unknown") {
       r.fail("stability", "", "unknown stability claim \"" + st + "\"");
@@ -414,8 +423,8 @@ void check_covering(const json& j, Report& r) {
         if (!info[i].contains(key)) continue;
         Interval S = interval_of(info[i][key], "results.interval_info." + std::string(key));
         const Ball& mine = std::string(key) == "f_lo" ? Fa[i].f : Fb[i].f;
-        if (S.contains(mine)) r.pass(std::string("results.interval_info[") + std::to_string(i + 1) + "]." + key, S.str() + " contains f = " + mine.str(20));
-        else r.fail(std::string("results.interval_info.") + key, name_of(i), "stated " + S.str() + " does not contain the checker's f = " + mine.str(20));
+        if (S.contains(mine)) r.pass(std::string("results.interval_info[") + std::to_string(i + 1) + "]." + key, S.str() + " contains f = " + mine.str(17));
+        else r.fail(std::string("results.interval_info.") + key, name_of(i), "stated " + S.str() + " does not contain the checker's f = " + mine.str(17));
       }
       if (info[i].contains("continuous") && info[i]["continuous"] == true && !cont)
         r.fail("results.interval_info.continuous", name_of(i), "claimed but not confirmed");
@@ -518,12 +527,12 @@ void check_covering(const json& j, Report& r) {
     bool need_end = false;
     for (size_t i = 0; i + 1 < k; ++i) need_end = need_end || arf_cmp(I[i].hi(), I[i + 1].lo()) == 0;
     if (!sub) r.fail("entropy_bound", "", "A^n v >= c v does not hold for the stated c = " + cn + "/" + cd);
-    else if (!le(L, bound)) r.fail("entropy_bound", "", "stated log_entropy_lower " + L.str(20) + " exceeds log(c)/n = " + bound.str(20));
+    else if (!le(L, bound)) r.fail("entropy_bound", "", "stated log_entropy_lower " + L.str(17) + " exceeds log(c)/n = " + bound.str(17));
     else if (!(cont && cov)) r.fail("entropy_bound", "", "needs continuity and every covering");
     else if (need_end && !endpoint) r.fail("entropy_bound", "", "needs the endpoint condition (intervals share end points)");
     else {
       entropy = true;
-      r.pass("entropy_bound", "h_top >= log rho(A) >= log(" + cn + "/" + cd + ")/" + std::to_string(n) + " in " + bound.str(20) + " >= stated " + L.str(20));
+      r.pass("entropy_bound", "h_top >= log rho(A) >= log(" + cn + "/" + cd + ")/" + std::to_string(n) + " in " + bound.str(17) + " >= stated " + L.str(17));
       conf.push_back("entropy_bound");
     }
   }

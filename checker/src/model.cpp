@@ -106,6 +106,10 @@ Consts make_consts(const Params& p) {
   c.phi = p.phi;
   c.theta_reset = p.theta_reset;
   c.theta0 = -p.theta_reset;
+  Ball s10, c10;
+  sin_cos(c.phi, s10, c10);
+  c.a_hom = c.theta0 - (-c.c_over_k2 - c.a1 * s10);
+  c.dp0 = c.b2 * c.W2 - c.a1 * c.W1 * c10;
   return c;
 }
 
@@ -144,17 +148,23 @@ void sincos_ser(const Ser& x, Ser& s, Ser& c) {
   c = Ser(x.n());
   arb_poly_sin_cos_series(s.get(), c.get(), x.get(), x.n(), prec());
 }
-void sinhcosh_ser(const Ser& x, Ser& s, Ser& c) {
-  s = Ser(x.n());
-  c = Ser(x.n());
-  arb_poly_sinh_cosh_series(s.get(), c.get(), x.get(), x.n(), prec());
-}
 }  // namespace
 
+// The homogeneous part in exponential form a cosh(kt) + b sinh(kt) = cp e^{kt} + cm e^{-kt},
+// cp = (a + b)/2, cm = (a - b)/2: on a bounded trajectory cp is small, so the growing exponential
+// is multiplied by a small number and interval wrapping over long time cells stays small
+// (cosh and sinh separately would cancel).
 FlowSer flow(const Consts& c, const Ser& w, const Ser& phi, const Ser& t) {
   const slong n = std::max(w.n(), std::max(phi.n(), t.n()));
   FlowSer F;
-  sinhcosh_ser(c.k * t, F.sh, F.ch);
+  Ser kt = c.k * t;
+  Ser E(n), Ei(n);
+  arb_poly_exp_series(E.get(), kt.get(), n, prec());
+  Ser mkt = Ball(-1) * kt;
+  arb_poly_exp_series(Ei.get(), mkt.get(), n, prec());
+  const Ball half = Ball(1) / Ball(2);
+  F.sh = half * (E - Ei);
+  F.ch = half * (E + Ei);
   Ser s1, c1, s2, c2, s10, c10;
   sincos_ser(c.W1 * t + phi, s1, c1);
   sincos_ser(c.W2 * t, s2, c2);
@@ -168,31 +178,35 @@ FlowSer flow(const Consts& c, const Ser& w, const Ser& phi, const Ser& t) {
   Ser dp0 = cst(c.b2 * c.W2, n) - (c.a1 * c.W1) * c10;
   Ser a = cst(c.theta0, n) - p0;
   Ser b = (Ball(1) / c.k) * (w - dp0);
-  Ser hom = a * F.ch + b * F.sh;
+  Ser cp = half * (a + b), cm = half * (a - b);
+  Ser up = cp * E, dn = cm * Ei;
+  Ser hom = up + dn;
   F.theta = hom + p;
-  F.omega = c.k * (a * F.sh + b * F.ch) + dp;
+  F.omega = c.k * (up - dn) + dp;
   F.alpha = c.k2 * hom + ddp;
+  F.b = b;
+  F.dp = dp;
+  F.ddp = ddp;
   return F;
 }
 
 FlowAt flow_at(const Consts& c, const Ball& w, const Ball& t) {
   // scalar version of flow() (same formulas, no series overhead)
-  Ball sh, ch, s1, c1, s2, c2, s10, c10;
-  sinh_cosh(c.k * t, sh, ch);
+  Ball s1, c1, s2, c2, E;
+  arb_exp(E.get(), (c.k * t).get(), prec());
+  Ball Ei = Ball(1) / E;
   sin_cos(c.W1 * t + c.phi, s1, c1);
   sin_cos(c.W2 * t, s2, c2);
-  sin_cos(c.phi, s10, c10);
   Ball p = -c.c_over_k2 - c.a1 * s1 + c.b2 * s2;
   Ball dp = c.b2 * c.W2 * c2 - c.a1 * c.W1 * c1;
   Ball ddp = c.a1 * c.W1 * c.W1 * s1 - c.b2 * c.W2 * c.W2 * s2;
-  Ball p0 = -c.c_over_k2 - c.a1 * s10;
-  Ball dp0 = c.b2 * c.W2 - c.a1 * c.W1 * c10;
-  Ball a = c.theta0 - p0;
-  Ball b = (w - dp0) / c.k;
-  Ball hom = a * ch + b * sh;
+  Ball b = (w - c.dp0) / c.k;
+  const Ball half = Ball(1) / Ball(2);
+  Ball up = half * (c.a_hom + b) * E, dn = half * (c.a_hom - b) * Ei;
+  Ball hom = up + dn;
   FlowAt F;
   F.theta = hom + p;
-  F.omega = c.k * (a * sh + b * ch) + dp;
+  F.omega = c.k * (up - dn) + dp;
   F.alpha = c.k2 * hom + ddp;
   return F;
 }
@@ -240,8 +254,8 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
     return r;
   }
   double tA = 0, tP = 0;  // omega < 0 on [0, tA] for all w; theta > theta_reset on [0, tP]
-  double h = 1.0 / 32;
-  const double h_min = std::ldexp(1.0, -40), h_max = 1.0 / 8;
+  double h = 1.0 / 8;
+  const double h_min = std::ldexp(1.0, -40), h_max = 1.0 / 4;
   Ball om_hull;  // hull of omega over [tP, tA] (cells after the last certain theta > theta_reset)
   bool have_hull = false;
   long evals = 0;
@@ -265,7 +279,7 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
       if (!gB.neg()) continue;  // the crossings of the w ball are not all before tB yet
       // every w crosses in (tP, tB], omega < 0 (in om_hull) there: interval Newton on theta - theta_reset
       Ball T = cell_ball(tP, tB);
-      for (int it = 0; it < 80; ++it) {
+      for (int it = 0; it < 200; ++it) {
         Ball m = T.mid();
         Ball g = flow_at(c, W, m).theta - c.theta_reset;
         Ball d = om_hull, d2;
@@ -276,9 +290,51 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
           r.why = "internal: Newton image disjoint from the bracket";
           return r;
         }
-        bool stalled = !(Tn.rad_d() < 0.9 * T.rad_d());
-        T = Tn;
-        if (stalled) break;
+        if (Tn.rad_d() < 0.9 * T.rad_d()) {
+          T = Tn;
+          continue;
+        }
+        // Newton stalled (omega over the bracket not tight): bisect on the sign of theta - theta_reset
+        arf_t lo, hi;
+        arf_init(lo);
+        arf_init(hi);
+        arb_get_lbound_arf(lo, T.get(), prec());
+        arb_get_ubound_arf(hi, T.get(), prec());
+        bool moved = true;
+        if (g.pos()) T = union_of(m, Ball::exact(hi));       // every crossing is after m
+        else if (g.neg()) T = union_of(Ball::exact(lo), m);  // every crossing is before m
+        else moved = false;
+        arf_clear(lo);
+        arf_clear(hi);
+        if (!moved) {
+          T = Tn;
+          break;
+        }
+      }
+      if (T.rad_d() > 1e-9) {
+        // a wide root set (w box): theta is decreasing in t for every w, so theta(t) > theta_reset
+        // for all w means t < every T(w); shrink both ends of the bracket by bisection
+        arf_t lo, hi;
+        arf_init(lo);
+        arf_init(hi);
+        arb_get_lbound_arf(lo, T.get(), prec());
+        arb_get_ubound_arf(hi, T.get(), prec());
+        Ball L = Ball::exact(lo), U = Ball::exact(hi);
+        arf_clear(lo);
+        arf_clear(hi);
+        for (int side = 0; side < 2; ++side) {
+          Ball a = L, b = U;
+          for (int it = 0; it < 14; ++it) {
+            Ball m = ((a + b) / Ball(2)).mid();
+            Ball g = flow_at(c, W, m).theta - c.theta_reset;
+            bool out = side == 0 ? g.pos() : g.neg();
+            if (side == 0) (out ? a : b) = m;
+            else (out ? b : a) = m;
+          }
+          if (side == 0) L = a;
+          else U = b;
+        }
+        T = union_of(L, U);
       }
       Ball omT = omega_cell(c, W, T), tmp;
       if (intersect(omT, om_hull, tmp)) omT = tmp;
@@ -365,12 +421,43 @@ Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, bool 
   Jet J;
   J.T = T;
   J.f = c.cos_th * F.omega;
-  Ser Tp = Ser(cst(Ball(0), n)) - (Ball(1) / c.k) * (F.sh / F.omega);
-  J.fp = c.cos_th * (F.ch + F.alpha * Tp);
+  // f' = cos_th [cosh(kT) + alpha T'], T' = -sinh(kT)/(k omega); with the exponential form the
+  // numerator k omega cosh - alpha sinh is exactly k^2 b + k p'(T) cosh(kT) - p''(T) sinh(kT)
+  // (the homogeneous parts cancel identically), which avoids the cancellation of two large terms.
+  Ser num = c.k2 * F.b + c.k * (F.dp * F.ch) - F.ddp * F.sh;
+  J.fp = c.cos_th * (num / (c.k * F.omega));
   return J;
 }
 
-StepBox step_box(const Consts& c, const Ball& W, bool tight) {
+StepProof refine_point(const Consts& c, const Ball& m, const StepProof& sp) {
+  StepProof r;
+  Ball T = sp.T;
+  for (int it = 0; it < 80; ++it) {
+    Ball tm = T.mid();
+    Ball g = flow_at(c, m, tm).theta - c.theta_reset;
+    Ball N = tm - g / sp.omT, Tn;
+    if (!intersect(N, T, Tn)) {
+      r.why = "internal: point Newton image disjoint from the bracket";
+      return r;
+    }
+    bool stalled = !(Tn.rad_d() < 0.9 * T.rad_d());
+    T = Tn;
+    if (stalled) break;
+  }
+  Ball omT = omega_cell(c, m, T), tmp;
+  if (intersect(omT, sp.omT, tmp)) omT = tmp;
+  if (!omT.neg()) {
+    r.why = "omega(T) not proven < 0 at the point";
+    return r;
+  }
+  r.status = StepStatus::step;
+  r.T = T;
+  r.omT = omT;
+  r.why = sp.why;
+  return r;
+}
+
+StepBox step_box(const Consts& c, const Ball& W, bool tight, bool derivs) {
   StepBox b;
   StepProof sp = prove_step(c, W);
   b.status = sp.status;
@@ -381,28 +468,29 @@ StepBox step_box(const Consts& c, const Ball& W, bool tight) {
   }
   if (sp.status != StepStatus::step) return b;
   const bool point = W.rad_d() == 0;
-  Jet J = step_jet(c, W, sp, (tight && !point) ? 3 : 2);
+  const bool mv = tight && !point;
+  Jet J = step_jet(c, W, sp, (mv && derivs) ? 3 : 2);
   b.T = sp.T;
   b.f = J.f.coeff(0);
   b.df = J.fp.coeff(0);
   b.dT = J.T.coeff(1);
-  if (!(tight && !point)) return b;
+  if (!mv) return b;
   Ball m = W.mid();
-  StepProof sm = prove_step(c, m);
+  StepProof sm = refine_point(c, m, sp);
   if (sm.status != StepStatus::step) return b;
-  Jet Jm = step_jet(c, m, sm, 2);
   Ball dW = W - m, tmp;
   // mean-value forms: f(W) in f(m) + f'(W)(W - m); f'(W) in f'(m) + f''(W)(W - m), f'' = 2 f_2
-  Ball f_mv = Jm.f.coeff(0) + J.fp.coeff(0) * dW;
+  Ball fm = c.cos_th * sm.omT;
+  Ball f_mv = fm + J.fp.coeff(0) * dW;
   if (intersect(f_mv, b.f, tmp)) b.f = tmp;
+  Ball T_mv = sm.T + J.T.coeff(1) * dW;
+  if (intersect(T_mv, b.T, tmp)) b.T = tmp;
+  if (!derivs) return b;
+  Jet Jm = step_jet(c, m, sm, 2);
   Ball df_mv = Jm.fp.coeff(0) + Ball(2) * J.f.coeff(2) * dW;
-  // fp's own first coefficient is f'' as well (two enclosures of the same number)
-  Ball f2b = J.fp.coeff(1);
-  Ball df_mv2 = Jm.fp.coeff(0) + f2b * dW;
+  Ball df_mv2 = Jm.fp.coeff(0) + J.fp.coeff(1) * dW;  // fp's first coefficient is f'' too
   if (intersect(df_mv, b.df, tmp)) b.df = tmp;
   if (intersect(df_mv2, b.df, tmp)) b.df = tmp;
-  Ball T_mv = Jm.T.coeff(0) + J.T.coeff(1) * dW;
-  if (intersect(T_mv, b.T, tmp)) b.T = tmp;
   Ball dT_mv = Jm.T.coeff(1) + Ball(2) * J.T.coeff(2) * dW;
   if (intersect(dT_mv, b.dT, tmp)) b.dT = tmp;
   return b;

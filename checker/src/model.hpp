@@ -43,6 +43,7 @@ Params params_from_json(const nlohmann::json& j, bool phi_required, const std::s
 /// Derived constants.
 struct Consts {
   Ball k, k2, A, B, a1, b2, W1, W2, phi, theta_reset, theta0, cos_th, c_over_k2;
+  Ball a_hom, dp0;  ///< a = theta0 - p(0) and p'(0) (depend on phi only)
 };
 Consts make_consts(const Params& p);
 
@@ -88,6 +89,7 @@ Ser operator/(const Ser& a, const Ser& b);
 /// theta0 = -theta_reset, omega0 = w(e), phase phi(e).
 struct FlowSer {
   Ser theta, omega, alpha, sh, ch;
+  Ser b, dp, ddp;  ///< b = (w - p'(0))/k, p'(t), p''(t)
 };
 FlowSer flow(const Consts& c, const Ser& w, const Ser& phi, const Ser& t);
 
@@ -122,7 +124,12 @@ struct StepBox {
   Ball T, f, df, dT, t_freeze;
   std::string why;
 };
-StepBox step_box(const Consts& c, const Ball& W, bool tight = true);
+/// `derivs`: also f' and T' (else only T and f are tight).
+StepBox step_box(const Consts& c, const Ball& W, bool tight = true, bool derivs = true);
+
+/// The step from a point m of a ball W whose step is proven (sp): T(m) by interval Newton inside
+/// sp.T with the derivative enclosure sp.omT (valid for m as it is for all of W).
+StepProof refine_point(const Consts& c, const Ball& m, const StepProof& sp);
 
 std::string to_string(StepStatus s);
 

@@ -2,6 +2,8 @@
 #include "orbit.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace fogcheck {
 
@@ -267,11 +269,12 @@ bool iterate(const Consts& c, Ball w, int n, Ball& out, std::string& why) {
       why = "iterate " + std::to_string(j) + " " + w.str(10) + " not certainly < 0";
       return false;
     }
-    StepBox s = step_box(c, w, true);
+    StepBox s = step_box(c, w, true, false);
     if (s.status != StepStatus::step) {
       why = "iterate " + std::to_string(j) + " from " + w.str(10) + ": " + to_string(s.status) + ": " + s.why;
       return false;
     }
+    if (std::getenv("FOGCHECK_DEBUG")) std::fprintf(stderr, "  iterate %d: %s -> %s (T %s, df %s)\n", j, w.str(10).c_str(), s.f.str(10).c_str(), s.T.str(10).c_str(), s.df.str(10).c_str());
     w = s.f;
   }
   out = w;
