@@ -227,35 +227,37 @@ bool prove_walk_freezes(const Params& P, double w0, int max_steps, std::string& 
   return true;
 }
 
-/// Untrusted: the period-P orbit of the attractor from w0 at the centre (or f^P = x roots).
-bool find_orbit(const Params& Pc, double w0, int P, std::vector<double>& orbit, bool attractor) {
+/// Untrusted candidates of period-P orbits at the centre: the attractor from w0 (if it settles
+/// to period P), then every root of f^P(x) = x on [-2.5, -0.05] of minimal period P.
+std::vector<std::vector<double>> find_orbits(const Params& Pc, double w0, int P) {
   DConsts d = dconsts(make_consts(Pc));
-  if (attractor) {
+  std::vector<std::vector<double>> out;
+  {
     double w = w0, f;
     std::vector<double> tail;
-    for (int i = 0; i < 300 + 4 * P; ++i) {
-      if (!dstep(d, w, f)) return false;
+    bool ok = true;
+    for (int i = 0; i < 300 + 4 * P && ok; ++i) {
+      ok = dstep(d, w, f);
       w = f;
       if (i >= 300) tail.push_back(w);
     }
-    orbit.assign(tail.end() - P, tail.end());
-    return true;
+    if (ok && std::fabs(tail.back() - tail[tail.size() - 1 - size_t(P)]) < 1e-7) out.push_back(std::vector<double>(tail.end() - P, tail.end()));
   }
-  // f^P(x) = x roots on [-1.2, -0.1] with minimal period P
-  auto g = [&](double x, double& out, std::vector<double>* pts) {
+  auto g = [&](double x, double& r, std::vector<double>* pts) {
     double y = x, f;
     for (int k = 0; k < P; ++k) {
       if (pts) pts->push_back(y);
       if (!dstep(d, y, f)) return false;
       y = f;
     }
-    out = y - x;
+    r = y - x;
     return true;
   };
   double px = 0, pg = 0;
   bool pok = false;
-  for (int i = 0; i <= 110; ++i) {
-    double x = -1.2 + 1.1 * i / 110, gx;
+  const int N = 240;
+  for (int i = 0; i <= N && out.size() < 8; ++i) {
+    double x = -2.5 + 2.45 * i / N, gx = 0;
     bool ok = g(x, gx, nullptr);
     if (ok && pok && (gx > 0) != (pg > 0)) {
       double a = px, b = x, ga = pg;
@@ -266,16 +268,13 @@ bool find_orbit(const Params& Pc, double w0, int P, std::vector<double>& orbit, 
       }
       std::vector<double> pts;
       double gr;
-      if (g(0.5 * (a + b), gr, &pts) && std::fabs(pts[1] - pts[0]) > 1e-6) {
-        orbit = pts;
-        return true;
-      }
+      if (g(0.5 * (a + b), gr, &pts) && (P == 1 || std::fabs(pts[1] - pts[0]) > 1e-6)) out.push_back(pts);
     }
     pok = ok;
     px = x;
     pg = gx;
   }
-  return false;
+  return out;
 }
 
 /// A period-P orbit for every parameter in P (Krawczyk with epsilon inflation), its multiplier.
@@ -405,22 +404,26 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
         parse_hex(M.hi(), r.at(mhi), mhi);
       }
       bool proved = try_split([&](const Params& q) {
-        std::vector<double> g;
-        if (!find_orbit(centre(q), w0, per, g, attractor) && !find_orbit(centre(q), w0, per, g, !attractor)) {
+        (void)attractor;
+        std::vector<std::vector<double>> cands = find_orbits(centre(q), w0, per);
+        if (cands.empty()) {
           why = "no period-" + std::to_string(per) + " candidate found at the centre";
           return false;
         }
-        Ball mult;
-        if (!prove_orbit(q, g, per, mult, why)) return false;
-        if (attracting && !lt(abs(mult), Ball(1))) {
-          why = "|multiplier| < 1 not proven: " + mult.str(12);
-          return false;
+        for (const auto& g : cands) {
+          Ball mult;
+          if (!prove_orbit(q, g, per, mult, why)) continue;
+          if (attracting && !lt(abs(mult), Ball(1))) {
+            why = "|multiplier| < 1 not proven: " + mult.str(12);
+            continue;
+          }
+          if (have_m && !M.contains(mult)) {
+            why = "stated multiplier " + M.str() + " does not contain the checker's " + mult.str(17);
+            continue;
+          }
+          return true;
         }
-        if (have_m && !M.contains(mult)) {
-          why = "stated multiplier " + M.str() + " does not contain the checker's " + mult.str(17);
-          return false;
-        }
-        return true;
+        return false;
       });
       if (!proved) {
         rep.fail(name, box, why);
