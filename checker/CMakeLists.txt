@@ -18,6 +18,7 @@ target_include_directories(fog-check PRIVATE ${FOGCHECK_ARB_INCLUDE} ${FOGCHECK_
 target_link_libraries(fog-check PRIVATE ${FOGCHECK_ARB_LIB} ${FOGCHECK_FLINT_LIB} ${FOGCHECK_MPFR_LIB} ${FOGCHECK_GMP_LIB} nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(fog-check PRIVATE -Wall -Wextra $<$<BOOL:${FOG_WERROR}>:-Werror>)
 
-if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
-  add_subdirectory(tests)
-endif()
+# for the independence test: the target's link libraries as configured
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/checker/fog-check-link-libraries.txt
+     CONTENT "$<TARGET_PROPERTY:fog-check,LINK_LIBRARIES>\n")
+add_subdirectory(tests)

@@ -1,1 +1,13 @@
-
+# Tests of fog-check (issue 12).
+#   fogcheck_independence (unit): no fog/ include under checker/, no fog_* link, no fog:: symbol.
+#   fogcheck_tamper (proof): certificates made by the prove-* executables at test time are
+#     confirmed; 50+ tampered copies are rejected; malformed input exits 2.
+#   fogcheck_faults (fault): provers built with a deliberate fault (FOG_FAULT=ALL, selected at run
+#     time by the env var FOG_FAULT) certify false facts; fog-check rejects them (tests/faults.sh).
+add_test(NAME fogcheck_independence
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/independence.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(fogcheck_independence PROPERTIES LABELS "unit;proof")
+add_test(NAME fogcheck_tamper COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tamper.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(fogcheck_tamper PROPERTIES LABELS proof TIMEOUT 300)
+add_test(NAME fogcheck_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fault-build ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(fogcheck_faults PROPERTIES LABELS "proof;fault" TIMEOUT 1500)
