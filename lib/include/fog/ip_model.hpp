@@ -66,6 +66,9 @@ IPConstants<S> ip_constants(const IPRaw<S>& r) {
   M::sincos(r.theta_h, c.sin_th, c.cos_th);
   c.A = r.tau_l / (r.m * r.l * r.l);
   c.B = r.tau_r * c.sin_th / (r.m * r.l);
+#ifdef FOG_FAULT_FORCING_SIGN  // deliberate prover fault for the checker tests (CMake FOG_FAULT; checker/README.md)
+  if (FOG_FAULT_IS("forcing_sign")) c.B = -c.B;
+#endif
   c.c = c.A - c.B;
   S two_pi = M::pi() * M::from_int(2);
   c.W1 = two_pi * r.f1;

@@ -356,6 +356,9 @@ CoveringResult prove_coverings(const IPConstants<I>& c, const std::vector<std::p
       bool up = s.f_lo_hi <= aj && s.f_hi_lo >= bj;    // f(lo) below, f(hi) above
       bool down = s.f_hi_hi <= aj && s.f_lo_lo >= bj;  // f(hi) below, f(lo) above
       res.A[i][j] = (up || down) ? 1 : 0;
+#ifdef FOG_FAULT_COVERING_EDGES  // deliberate prover fault for the checker tests (CMake FOG_FAULT): every covering "proven"
+      if (FOG_FAULT_IS("covering_edges")) res.A[i][j] = 1;
+#endif
     }
   }
   // endpoint condition

@@ -78,6 +78,9 @@ FlipNormalForm<I> flip_normal_form(const IPParams& P, const std::vector<I>& x, c
     nf.g2 = nf.a * I(2);
     nf.g3 = nf.b * I(6);
     nf.c = square(nf.a) + nf.b;
+#ifdef FOG_FAULT_NF_SIGN  // deliberate prover fault for the checker tests (CMake FOG_FAULT): sign of c
+    if (FOG_FAULT_IS("nf_sign")) nf.c = -nf.c;
+#endif
     nf.schwarzian = -(nf.c * I(6));
     nf.computed = true;
     nf.nondegenerate = !V::possibly_zero(nf.c);

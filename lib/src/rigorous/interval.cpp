@@ -154,6 +154,9 @@ IntervalD exp(const IntervalD& x) {
   Bounds a = eval1(mpfr_exp, x.lower());
   if (x.lower() == x.upper()) return make(a.lo, a.hi);
   Bounds b = eval1(mpfr_exp, x.upper());
+#ifdef FOG_FAULT_ROUND_INWARD  // deliberate prover fault for the checker tests (CMake FOG_FAULT): exp of a box at its midpoint only
+  if (FOG_FAULT_IS("round_inward")) { Bounds m = eval1(mpfr_exp, 0.5 * (x.lower() + x.upper())); return make(m.lo, m.hi); }
+#endif
   return make(a.lo, b.hi);
 }
 
