@@ -72,7 +72,7 @@ void prove_level(benchmark::State& st) {
   long calls = 0;
   for (auto _ : st) {
     PeriodDoublingProof<I> pr = prove_period_doubling<I>(params(), x, phi);
-    if (pr.status != CascadeStatus::verified) st.SkipWithError(pr.reason.c_str());
+    if (pr.status != ProofStatus::verified) st.SkipWithError(pr.reason.c_str());
     calls = pr.step_calls;
   }
   st.counters["period"] = static_cast<double>(x.size());

@@ -39,18 +39,29 @@ void BM_VerifiedStepPoint(benchmark::State& st) {
 }
 BENCHMARK(BM_VerifiedStepPoint)->Unit(benchmark::kMicrosecond);
 
+std::vector<IntervalD> guess3() {
+  std::vector<IntervalD> g;
+  for (double x : kGuess3) g.push_back(IntervalD(x));
+  return g;
+}
+
 void BM_KrawczykTestPeriod3(benchmark::State& st) {
-  static PeriodicOrbitProof<IntervalD> r = prove_periodic_orbit(consts(), kGuess3);
-  for (auto _ : st) benchmark::DoNotOptimize(krawczyk_test(consts(), r.enclosure));
+  static PeriodicOrbitProof<IntervalD> r = prove_periodic_orbit<IntervalD>(IPParams{}, guess3());
+  for (auto _ : st) benchmark::DoNotOptimize(krawczyk_check<IntervalD>(IPParams{}, false, r.box));
 }
 BENCHMARK(BM_KrawczykTestPeriod3)->Unit(benchmark::kMicrosecond);
 
 void BM_ProvePeriod3(benchmark::State& st) {
+  const IPParams P{};
+  const std::vector<IntervalD> g = guess3();
+  long calls = 0;
   for (auto _ : st) {
-    auto r = prove_periodic_orbit(consts(), kGuess3);
-    if (r.status != KrawczykStatus::zero_exists_unique) st.SkipWithError("period-3 proof failed");
+    auto r = prove_periodic_orbit<IntervalD>(P, g);
+    if (r.status != ProofStatus::verified || !r.minimal_period_proven()) st.SkipWithError("period-3 proof failed");
+    calls = r.step_calls;
     benchmark::DoNotOptimize(r);
   }
+  st.counters["verified_steps"] = static_cast<double>(calls);
 }
 BENCHMARK(BM_ProvePeriod3)->Unit(benchmark::kMillisecond);
 

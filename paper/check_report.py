@@ -307,7 +307,7 @@ def expected(D):
         elif j.get("kind") == "covering" and j.get("verdict") == "proven":
             n += 1
             E["thm.%s.entropy" % rel] = h2f(j["claims"]["log_entropy_lower"])
-        elif j.get("kind") == "fog.cascade_certificate":
+        elif j.get("kind") == "cascade":
             n += 1
             E["thm.cascade.supercritical"] = sum(1 for L in j.get("levels", []) if L.get("proven") and "normal_form" in L
                                                  and L["normal_form"].get("supercritical") is True and h2f(L["normal_form"]["c"][0]) > 0)

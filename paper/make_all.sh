@@ -196,7 +196,7 @@ def prove(i, ph, a, b, extra):
         pr = {"phi": ph}
         if extra:
             pr.update({"m": extra[1], "m_hi": extra[3]})
-        json.dump({"program": "prove-step", "verdict": "not_verified", "inputs": {"params": pr, "w": repr(a), "w_hi": repr(b)}}, open(path, "w"))
+        json.dump({"kind": "step", "verdict": "not_verified", "inputs": {"params": pr, "w": repr(a), "w_hi": repr(b)}}, open(path, "w"))
     return json.load(open(path)).get("verdict"), path
 for i, (ph, extra) in enumerate(rows):
     n = int(round((hi - lo) / h))
@@ -221,9 +221,9 @@ echo "certificate,kind,checker,exit_code" > "$C/checks.csv"
 for f in "$C"/*.json "$C"/horseshoe_phi/*.json "$C"/steps/*.json; do
   [ -f "$f" ] || continue
   rel=${f#"$OUT/"}
-  kind=$("$PY" -c 'import json,sys; j=json.load(open(sys.argv[1])); v=j.get("verdict", "proven" if j.get("all_proven") else "?"); print("step" if j.get("program") == "prove-step" and v in ("verified", "freezes") else (j.get("kind","?") if v == "proven" else "none"))' "$f")
+  kind=$("$PY" -c 'import json,sys; j=json.load(open(sys.argv[1])); v=j.get("verdict", "proven" if j.get("all_proven") else "?"); print("step" if j.get("kind") == "step" and v in ("verified", "freezes") else (j.get("kind","?") if v == "proven" else "none"))' "$f")
   case $kind in
-    periodic_orbit|covering|step|fog.cascade_certificate) chk=check-certificate; args=("$f") ;;
+    periodic_orbit|covering|step|cascade) chk=check-certificate; args=("$f") ;;
     *) continue ;;
   esac
   if [ -x "$BIN/$chk" ]; then

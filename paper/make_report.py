@@ -566,7 +566,7 @@ def main():
             text = "covering relations %s on intervals where f is proven continuous: topological entropy >= %s; periodic orbits of every minimal period 1..%s" % (
                 " ".join("I%d->I%d" % (e[0] + 1, e[1] + 1) for e in cl["edges"]), N("thm.%s.entropy" % rel, hexf(cl["log_entropy_lower"]), "%.6f"), len(cl.get("periods", [])))
             cmd = "`build/bin/check-certificate %s`" % rel
-        elif kind == "fog.cascade_certificate":
+        elif kind == "cascade":
             nth += 1
             lv = [x for x in j.get("levels", []) if x.get("proven")]
             nsup = sum(1 for x in lv if x.get("normal_form", {}).get("supercritical"))

@@ -13,5 +13,7 @@ foreach(src ${FOG_CHECKERS})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE fog_rigorous CLI11::CLI11)
 endforeach()
-# the cascade-certificate checks are a separate translation unit (see common/check_cascade.hpp)
+# the ONE cascade-certificate checker (common/check_cascade.hpp), behind check-certificate and
+# prove-cascade --check
 target_sources(check-certificate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common/check_cascade.cpp)
+target_sources(prove-cascade PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common/check_cascade.cpp)

@@ -1,12 +1,15 @@
-// check-certificate -- independent re-verification of a proof certificate (JSON) written by
-// prove-periodic-orbit / prove-horseshoe / prove-default / prove-step / prove-cascade.
+// check-certificate -- SAME-CODE re-run of a proof certificate (JSON) written by
+// prove-periodic-orbit / prove-horseshoe / prove-default / prove-step / prove-cascade: it calls the
+// library's own verified_step / Krawczyk / cascade code, in another precision. It catches rounding
+// problems of the binary64 prover, not a wrong model or algorithm (that is fog-check's job: an
+// independent implementation in Arb).
 //
 // It re-runs the checks on the STORED boxes (never the search) in a different arithmetic from the
 // IntervalD prover: IntervalMP (MPFI) at 128 bits by default. Its own Krawczyk evaluation, its own
 // covering/IVT test, an independent exact check of the spectral-radius witness (A^n v >= c v in
 // big integers, log rounded down with MPFR) and a check that every claimed loop is a primitive
 // closed walk of the claimed graph. Exit 0 only if every claim re-verifies; 1 = rejected (reason
-// printed); 2 = usage error. Cascade certificates (kind "fog.cascade_certificate", prove-cascade):
+// printed); 2 = usage error. Cascade certificates (kind "cascade", prove-cascade):
 // every level, window, Feigenbaum ratio and horseshoe is re-derived in IntervalMP from the exact
 // inputs and the stored boxes, see common/check_cascade.hpp.
 #include <mpfr.h>
@@ -65,51 +68,6 @@ std::vector<MP> boxes_mp(const json& j, size_t n, const char* name) {
   return X;
 }
 
-/// Own Krawczyk evaluation in IntervalMP with the stored preconditioner: true iff K(X) inside int X.
-bool krawczyk_inside(const IPConstants<MP>& c, const std::vector<MP>& X, const DMatrix& Y, std::string& why) {
-  const size_t p = X.size();
-  if (Y.size() != p) {
-    why = "preconditioner has the wrong size";
-    return false;
-  }
-  std::vector<MP> m(p), F(p), D(p);
-  for (size_t i = 0; i < p; ++i) {
-    if (Y[i].size() != p) {
-      why = "preconditioner is not square";
-      return false;
-    }
-    VerifiedStep<MP> sx = verified_step(c, X[i]);
-    if (sx.status != VStatus::verified) {
-      why = "step on box " + std::to_string(i + 1) + " " + to_string(sx.status) + ": " + sx.reason;
-      return false;
-    }
-    D[i] = sx.df_dw;
-    m[i] = V::mid(X[i]);
-    VerifiedStep<MP> sm = verified_step(c, m[i]);
-    if (sm.status != VStatus::verified) {
-      why = "step at midpoint " + std::to_string(i + 1) + " " + to_string(sm.status) + ": " + sm.reason;
-      return false;
-    }
-    F[i] = tight_point_image(c, m[i], sm);
-  }
-  for (size_t i = 0; i < p; ++i) F[i] = F[i] - m[(i + 1) % p];
-  for (size_t r = 0; r < p; ++r) {
-    MP acc = m[r];
-    for (size_t j = 0; j < p; ++j) acc = acc - MP(Y[r][j]) * F[j];
-    for (size_t j = 0; j < p; ++j) {
-      MP M = MP(Y[r][(j + p - 1) % p]) - MP(Y[r][j]) * D[j];
-      if (r == j) M = M + MP(1);
-      acc = acc + M * (X[j] - m[j]);
-    }
-    if (!V::interior(acc, X[r])) {
-      why = "K(X)_" + std::to_string(r + 1) + " = " + V::str(acc) + " is not strictly inside X_" + std::to_string(r + 1) +
-            " = " + V::str(X[r]);
-      return false;
-    }
-  }
-  return true;
-}
-
 void check_periodic(const json& j) {
   IPParams p;
   try {
@@ -125,7 +83,7 @@ void check_periodic(const json& j) {
   } catch (const std::exception& e) {
     reject("parameters", std::string("parameter box: ") + e.what());
   }
-  IPConstants<MP> c = ip_constants(proofs::ip_raw_box<MP>(p, box, [](const MP& a, const MP& b) { return V::hull(a, b); }));
+  const ParamBox pbox = proofs::param_box(p, box);
   pass("parameters", std::string("exact values re-enclosed in IntervalMP") + (box.any() ? " (with parameter boxes)" : ""));
   const json& cl = field(j, "claims");
   if (!field(cl, "period").is_number_integer()) reject("format", "claims.period must be an integer");
@@ -134,13 +92,6 @@ void check_periodic(const json& j) {
   const json& bx = field(j, "boxes");
   std::vector<MP> U = boxes_mp(field(bx, "uniqueness"), size_t(P), "uniqueness");
   std::vector<MP> E = boxes_mp(field(bx, "enclosure"), size_t(P), "enclosure");
-  DMatrix YU, YE;
-  try {
-    YU = matrix_from_json(field(bx, "Y_uniqueness"));
-    YE = matrix_from_json(field(bx, "Y_enclosure"));
-  } catch (const std::exception& e) {
-    reject("format", e.what());
-  }
   if (!field(cl, "minimal_period").is_number_integer() || field(cl, "minimal_period").get<int>() != P)
     reject("minimal_period", "claimed minimal period must equal the period " + std::to_string(P));
   if (!field(cl, "unique_in_box").is_boolean() || !field(cl, "unique_in_box").get<bool>())
@@ -149,30 +100,25 @@ void check_periodic(const json& j) {
   for (int i = 0; i < P; ++i)
     if (!V::subset(E[size_t(i)], U[size_t(i)])) reject("enclosure_inside_uniqueness", "E_" + std::to_string(i + 1) + " not inside U");
   pass("enclosure_inside_uniqueness", "E inside U");
-  std::string why;
-  if (!krawczyk_inside(c, U, YU, why)) reject("krawczyk_uniqueness_box", why);
+  KrawczykCheck<MP> ku = krawczyk_check<MP>(p, false, U, {}, pbox);
+  if (!ku.inside) reject("krawczyk_uniqueness_box", ku.reason);
   pass("krawczyk_uniqueness_box", "K(U) strictly inside U: exactly one zero of F in U");
-  if (!krawczyk_inside(c, E, YE, why)) reject("krawczyk_enclosure", why);
-  pass("krawczyk_enclosure", "K(E) strictly inside E: the orbit lies in E");
-  // minimal period
-  for (int q = 1; q < P; ++q) {
-    if (P % q) continue;
-    bool excluded = false;
-    for (int i = 0; i < P && !excluded; ++i) {
-      const MP& a = E[size_t(i)];
-      const MP& b = E[size_t((i + q) % P)];
-      excluded = V::certainly_lt(a, b) || V::certainly_gt(a, b);
-    }
-    if (!excluded) reject("minimal_period", "cannot exclude period " + std::to_string(q));
+  // the zero lies in K(U) cap U; E must contain that, or prove itself (K(E) strictly inside E)
+  bool e_contains = true;
+  for (int i = 0; i < P && e_contains; ++i) {
+    MP ki;
+    e_contains = V::intersect(ku.K[size_t(i)], U[size_t(i)], ki) && V::subset(ki, E[size_t(i)]);
   }
+  KrawczykCheck<MP> ke = krawczyk_check<MP>(p, false, E, {}, pbox);
+  if (!e_contains && !ke.inside) reject("krawczyk_enclosure", "E neither contains K(U) cap U nor satisfies K(E) in int(E): " + ke.reason);
+  pass("krawczyk_enclosure", e_contains ? "E contains K(U) cap U: the orbit lies in E" : "K(E) strictly inside E: the orbit lies in E");
+  std::string why;
+  if (proven_minimal_period(E, why) != P) reject("minimal_period", why);
   pass("minimal_period", std::to_string(P) + " (every proper divisor excluded by disjoint enclosures)");
-  // multiplier / stability
-  MP mult(1);
-  for (int i = 0; i < P; ++i) {
-    VerifiedStep<MP> s = verified_step(c, E[size_t(i)]);
-    if (s.status != VStatus::verified) reject("stability", "step on E_" + std::to_string(i + 1) + " not verified");
-    mult = mult * s.df_dw;
-  }
+  // multiplier / stability over E
+  if (ke.status == ProofStatus::domain_error || (!ke.inside && ke.K.empty()))
+    reject("stability", "multiplier over E not evaluated: " + ke.reason);
+  MP mult = ke.multiplier;
   Stability st = classify_multiplier(mult);
   std::string claimed = field(cl, "stability").is_string() ? field(cl, "stability").get<std::string>() : "";
   if (claimed != "unknown" && claimed != to_string(st))
@@ -249,8 +195,8 @@ void check_covering(const json& j) {
     VerifiedStep<MP> sb = verified_step(c, V::make_point(I[i].second));
     if (sa.status != VStatus::verified || sb.status != VStatus::verified)
       reject("continuity", "end point step of I_" + std::to_string(i + 1) + " not verified");
-    flo[i] = tight_point_image(c, V::make_point(I[i].first), sa);
-    fhi[i] = tight_point_image(c, V::make_point(I[i].second), sb);
+    flo[i] = sa.f;
+    fhi[i] = sb.f;
     pass("continuity", "I_" + std::to_string(i + 1) + ": f continuous (" + std::to_string(pieces) + " verified pieces)");
   }
   // claimed coverings by the intermediate value theorem
@@ -452,7 +398,9 @@ void check_step(const json& j) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"check-certificate: independent re-verification of a proof certificate in IntervalMP (MPFI)"};
+  CLI::App app{"check-certificate: SAME-CODE re-run of a proof certificate in IntervalMP (MPFI): it calls the library's "
+               "own verified_step / Krawczyk / cascade code in another precision. The independent checker, with its own "
+               "model in Arb ball arithmetic, is fog-check."};
   std::string path;
   unsigned bits = 128;
   app.add_option("certificate", path, "certificate JSON file")->required();
@@ -477,17 +425,14 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       reject("format", e.what());
     }
-    if (j.is_object() && j.value("program", std::string()) == "prove-step") {
-      if (j.value("schema_version", 0) != 1) reject("format", "prove-step schema_version must be 1");
-      std::printf("checking prove-step certificate %s in IntervalMP at %u bits\n", path.c_str(), bits);
+    if (!j.is_object() || !j.contains("schema_version") || j["schema_version"] != kCertificateSchemaVersion)
+      reject("format", "schema_version must be " + std::to_string(kCertificateSchemaVersion));
+    const std::string kind = j.value("kind", std::string());
+    std::printf("checking %s certificate %s in IntervalMP at %u bits (prover: %s, git %s)\n", kind.c_str(), path.c_str(),
+                bits, j.value("arithmetic", std::string("?")).c_str(), j.value("git_hash", std::string("?")).c_str());
+    if (kind == "step") {
       check_step(j);
-      std::printf("ACCEPTED: all %d checks re-verified\n", n_checks);
-      return 0;
-    }
-    if (j.is_object() && j.contains("kind") && j["kind"] == "fog.cascade_certificate") {
-      if (j.value("schema_version", 0) != 1) reject("format", "fog.cascade_certificate schema_version must be 1");
-      std::printf("checking fog.cascade_certificate %s in IntervalMP at %u bits (generator: %s)\n", path.c_str(), bits,
-                  j.value("generator", std::string("?")).c_str());
+    } else if (kind == "cascade") {
       proofs::cascade_check::Result r = proofs::cascade_check::check_cascade_certificate(j);
       n_checks += r.passes;
       if (!r.failures.empty()) {
@@ -495,25 +440,18 @@ int main(int argc, char** argv) {
         for (const auto& f : r.failures) all += " [" + f + "]";
         throw Rejected(all);
       }
-      if (r.notes > 0)
+      if (r.notes > 0) {
         std::printf("ACCEPTED: all %d checks re-verified (%d [NOTE] lines: fields outside the checked claims)\n", n_checks,
                     r.notes);
-      else
-        std::printf("ACCEPTED: all %d checks re-verified\n", n_checks);
-      return 0;
+        return 0;
+      }
+    } else if (kind == "periodic_orbit" || kind == "covering") {
+      if (j.value("verdict", std::string()) != "proven") reject("claims", "the certificate does not claim a proof");
+      if (kind == "periodic_orbit") check_periodic(j);
+      else check_covering(j);
+    } else {
+      reject("format", "unknown kind '" + kind + "' (step, periodic_orbit, covering, cascade)");
     }
-    if (!j.is_object() || !j.contains("schema_version") || j["schema_version"] != kCertificateSchemaVersion)
-      reject("format", "schema_version must be " + std::to_string(kCertificateSchemaVersion));
-    if (j.value("verdict", std::string()) != "proven") reject("claims", "the certificate does not claim a proof");
-    std::string kind = j.value("kind", std::string());
-    std::printf("checking %s certificate %s in IntervalMP at %u bits (prover: %s, git %s)\n", kind.c_str(), path.c_str(),
-                bits, j.value("arithmetic", std::string("?")).c_str(), j.value("git_hash", std::string("?")).c_str());
-    if (kind == "periodic_orbit")
-      check_periodic(j);
-    else if (kind == "covering")
-      check_covering(j);
-    else
-      reject("format", "unknown kind '" + kind + "'");
   } catch (const Rejected& e) {
     std::printf("REJECTED: %s\n", e.what());
     return 1;

@@ -28,6 +28,8 @@
 #include <vector>
 
 #include "fog/io.hpp"
+#include "common/check_cascade.hpp"
+#include "fog/rigorous/certificate.hpp"
 #include "fog/rigorous/cascade.hpp"
 #include "fog/rigorous/flip_normal_form.hpp"
 
@@ -43,7 +45,7 @@ struct Fail : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-IPParams params_from_json(const json& j) {
+IPParams guess_params_from_json(const json& j) {
   IPParams P;
   auto get = [&](const char* key, Value& v) {
     if (!j.contains(key)) throw ParamError(key, "present in the params object", "missing");
@@ -66,7 +68,7 @@ IPParams params_from_json(const json& j) {
   return P;
 }
 
-json params_to_json(const IPParams& P) {
+json cascade_params_json(const IPParams& P) {
   json j;
   for (auto& kv : param_list(P))
     if (kv.first != "phi") j[kv.first] = kv.second;
@@ -153,7 +155,7 @@ void normal_form_into(const IPParams& P, const std::vector<I>& Xd, const Verifie
   std::vector<I> x(Xd.begin(), Xd.end() - 1);
   FlipNormalForm<I> nf = flip_normal_form<I>(P, x, Xd.back(), so);
   r.nf_reason = nf.reason;
-  r.nondegenerate = nf.status == CascadeStatus::verified && nf.nondegenerate;
+  r.nondegenerate = nf.status == ProofStatus::verified && nf.nondegenerate;
   r.supercritical = r.nondegenerate && nf.supercritical;
   r.nf_done = nf.computed;
   if (r.nf_done) {
@@ -169,7 +171,7 @@ void normal_form_into(const IPParams& P, const std::vector<I>& Xd, const Verifie
 /// Proves level k with arithmetic I; the certified box is the verification box rounded outward to
 /// doubles and re-checked (so that the certificate states exactly what was checked).
 template <class I>
-LevelResult prove_level(const IPParams& P, const json& L, const CascadeKrawczykOptions& opt) {
+LevelResult prove_level(const IPParams& P, const json& L, const OrbitOptions& opt) {
   LevelResult r;
   r.k = L.at("k").get<int>();
   r.arithmetic = IV<I>::name;
@@ -182,9 +184,9 @@ LevelResult prove_level(const IPParams& P, const json& L, const CascadeKrawczykO
   PeriodDoublingProof<I> pr = prove_period_doubling<I>(P, xg, phig, opt);
   r.calls = pr.step_calls;
   r.reason = pr.reason;
-  if (pr.status == CascadeStatus::verified) {
+  if (pr.status == ProofStatus::verified) {
     r.transversal = pr.transversal;
-    r.minimal = pr.minimal_period;
+    r.minimal = pr.minimal_period_proven();
     if (pr.transversal) r.slope = to_d(pr.slope);
     std::vector<I> Xd;
     for (const I& v : pr.box) {
@@ -195,7 +197,7 @@ LevelResult prove_level(const IPParams& P, const json& L, const CascadeKrawczykO
     KrawczykCheck<I> ck = krawczyk_check<I>(P, true, Xd, opt.step);
     r.calls += ck.step_calls;
     if (ck.inside) {
-      r.proven = pr.transversal && pr.minimal_period;
+      r.proven = pr.transversal && pr.minimal_period_proven();
       r.phi = r.box.back();
       normal_form_into<I>(P, Xd, opt.step, r);
       if (!r.proven) r.reason += " (level not counted: transversality or minimal period missing)";
@@ -216,7 +218,7 @@ struct WindowResult {
   double seconds = 0;
 };
 
-WindowResult prove_window(IPParams P, const json& W, const std::vector<LevelResult>& levels, const CascadeKrawczykOptions& opt) {
+WindowResult prove_window(IPParams P, const json& W, const std::vector<LevelResult>& levels, const OrbitOptions& opt) {
   WindowResult r;
   r.window = W.at("window").get<int>();
   r.phi_text = W.at("phi").get<std::string>();
@@ -226,13 +228,13 @@ WindowResult prove_window(IPParams P, const json& W, const std::vector<LevelResu
   r.period = static_cast<int>(xg.size());
   if (r.period != (1 << r.window)) throw ParamError("guess window", "period 2^window", std::to_string(r.period));
   auto t0 = std::chrono::steady_clock::now();
-  CascadeOrbitProof<IntervalD> pr = prove_periodic_orbit<IntervalD>(P, xg, opt);
+  PeriodicOrbitProof<IntervalD> pr = prove_periodic_orbit<IntervalD>(P, xg, opt);
   r.reason = pr.reason;
-  if (pr.status == CascadeStatus::verified) {
+  if (pr.status == ProofStatus::verified) {
     r.box = pr.box;
     r.multiplier = pr.multiplier;
-    r.attracting = pr.attracting;
-    r.minimal = pr.minimal_period;
+    r.attracting = pr.attracting();
+    r.minimal = pr.minimal_period_proven();
     // the exact phase lies strictly between the proven phi_{window+1} (below) and phi_window (above)
     IntervalD ph = enclose_d(P.phi);
     bool below_upper = true, above_lower = false;
@@ -262,143 +264,16 @@ HorseshoeCandidate horseshoe_from_json(const json& C) {
   return h;
 }
 
-/// Re-checks a level's "normal_form" entry: recomputes the enclosures over the level's box Xd in
-/// the level's arithmetic; every stored interval must contain the recomputed one, and the stored
-/// flags must follow from the stored c (nondegenerate: 0 not in c; supercritical: c > 0).
-template <class I>
-bool check_normal_form_in(const IPParams& P, const json& NF, const std::vector<IntervalD>& Xd, std::string& why) {
-  std::vector<I> x;
-  for (std::size_t i = 0; i + 1 < Xd.size(); ++i) x.push_back(IV<I>::from_bounds(Xd[i].lower(), Xd[i].upper()));
-  I phi = IV<I>::from_bounds(Xd.back().lower(), Xd.back().upper());
-  FlipNormalForm<I> nf = flip_normal_form<I>(P, x, phi);
-  if (!nf.computed) {
-    why = "recomputation failed: " + nf.reason;
-    return false;
-  }
-  const std::pair<const char*, const I*> fields[] = {{"c", &nf.c}, {"g1", &nf.g1}, {"g2", &nf.g2}, {"g3", &nf.g3}};
-  for (const auto& [key, val] : fields) {
-    IntervalD stored = box_from_json<IntervalD>(json::array({NF.at(key)}), "normal_form entry")[0];
-    if (!IV<IntervalD>::subset(to_d(*val), stored)) {
-      why = std::string("stored ") + key + " " + IV<IntervalD>::str(stored) + " does not contain the recomputed " +
-            IV<I>::str(*val);
-      return false;
-    }
-  }
-  IntervalD c = box_from_json<IntervalD>(json::array({NF.at("c")}), "normal_form c")[0];
-  bool nondeg = !IV<IntervalD>::possibly_zero(c), super = IV<IntervalD>::certainly_pos(c);
-  if (NF.at("nondegenerate").get<bool>() && !nondeg) {
-    why = "claims nondegenerate but 0 is in the stored c";
-    return false;
-  }
-  if (NF.at("supercritical").get<bool>() && !super) {
-    why = "claims supercritical but the stored c is not > 0";
-    return false;
-  }
-  why = "c in " + IV<IntervalD>::str(c) + (nondeg ? (super ? ": supercritical" : ": subcritical") : ": 0 not excluded");
-  return true;
-}
-
-bool check_normal_form(const IPParams& P, const json& L, const std::vector<IntervalD>& Xd, std::string& why) {
-  if (L.at("arithmetic").get<std::string>() == "IntervalMP")
-    return check_normal_form_in<IntervalMP>(P, L.at("normal_form"), Xd, why);
-  return check_normal_form_in<IntervalD>(P, L.at("normal_form"), Xd, why);
-}
-
-int run_check(const std::string& path, unsigned mp_bits_default) {
+/// --check: the ONE cascade checker (common/check_cascade.cpp, also behind check-certificate).
+int run_check(const std::string& path) {
   json c = read_json(path, "check");
-  if (c.value("schema_version", 0) != 1 || c.value("kind", "") != "fog.cascade_certificate")
-    throw ParamError("check", "a fog.cascade_certificate with schema_version 1", path);
-  IPParams P = params_from_json(c.at("inputs").at("params"));
-  unsigned bits = c.at("inputs").value("mp_bits", mp_bits_default);
-  set_mp_precision_bits(bits);
-  bool all = true;
-  int n_levels = 0, n_windows = 0;
-  std::vector<IntervalD> phis;
-  for (const auto& L : c.at("levels")) {
-    int k = L.at("k").get<int>();
-    if (!L.value("proven", false)) {
-      std::printf("level %d: not claimed proven, skipped\n", k);
-      all = false;
-      continue;
-    }
-    std::vector<IntervalD> Xd = box_from_json<IntervalD>(L.at("box"), "level box");
-    IntervalD phi_claim = box_from_json<IntervalD>(json::array({L.at("phi")}), "level phi")[0];
-    bool ok = false;
-    std::string why;
-    if (Xd.size() != static_cast<std::size_t>((1 << (k - 1)) + 1)) {
-      why = "box dimension is not 2^(k-1) + 1";
-    } else if (!(Xd.back().lower() == phi_claim.lower() && Xd.back().upper() == phi_claim.upper())) {
-      why = "phi differs from the phi component of the box";
-    } else if (L.at("arithmetic").get<std::string>() == "IntervalMP") {
-      std::vector<IntervalMP> X;
-      for (auto& d : Xd) X.push_back(IV<IntervalMP>::from_bounds(d.lower(), d.upper()));
-      KrawczykCheck<IntervalMP> ck = krawczyk_check<IntervalMP>(P, true, X);
-      ok = ck.inside;
-      why = ck.reason;
-    } else {
-      KrawczykCheck<IntervalD> ck = krawczyk_check<IntervalD>(P, true, Xd);
-      ok = ck.inside;
-      why = ck.reason;
-    }
-    if (ok && L.contains("normal_form")) {
-      std::string nf_why;
-      bool nf_ok = check_normal_form(P, L, Xd, nf_why);
-      std::printf("level %d normal form: %s (%s)\n", k, nf_ok ? "re-verified" : "FAILED", nf_why.c_str());
-      ok = ok && nf_ok;
-    }
-    std::printf("level %d: %s (%s)\n", k, ok ? "re-verified" : "FAILED", why.c_str());
-    all = all && ok;
-    ++n_levels;
-    phis.push_back(phi_claim);
-  }
-  for (const auto& W : c.value("windows", json::array())) {
-    int w = W.at("window").get<int>();
-    if (!W.value("proven", false)) {
-      std::printf("window %d: not claimed proven, skipped\n", w);
-      all = false;
-      continue;
-    }
-    IPParams Pw = P;
-    Pw.phi = Value(W.at("phi").get<std::string>());
-    std::vector<IntervalD> X = box_from_json<IntervalD>(W.at("box"), "window box");
-    KrawczykCheck<IntervalD> ck = krawczyk_check<IntervalD>(Pw, false, X);
-    bool ok = ck.inside && IV<IntervalD>::certainly_lt(boost::numeric::abs(ck.multiplier), IntervalD(1)) &&
-              X.size() == static_cast<std::size_t>(1 << w);
-    IntervalD ph = enclose_d(Pw.phi);
-    if (w >= 1 && static_cast<std::size_t>(w) <= phis.size()) ok = ok && IV<IntervalD>::certainly_lt(ph, phis[w - 1]);
-    if (static_cast<std::size_t>(w) < phis.size()) ok = ok && IV<IntervalD>::certainly_gt(ph, phis[w]);
-    std::printf("window %d: %s (%s, multiplier %s)\n", w, ok ? "re-verified" : "FAILED", ck.reason.c_str(),
-                IV<IntervalD>::str(ck.multiplier).c_str());
-    all = all && ok;
-    ++n_windows;
-  }
-  for (const auto& C : c.value("chaos", json::array())) {
-    if (!C.value("proven", false)) {
-      all = false;
-      continue;
-    }
-    IPParams Pc = P;
-    Pc.phi = Value(C.at("phi").get<std::string>());
-    HorseshoeProof hp = prove_horseshoe(Pc, horseshoe_from_json(C));
-    bool ok = hp.status == CascadeStatus::verified;
-    std::printf("chaos phi = %s: %s (%s)\n", C.at("phi").get<std::string>().c_str(), ok ? "re-verified" : "FAILED",
-                hp.reason.c_str());
-    all = all && ok;
-  }
-  // deltas recomputed from the certified phi intervals must match the stored ones
-  for (const auto& D : c.value("deltas", json::array())) {
-    int k = D.at("k").get<int>();
-    if (k < 2 || static_cast<std::size_t>(k) >= phis.size()) continue;
-    IntervalD d = (phis[k - 1] - phis[k - 2]) / (phis[k] - phis[k - 1]);
-    IntervalD claim = box_from_json<IntervalD>(json::array({D.at("delta")}), "delta")[0];
-    bool ok = IV<IntervalD>::subset(d, claim);
-    if (!ok) std::printf("delta_%d: stored %s does not contain recomputed %s\n", k, IV<IntervalD>::str(claim).c_str(),
-                         IV<IntervalD>::str(d).c_str());
-    all = all && ok;
-  }
-  std::printf("check %s: %d levels, %d windows: %s\n", path.c_str(), n_levels, n_windows,
-              all ? "ALL RE-VERIFIED" : "NOT VERIFIED");
-  return all ? 0 : 1;
+  if (c.value("schema_version", 0) != kCertificateSchemaVersion || c.value("kind", "") != "cascade")
+    throw ParamError("check", "a cascade certificate with schema_version " + std::to_string(kCertificateSchemaVersion), path);
+  proofs::cascade_check::Result r = proofs::cascade_check::check_cascade_certificate(c);
+  for (const auto& f : r.failures) std::printf("FAILED: %s\n", f.c_str());
+  std::printf("check %s: %d checks passed, %zu failed: %s\n", path.c_str(), r.passes, r.failures.size(),
+              r.failures.empty() ? "ALL RE-VERIFIED" : "NOT VERIFIED");
+  return r.failures.empty() ? 0 : 1;
 }
 
 }  // namespace
@@ -430,18 +305,18 @@ int main(int argc, char** argv) {
     if (levels < 1 || levels > 12) throw ParamError("levels", "1..12", std::to_string(levels));
     if (mp_levels < 0 || mp_levels > 6) throw ParamError("mp-levels", "0..6", std::to_string(mp_levels));
     if (mp_bits < 64 || mp_bits > 1024) throw ParamError("mp-bits", "64..1024", std::to_string(mp_bits));
-    if (!check.empty()) return run_check(check, mp_bits);
+    if (!check.empty()) return run_check(check);
 
     json g = read_json(guess, "guess");
     if (!g.contains("params") || !g.contains("levels")) throw ParamError("guess", "params and levels present", guess);
-    IPParams P = params_from_json(g["params"]);
+    IPParams P = guess_params_from_json(g["params"]);
     const json& GL = g["levels"];
     const int total = levels + mp_levels;
     if (static_cast<int>(GL.size()) < total)
       throw ParamError("levels", "at most " + std::to_string(GL.size()) + " (levels in the guess file)",
                        std::to_string(total));
     set_mp_precision_bits(mp_bits);
-    CascadeKrawczykOptions opt;
+    OrbitOptions opt;
     auto t_start = std::chrono::steady_clock::now();
 
     std::vector<LevelResult> res;
@@ -511,28 +386,26 @@ int main(int argc, char** argv) {
         // certify one phase box; returns the status text ("undecided" on failure)
         auto certify = [&](const IntervalD& pb, json& detail) -> std::string {
           if (kind == "orbit") {
-            CascadeKrawczykOptions ro = opt;
-            ro.phi_box = true;
-            ro.phi_lo = pb.lower();
-            ro.phi_hi = pb.upper();
+            OrbitOptions ro = opt;
+            ro.params.phi = ParamBounds{pb.lower(), pb.upper()};
             std::vector<IntervalD> xg;
             for (const auto& v : R.at("x")) xg.push_back(from_text<IntervalD>(v.get<std::string>()));
-            CascadeOrbitProof<IntervalD> po = prove_periodic_orbit<IntervalD>(P, xg, ro);
-            if (po.status == CascadeStatus::verified && po.minimal_period) {
+            PeriodicOrbitProof<IntervalD> po = prove_periodic_orbit<IntervalD>(P, xg, ro);
+            if (po.status == ProofStatus::verified && po.minimal_period_proven()) {
               detail["multiplier"] = hex_iv(po.multiplier);
-              return std::string(po.attracting ? "attracting " : "") + "period-" + std::to_string(po.period) + " orbit";
+              return std::string(po.attracting() ? "attracting " : "") + "period-" + std::to_string(po.period) + " orbit";
             }
-            detail["reason"] = po.reason;
+            detail["reason"] = po.status == ProofStatus::verified ? po.period_reason : po.reason;
           } else if (kind == "entropy") {
             HorseshoeProof hp = prove_horseshoe(P, horseshoe_from_json(R), 2048, opt.step, &pb);
-            if (hp.status == CascadeStatus::verified) {
+            if (hp.status == ProofStatus::verified) {
               detail["entropy_lower_bound"] = hex(hp.entropy_lower);
               return "positive entropy >= log(2)/" + std::to_string(hp.cand.n);
             }
             detail["reason"] = hp.reason;
           } else if (kind == "freeze") {
             FreezeProof fp = prove_freeze(P, &pb, num(R.at("w0"), "region w0"), 400, opt.step);
-            if (fp.status == CascadeStatus::verified) {
+            if (fp.status == ProofStatus::verified) {
               detail["steps_before_freeze"] = fp.steps;
               return "walk from w0 = " + R.at("w0").get<std::string>() + " freezes";
             }
@@ -674,8 +547,8 @@ int main(int argc, char** argv) {
       std::printf("\nChaos: positive topological entropy by a 2-horseshoe of f^n (covering relations):\n");
       for (const auto& ch : chaos) {
         const HorseshoeProof& h = ch.hp;
-        all = all && h.status == CascadeStatus::verified;
-        if (h.status == CascadeStatus::verified)
+        all = all && h.status == ProofStatus::verified;
+        if (h.status == ProofStatus::verified)
           std::printf("  phi = %-8s n = %2d: f^n(I1), f^n(I2) contain I1 u I2, I1 = [%.8f, %.8f], I2 = [%.8f, %.8f]: "
                       "h_top >= log(2)/%d >= %.5f (%d pieces, %.2f s)%s\n",
                       ch.phi.c_str(), h.cand.n, h.cand.u1, h.cand.u2m, h.cand.u2p, h.cand.u3, h.cand.n, h.entropy_lower,
@@ -698,11 +571,12 @@ int main(int argc, char** argv) {
                   "f^n has a 2-horseshoe, hence the map has positive topological entropy >= log(2)/n.\n", total);
 
     if (!out.empty()) {
-      json c;
-      c["schema_version"] = 1;
-      c["kind"] = "fog.cascade_certificate";
-      c["generator"] = "prove-cascade (fog-toolkit)";
-      c["inputs"] = {{"params", params_to_json(P)}, {"guess_file", guess}, {"levels", levels},
+      json c = certificate_header("cascade",
+                                  mp_levels > 0 ? "IntervalD (binary64, outward rounding; MPFR transcendentals) and "
+                                                  "IntervalMP (MPFI) for the mp_levels"
+                                                : "IntervalD (binary64, outward rounding; MPFR transcendentals)",
+                                  mp_levels > 0 ? mp_bits : 53);
+      c["inputs"] = {{"params", cascade_params_json(P)}, {"guess_file", guess}, {"levels", levels},
                      {"mp_levels", mp_levels}, {"mp_bits", mp_bits}};
       c["claims"] =
           "levels: K(box) in int(box) for the extended system (x_0..x_{p-1}, phi): unique zero with multiplier -1, "
@@ -752,9 +626,9 @@ int main(int argc, char** argv) {
         const HorseshoeProof& h = ch.hp;
         json C = {{"phi", ch.phi}, {"n", h.cand.n}, {"variant", h.cand.high ? "high" : "low"},
                   {"u1", hex(h.cand.u1)}, {"u2m", hex(h.cand.u2m)}, {"u2p", hex(h.cand.u2p)}, {"u3", hex(h.cand.u3)},
-                  {"proven", h.status == CascadeStatus::verified}, {"reason", h.reason},
+                  {"proven", h.status == ProofStatus::verified}, {"reason", h.reason},
                   {"beyond_last_level", ch.beyond}, {"last_level", ch.beyond_k}};
-        if (h.status == CascadeStatus::verified) {
+        if (h.status == ProofStatus::verified) {
           C["entropy_lower_bound"] = hex(h.entropy_lower);
           C["entropy_lower_bound_decimal"] = "log(2)/" + std::to_string(h.cand.n);
           C["images"] = {{"f^n(u1)", hex_iv(h.Fu1)}, {"f^n(u2m)", hex_iv(h.Fu2m)}, {"f^n(u2p)", hex_iv(h.Fu2p)},
@@ -765,6 +639,19 @@ int main(int argc, char** argv) {
       c["chaos"] = cj;
       if (regions_flag) c["regions"] = regions_out;
       c["all_proven"] = all;
+      {
+        auto verdict_of = [](const json& arr) {
+          bool any = false, every = true;
+          for (const auto& e : arr) {
+            any = true;
+            every = every && e.value("proven", false);
+          }
+          return !any ? "none" : (every ? "proven" : "not_proven");
+        };
+        c["checks"] = {{"levels", verdict_of(c["levels"])}, {"windows", verdict_of(c["windows"])},
+                       {"chaos", verdict_of(c["chaos"])}};
+      }
+      c["verdict"] = all ? "proven" : "not_proven";
       write_file_atomic(out, c.dump(1) + "\n");
       std::fprintf(stderr, "wrote %s\n", out.c_str());
     }

@@ -20,13 +20,13 @@ int main(int argc, char** argv) {
   proofs::add_ip_box_flags(app, run.box);
   std::string guess, guess_file;
   app.add_option("--period", run.period, "period p, in [1, 64]")->capture_default_str();
-  app.add_option("--guess", guess, "comma-separated guess w1,...,wp (untrusted)");
+  CLI::Option* guess_opt = app.add_option("--guess", guess, "comma-separated guess w1,...,wp (untrusted)");
   app.add_option("--guess-file", guess_file, "file with the guess (numbers separated by commas/space/newlines)");
   app.add_option("--w0", run.w0, "start of the guess search iteration, < 0")->capture_default_str();
   app.add_option("--transient", run.transient, "guess search: steps before sampling, in [0, 100000]")
       ->capture_default_str();
   app.add_option("--certificate", run.certificate, "write a JSON certificate to this file");
-  app.add_option("--max-inflation", run.kopt.max_inflation, "bound on epsilon-inflation Krawczyk tests, in [1, 1000]")
+  app.add_option("--max-inflation", run.kopt.max_iterations, "bound on epsilon-inflation Krawczyk tests, in [1, 1000]")
       ->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -42,8 +42,10 @@ int main(int argc, char** argv) {
     if (!(run.w0 < 0 && std::isfinite(run.w0))) throw ParamError("w0", "finite and < 0", std::to_string(run.w0));
     if (run.transient < 0 || run.transient > 100000)
       throw ParamError("transient", "[0, 100000]", std::to_string(run.transient));
-    if (run.kopt.max_inflation < 1 || run.kopt.max_inflation > 1000)
-      throw ParamError("max-inflation", "[1, 1000]", std::to_string(run.kopt.max_inflation));
+    if (run.kopt.max_iterations < 1 || run.kopt.max_iterations > 1000)
+      throw ParamError("max-inflation", "[1, 1000]", std::to_string(run.kopt.max_iterations));
+    if (guess_opt->count() > 0 && guess.empty())
+      throw ParamError("guess", "comma-separated finite numbers < 0 (omit --guess to search for one)", "''");
     if (!guess.empty() && !guess_file.empty()) throw ParamError("guess", "either --guess or --guess-file", "both");
     if (!guess_file.empty()) {
       std::ifstream in(guess_file);

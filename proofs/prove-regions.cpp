@@ -296,7 +296,7 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
   auto t0 = std::chrono::steady_clock::now();
   BoxResult r;
   const ParamBox pb = param_box(cfg, box);
-  CascadeKrawczykOptions ko;
+  OrbitOptions ko;
   ko.params = pb;
   std::vector<std::string> why;
   auto orbit_proof = [&](const std::vector<double>& x) {
@@ -307,7 +307,7 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
   // (a) freezing
   if (pr.freeze) {
     FreezeProof fp = prove_freeze(P, pb, cfg.w0, pr.freeze_steps + 12, ko.step);
-    if (fp.status == CascadeStatus::verified) {
+    if (fp.status == ProofStatus::verified) {
       r.freezes = true;
       r.freeze_steps = fp.steps;
     } else {
@@ -316,34 +316,42 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
   }
   // (b) the attractor from w0
   if (pr.period > 0) {
-    bool allowed = std::find(cfg.periods.begin(), cfg.periods.end(), pr.period) != cfg.periods.end();
-    if (!allowed) {
-      why.push_back("period " + std::to_string(pr.period) + " detected, not in --periods");
+    // the candidate is the detected least period q, or else the smallest multiple p = m q listed in
+    // --periods, with the orbit traversed m times (the engine then proves the orbit but refuses the
+    // minimal period p: every proper divisor of p is tested, so a period-2 orbit never becomes
+    // "attracting_p6")
+    int cand = 0;
+    for (int p : cfg.periods)
+      if (p % pr.period == 0 && (cand == 0 || p < cand)) cand = p;
+    if (cand == 0) {
+      why.push_back("period " + std::to_string(pr.period) + " detected, neither it nor a multiple in --periods");
     } else {
-      CascadeOrbitProof<IntervalD> po = orbit_proof(pr.orbit);
-      if (po.status == CascadeStatus::verified && po.minimal_period) {
+      std::vector<double> guess;
+      for (int i = 0; i < cand; ++i) guess.push_back(pr.orbit[static_cast<std::size_t>(i % pr.period)]);
+      PeriodicOrbitProof<IntervalD> po = orbit_proof(guess);
+      if (po.status == ProofStatus::verified && po.minimal_period_proven()) {
         r.attr_period = po.period;
-        r.attracting = po.attracting;
+        r.attracting = po.attracting();
         r.mult = po.multiplier;
         if (po.period == 3) {
           r.period3 = true;
-          r.period3_attracting = po.attracting;
+          r.period3_attracting = po.attracting();
           r.mult3 = po.multiplier;
         }
       } else {
-        why.push_back("period-" + std::to_string(pr.period) + ": " +
-                      (po.status == CascadeStatus::verified ? "minimal period not proven" : po.reason));
+        why.push_back("period-" + std::to_string(cand) + ": " +
+                      (po.status == ProofStatus::verified ? "minimal period not proven: " + po.period_reason : po.reason));
       }
     }
   }
   // (c) a period-3 orbit exists (any of the candidates)
   if (cfg.period3 && !r.period3) {
     for (const auto& x : pr.p3) {
-      CascadeOrbitProof<IntervalD> po = orbit_proof(x);
-      if (po.status == CascadeStatus::verified && po.minimal_period) {
-        if (!r.period3 || (po.attracting && !r.period3_attracting)) {
+      PeriodicOrbitProof<IntervalD> po = orbit_proof(x);
+      if (po.status == ProofStatus::verified && po.minimal_period_proven()) {
+        if (!r.period3 || (po.attracting() && !r.period3_attracting)) {
           r.period3 = true;
-          r.period3_attracting = po.attracting;
+          r.period3_attracting = po.attracting();
           r.mult3 = po.multiplier;
         }
         if (r.period3_attracting) break;
@@ -357,7 +365,7 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
     HorseshoeCandidate h;
     if (find_horseshoe(centre_constants(P, cfg, box), cfg.w0, 12, 400, h)) {
       HorseshoeProof hp = prove_horseshoe(P, h, pb, 2048, ko.step);
-      if (hp.status == CascadeStatus::verified) {
+      if (hp.status == ProofStatus::verified) {
         r.entropy = hp.entropy_lower;
         r.entropy_n = h.n;
       } else {
@@ -607,7 +615,7 @@ int main(int argc, char** argv) {
                  "no horseshoe is proven yet (default 0 tau, 3 phi)");
   app.add_option("--p3-depth", p3_depth, "extra bisection depth (0..10) where the centre attractor has period 3 and no "
                  "period-3 orbit is proven yet (default 5 tau, 0 phi)");
-  app.add_option("--periods", periods, "periods whose attracting orbits are proven, comma list in 1..16")->capture_default_str();
+  app.add_option("--periods", periods, "periods whose attracting orbits are proven, comma list in 1..16 (a detected least period q not listed is tried as its smallest listed multiple; the minimal period is then refused, never claimed)")->capture_default_str();
   app.add_flag("--no-period3", no_period3, "do not try to prove period-3 orbits besides the attractor");
   app.add_flag("--no-chaos", no_chaos, "no horseshoe search");
   app.add_option("--transient", cfg.transient, "double steps from w0 before the period test, 10..100000")->capture_default_str();

@@ -19,6 +19,7 @@
 
 #include "common/ip_flags.hpp"
 #include "fog/io.hpp"
+#include "fog/rigorous/certificate.hpp"
 #include "fog/rigorous/verified_step.hpp"
 
 namespace {
@@ -76,9 +77,7 @@ int prove(const Opts& o, const std::string& arithmetic) {
               o.p.phi.text().c_str(), fog::to_string(o.p.hip_rule).c_str());
   std::printf("arithmetic: %s\n", arithmetic.c_str());
 
-  nlohmann::json cert;
-  cert["schema_version"] = 1;
-  cert["program"] = "prove-step";
+  nlohmann::json cert = fr::certificate_header("step", arithmetic, o.precision ? o.precision : 53);
   cert["claim"] =
       "for every w in the box and every parameter in the parameter boxes: either (verified) omega < 0 on "
       "[0, T(w)], theta(T(w)) = theta_reset with a unique root in [0, T_hi], and T(w), f(w), f'(w), T'(w) "
@@ -92,6 +91,8 @@ int prove(const Opts& o, const std::string& arithmetic) {
                     {"t_max", o.t_max}};
   cert["w_enclosure"] = {fr::hex(V::lo_d(w)), fr::hex(V::hi_d(w))};
   cert["verdict"] = fr::to_string(r.status);
+  cert["checks"] = {{"first_crossing", r.status == fr::VStatus::verified ? "proven" : "not_proven"},
+                    {"freeze", r.status == fr::VStatus::freezes ? "proven" : "not_proven"}};
   cert["reason"] = r.reason;
   cert["cells"] = r.cells;
   cert["newton_iterations"] = r.newton_iterations;

@@ -19,6 +19,7 @@
 
 #include "common/fd_newton.hpp"
 #include "fog/rigorous/cascade.hpp"
+#include "fog/rigorous/certificate.hpp"
 
 using namespace fog;
 using namespace fog::rigorous;
@@ -166,9 +167,9 @@ TEST_F(Fixture, EnclosuresContainIndependentHighPrecisionValues) {
   for (int k = 1; k <= 4; ++k) {
     const auto& pr = proofs()[k - 1];
     const auto& X = refs()[k - 1];
-    ASSERT_EQ(pr.status, CascadeStatus::verified) << "k = " << k << ": " << pr.reason;
+    ASSERT_EQ(pr.status, ProofStatus::verified) << "k = " << k << ": " << pr.reason;
     EXPECT_TRUE(pr.transversal) << k;
-    EXPECT_TRUE(pr.minimal_period) << k;
+    EXPECT_TRUE(pr.minimal_period_proven()) << k;
     const std::size_t p = pr.x.size();
     ASSERT_EQ(p, static_cast<std::size_t>(1) << (k - 1));
     EXPECT_TRUE(contains(pr.phi, X[p])) << "k = " << k << " phi_ref = " << X[p].str(25) << " enclosure "
@@ -219,7 +220,7 @@ TEST(Cascade, PerturbedBoxFailsTheCheck) {
   IPParams P = default_params();
   PeriodDoublingProof<IntervalD> pr =
       prove_period_doubling<IntervalD>(P, points<IntervalD>(L["x"]), IntervalD(std::stod(L["phi"].get<std::string>())));
-  ASSERT_EQ(pr.status, CascadeStatus::verified) << pr.reason;
+  ASSERT_EQ(pr.status, ProofStatus::verified) << pr.reason;
   KrawczykCheck<IntervalD> ok = krawczyk_check<IntervalD>(P, true, pr.box);
   EXPECT_TRUE(ok.inside) << ok.reason;
   // shift the phi component by three widths: the zero is no longer inside, the check must fail
@@ -243,18 +244,18 @@ TEST(Cascade, WindowOrbitAttractingAndMultiprecisionLevel) {
   const json& W = g["windows"][2];
   IPParams P = default_params();
   P.phi = Value(W["phi"].get<std::string>());
-  CascadeOrbitProof<IntervalD> po = prove_periodic_orbit<IntervalD>(P, points<IntervalD>(W["x"]));
-  ASSERT_EQ(po.status, CascadeStatus::verified) << po.reason;
+  PeriodicOrbitProof<IntervalD> po = prove_periodic_orbit<IntervalD>(P, points<IntervalD>(W["x"]));
+  ASSERT_EQ(po.status, ProofStatus::verified) << po.reason;
   EXPECT_EQ(po.period, 4);
-  EXPECT_TRUE(po.attracting);
-  EXPECT_TRUE(po.minimal_period);
+  EXPECT_TRUE(po.attracting());
+  EXPECT_TRUE(po.minimal_period_proven());
   // the same orbit at a phase where it has already lost stability: proven, but not attracting
   IPParams Q = P;
   Q.phi = "-1.3477";  // just beyond phi_3 = -1.347635...: the period-4 orbit has |multiplier| > 1
   const json& L3 = g["levels"][2];
-  CascadeOrbitProof<IntervalD> pq = prove_periodic_orbit<IntervalD>(Q, points<IntervalD>(L3["x"]));
-  ASSERT_EQ(pq.status, CascadeStatus::verified) << pq.reason;
-  EXPECT_FALSE(pq.attracting);
+  PeriodicOrbitProof<IntervalD> pq = prove_periodic_orbit<IntervalD>(Q, points<IntervalD>(L3["x"]));
+  ASSERT_EQ(pq.status, ProofStatus::verified) << pq.reason;
+  EXPECT_FALSE(pq.attracting());
   EXPECT_TRUE(IV<IntervalD>::certainly_lt(pq.multiplier, IntervalD(-1)));
 
   // IntervalMP at 160 bits: level 3 proven with a much narrower phi enclosure
@@ -262,7 +263,7 @@ TEST(Cascade, WindowOrbitAttractingAndMultiprecisionLevel) {
   std::vector<IntervalMP> xm;
   for (const auto& s : L3["x"]) xm.push_back(IntervalMP(s.get<std::string>()));
   PeriodDoublingProof<IntervalMP> pm = prove_period_doubling<IntervalMP>(default_params(), xm, IntervalMP(L3["phi"].get<std::string>()));
-  ASSERT_EQ(pm.status, CascadeStatus::verified) << pm.reason;
+  ASSERT_EQ(pm.status, ProofStatus::verified) << pm.reason;
   EXPECT_LT(IV<IntervalMP>::width(pm.phi), 1e-30);
   EXPECT_TRUE(pm.transversal);
 }
@@ -286,18 +287,18 @@ TEST(Cascade, HorseshoeProvenAndRejected) {
   IPParams P = default_params();
   P.phi = "-1.3725";
   HorseshoeProof hp = prove_horseshoe(P, h);
-  ASSERT_EQ(hp.status, CascadeStatus::verified) << hp.reason;
+  ASSERT_EQ(hp.status, ProofStatus::verified) << hp.reason;
   EXPECT_GT(hp.entropy_lower, 0.17);  // log(2)/4 = 0.1733
   EXPECT_LE(hp.entropy_lower, std::log(2.0) / h.n);
   IPParams Q = default_params();
   Q.phi = "-1.30";
-  EXPECT_NE(prove_horseshoe(Q, h).status, CascadeStatus::verified);
+  EXPECT_NE(prove_horseshoe(Q, h).status, ProofStatus::verified);
   HorseshoeCandidate wide = h;
   wide.u3 = h.u3 + 0.05;  // f^n(u2) no longer exceeds u3 (low variant) / f^n(u3) fails
-  EXPECT_NE(prove_horseshoe(P, wide).status, CascadeStatus::verified);
+  EXPECT_NE(prove_horseshoe(P, wide).status, ProofStatus::verified);
   HorseshoeCandidate unordered = h;
   std::swap(unordered.u2m, unordered.u2p);
-  EXPECT_NE(prove_horseshoe(P, unordered).status, CascadeStatus::verified);
+  EXPECT_NE(prove_horseshoe(P, unordered).status, ProofStatus::verified);
 }
 
 // End-to-end: the proof executable writes a certificate that --check re-verifies, and a
@@ -317,7 +318,8 @@ TEST(Cascade, CertificateRoundTripAndPerturbation) {
     std::ifstream in(cert);
     c = json::parse(in);
   }
-  EXPECT_EQ(c["schema_version"], 1);
+  EXPECT_EQ(c["schema_version"], kCertificateSchemaVersion);
+  EXPECT_EQ(c["kind"], "cascade");
   EXPECT_EQ(c["inputs"]["params"]["tau_r"], "35");
   // perturb phi_2: shift the box's phi component and the claimed phi by 4 widths
   json d = c;

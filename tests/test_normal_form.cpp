@@ -373,12 +373,12 @@ TEST_F(NormalFormFixture, EnclosuresContainFiniteDifferenceValuesK1to4) {
   for (int k = 1; k <= 4; ++k) {
     const PeriodDoublingProof<IntervalD>& pr = proofs()[k - 1];
     const FlipRef& r = refs()[k - 1];
-    ASSERT_EQ(pr.status, CascadeStatus::verified) << k << ": " << pr.reason;
+    ASSERT_EQ(pr.status, ProofStatus::verified) << k << ": " << pr.reason;
     // the reference flip point lies in the proven box (independent check of the inputs)
     for (std::size_t i = 0; i < pr.box.size(); ++i) ASSERT_TRUE(contains(pr.box[i], r.X[i])) << k << " " << i;
     std::vector<IntervalD> x(pr.box.begin(), pr.box.end() - 1);
     FlipNormalForm<IntervalD> nf = flip_normal_form<IntervalD>(cascade_params(), x, pr.box.back());
-    ASSERT_EQ(nf.status, CascadeStatus::verified) << k << ": " << nf.reason;
+    ASSERT_EQ(nf.status, ProofStatus::verified) << k << ": " << nf.reason;
     EXPECT_TRUE(nf.computed);
     EXPECT_TRUE(IV<IntervalD>::contains(nf.g1, -1.0)) << k;
     // the FD errors are far below the enclosure widths, so containment is a real test
@@ -412,7 +412,7 @@ TEST_F(NormalFormFixture, MultiprecisionEnclosuresK1K2) {
     };
     for (std::size_t i = 0; i < p; ++i) x.push_back(box(r.X[i]));
     FlipNormalForm<IntervalMP> nf = flip_normal_form<IntervalMP>(cascade_params(), x, box(r.X[p]));
-    ASSERT_EQ(nf.status, CascadeStatus::verified) << k << ": " << nf.reason;
+    ASSERT_EQ(nf.status, ProofStatus::verified) << k << ": " << nf.reason;
     // here the enclosure is far narrower than the FD error: it must meet [ref - err, ref + err]
     EXPECT_TRUE(meets(nf.g2, r.g2, r.e2)) << k << " " << nf.g2 << " vs " << r.g2 << " +- " << r.e2;
     EXPECT_TRUE(meets(nf.g3, r.g3, r.e3)) << k << " " << nf.g3 << " vs " << r.g3 << " +- " << r.e3;
@@ -432,13 +432,13 @@ TEST_F(NormalFormFixture, RejectsBoxesThatAreNotAFlipPoint) {
   std::vector<IntervalD> x(pr.box.begin(), pr.box.end() - 1);
   IntervalD phi = pr.box.back();
   FlipNormalForm<IntervalD> off = flip_normal_form<IntervalD>(cascade_params(), x, phi + IntervalD(1e-4));
-  EXPECT_EQ(off.status, CascadeStatus::not_verified);
+  EXPECT_EQ(off.status, ProofStatus::not_verified);
   std::vector<IntervalD> y = x;
   y[1] = y[1] + IntervalD(1e-6);
   FlipNormalForm<IntervalD> notorbit = flip_normal_form<IntervalD>(cascade_params(), y, phi);
-  EXPECT_EQ(notorbit.status, CascadeStatus::not_verified);
+  EXPECT_EQ(notorbit.status, ProofStatus::not_verified);
   EXPECT_NE(notorbit.reason.find("misses"), std::string::npos) << notorbit.reason;
-  EXPECT_EQ(flip_normal_form<IntervalD>(cascade_params(), {}, phi).status, CascadeStatus::not_verified);
+  EXPECT_EQ(flip_normal_form<IntervalD>(cascade_params(), {}, phi).status, ProofStatus::not_verified);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -467,7 +467,7 @@ TEST(StepTaylor, OneStepCoefficientsMatchFiniteDifferences) {
   // library in mpfr (Taylor<mp, 3> through the generic model code), T_0 from the reference
   {
     using T = Taylor<mp, 3>;
-    IPConstants<T> ct = ip_constants(cascade::lift_raw_taylor<3>(ip_raw<mp>(P)));
+    IPConstants<T> ct = ip_constants(fog::lift_raw<T>(ip_raw<mp>(P)));
     cascade::StepTaylor<mp, 3> st = cascade::step_taylor(ct, T::variable(wm), refT[0]);
     for (int k = 0; k <= 3; ++k) {
       EXPECT_LT(abs(st.T[k] - refT[k]), errT[k] + mp("1e-20") * (1 + abs(refT[k]))) << "T_" << k;
@@ -477,7 +477,7 @@ TEST(StepTaylor, OneStepCoefficientsMatchFiniteDifferences) {
   // library in double
   {
     using T = Taylor<double, 3>;
-    IPConstants<T> ct = ip_constants(cascade::lift_raw_taylor<3>(ip_raw<double>(P)));
+    IPConstants<T> ct = ip_constants(fog::lift_raw<T>(ip_raw<double>(P)));
     cascade::StepTaylor<double, 3> st = cascade::step_taylor(ct, T::variable(w0), static_cast<double>(refT[0]));
     for (int k = 0; k <= 3; ++k) {
       EXPECT_NEAR(st.T[k], static_cast<double>(refT[k]), 1e-9 * (1 + std::fabs(static_cast<double>(refT[k])))) << k;
@@ -490,7 +490,7 @@ TEST(StepTaylor, OneStepCoefficientsMatchFiniteDifferences) {
     IPRaw<IntervalD> raw = ip_raw<IntervalD>(P);
     VerifiedStep<IntervalD> vs = verified_step(ip_constants(raw), IntervalD(w0));
     ASSERT_EQ(vs.status, VStatus::verified) << vs.reason;
-    IPConstants<T> ct = ip_constants(cascade::lift_raw_taylor<3>(raw));
+    IPConstants<T> ct = ip_constants(fog::lift_raw<T>(raw));
     cascade::StepTaylor<IntervalD, 3> st = cascade::step_taylor(ct, T::variable(IntervalD(w0)), vs.T);
     for (int k = 0; k <= 3; ++k) {
       EXPECT_TRUE(contains(st.T[k], refT[k])) << "T_" << k << " " << IV<IntervalD>::str(st.T[k]) << " vs " << refT[k];

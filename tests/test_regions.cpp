@@ -129,12 +129,12 @@ TEST(Regions, AttractingBoxEnclosesTheOrbitOfEveryParameter) {
   pb.tau_r = rigorous::ParamBounds{45.0, 47.5};
   Orbit oc = iterate(at(1.25, 46.25), -0.4, 6000);
   ASSERT_EQ(oc.end, OrbitEnd::completed);
-  rigorous::CascadeKrawczykOptions ko;
+  rigorous::OrbitOptions ko;
   ko.params = pb;
   IPParams P;
   auto pr = rigorous::prove_periodic_orbit<rigorous::IntervalD>(P, {rigorous::IntervalD(oc.w.back())}, ko);
-  ASSERT_EQ(pr.status, rigorous::CascadeStatus::verified) << pr.reason;
-  EXPECT_TRUE(pr.attracting);
+  ASSERT_EQ(pr.status, rigorous::ProofStatus::verified) << pr.reason;
+  EXPECT_TRUE(pr.attracting());
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int s = 0; s < 8; ++s) {
@@ -160,15 +160,15 @@ TEST(Regions, Period3BoxEnclosesTheOrbitOfEveryParameter) {
   ASSERT_EQ(oc.end, OrbitEnd::completed);
   std::vector<double> g(oc.w.end() - 3, oc.w.end());
   std::rotate(g.begin(), std::min_element(g.begin(), g.end()), g.end());
-  rigorous::CascadeKrawczykOptions ko;
+  rigorous::OrbitOptions ko;
   ko.params = pb;
   IPParams P;
   std::vector<rigorous::IntervalD> xg;
   for (double v : g) xg.push_back(rigorous::IntervalD(v));
   auto pr = rigorous::prove_periodic_orbit<rigorous::IntervalD>(P, xg, ko);
-  ASSERT_EQ(pr.status, rigorous::CascadeStatus::verified) << pr.reason;
-  EXPECT_TRUE(pr.minimal_period);
-  EXPECT_TRUE(pr.attracting);
+  ASSERT_EQ(pr.status, rigorous::ProofStatus::verified) << pr.reason;
+  EXPECT_TRUE(pr.minimal_period_proven());
+  EXPECT_TRUE(pr.attracting());
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int s = 0; s < 6; ++s) {
@@ -202,11 +202,11 @@ TEST(Regions, BoxStraddlingTheFreezingBoundaryIsNotCertifiedToFreeze) {
   pb.tau_r = rigorous::ParamBounds{20.0, 21.0};
   IPParams P;
   rigorous::FreezeProof fp = rigorous::prove_freeze(P, pb, -0.4, 60);
-  EXPECT_NE(fp.status, rigorous::CascadeStatus::verified) << fp.reason;
+  EXPECT_NE(fp.status, rigorous::ProofStatus::verified) << fp.reason;
   // its freezing half alone is provable (so the test above can fail for the right reason)
   pb.tau_l = rigorous::ParamBounds{4.75, 5.0};
   pb.tau_r = rigorous::ParamBounds{20.0, 20.625};
-  EXPECT_EQ(rigorous::prove_freeze(P, pb, -0.4, 60).status, rigorous::CascadeStatus::verified);
+  EXPECT_EQ(rigorous::prove_freeze(P, pb, -0.4, 60).status, rigorous::ProofStatus::verified);
 }
 
 }  // namespace

@@ -1,15 +1,9 @@
-// Every rigorous header in one translation unit, and the two Krawczyk drivers side by side.
-//
-// The compile itself is the first test: until 2026-12 cascade.hpp and krawczyk.hpp defined
-// different fog::rigorous::KrawczykOptions / PeriodicOrbitProof in the same library (an ODR
-// violation: two weak destructors of different layouts under one mangled name), so no file could
-// include both. The runtime test cross-checks the two independent orbit provers (krawczyk.hpp:
-// shooting Krawczyk on IPConstants with epsilon inflation; cascade.hpp: Krawczyk on the
-// multiple-shooting system with parameter boxes) on the period-3 orbit of the paper's defaults:
-// their enclosures must intersect and both must classify it as attracting.
+// Every rigorous header in one translation unit (the compile is the first test: no two headers may
+// define the same name differently), and the one orbit engine run in both interval arithmetics on
+// the period-3 orbit of the defaults: the IntervalD and the 128-bit MPFI enclosures must intersect
+// and both must classify the orbit as attracting with minimal period 3.
 #include <gtest/gtest.h>
 
-#include <type_traits>
 #include <vector>
 
 #include "fog/rigorous/bvp_verified.hpp"
@@ -26,34 +20,31 @@ namespace {
 using namespace fog;
 using namespace fog::rigorous;
 
-static_assert(!std::is_same_v<KrawczykOptions, CascadeKrawczykOptions>);
-static_assert(!std::is_same_v<PeriodicOrbitProof<IntervalD>, CascadeOrbitProof<IntervalD>>);
-
-bool overlap(const IntervalD& a, const IntervalD& b) {
-  IntervalD out;
-  return IV<IntervalD>::intersect(a, b, out);
-}
-
-TEST(RigorousHeaders, TwoKrawczykDriversAgreeOnThePeriod3Orbit) {
-  IPParams P;  // MODEL.md defaults: tau_l = 5, tau_r = 35, phi = -pi/2
-  // double exploration guess (fog orbit --w0 -0.433 --steps 500), the same for both drivers
+TEST(RigorousHeaders, OneEngineTwoArithmeticsAgreeOnThePeriod3Orbit) {
+  IPParams P;  // defaults: tau_l = 5, tau_r = 35, phi = -pi/2
+  // double exploration guess (fog orbit --w0 -0.433 --steps 500)
   const std::vector<double> guess{-0.426799484328856, -0.405770700695017, -0.384417931016629};
-  PeriodicOrbitProof<IntervalD> a = prove_periodic_orbit(ip_constants<IntervalD>(P), guess);
-  ASSERT_EQ(a.status, KrawczykStatus::zero_exists_unique) << a.message;
-  std::vector<IntervalD> g;
-  for (double x : guess) g.push_back(IntervalD(x));
-  CascadeOrbitProof<IntervalD> b = prove_periodic_orbit<IntervalD>(P, g);
-  ASSERT_EQ(b.status, CascadeStatus::verified) << b.reason;
-  ASSERT_EQ(a.enclosure.size(), 3u);
+  std::vector<IntervalD> gd;
+  for (double x : guess) gd.push_back(IntervalD(x));
+  PeriodicOrbitProof<IntervalD> a = prove_periodic_orbit<IntervalD>(P, gd);
+  ASSERT_EQ(a.status, ProofStatus::verified) << a.reason;
+  ScopedMpPrecision prec(128);
+  std::vector<IntervalMP> gm;
+  for (double x : guess) gm.push_back(IntervalMP(x));
+  PeriodicOrbitProof<IntervalMP> b = prove_periodic_orbit<IntervalMP>(P, gm);
+  ASSERT_EQ(b.status, ProofStatus::verified) << b.reason;
+  ASSERT_EQ(a.x.size(), 3u);
   ASSERT_EQ(b.x.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_TRUE(overlap(a.enclosure[i], b.x[i]))
-        << "point " << i << ": [" << a.enclosure[i].lower() << ", " << a.enclosure[i].upper() << "] vs ["
-        << b.x[i].lower() << ", " << b.x[i].upper() << "]";
+    const double lo = IV<IntervalMP>::lo_d(b.x[i]), hi = IV<IntervalMP>::hi_d(b.x[i]);
+    EXPECT_TRUE(a.x[i].lower() <= hi && lo <= a.x[i].upper())
+        << "point " << i << ": [" << a.x[i].lower() << ", " << a.x[i].upper() << "] vs [" << lo << ", " << hi << "]";
+    EXPECT_LT(IV<IntervalMP>::width(b.x[i]), 1e-25) << "a 128-bit enclosure should be far tighter than binary64";
   }
-  EXPECT_TRUE(overlap(a.multiplier, b.multiplier));
   EXPECT_EQ(a.stability, Stability::attracting);
-  EXPECT_TRUE(b.attracting);
+  EXPECT_EQ(b.stability, Stability::attracting);
+  EXPECT_TRUE(a.minimal_period_proven()) << a.period_reason;
+  EXPECT_TRUE(b.minimal_period_proven()) << b.period_reason;
 }
 
 }  // namespace

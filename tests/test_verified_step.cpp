@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fog/rigorous/certificate.hpp"
 #include "fog/rigorous/verified_step.hpp"
 
 namespace {
@@ -325,7 +326,8 @@ TEST_F(VerifiedStepTest, ProveStepExecutable) {
   std::remove(cert.c_str());
   ASSERT_EQ(run_cmd(exe + " --w -0.42 --phi -pi/2 --certificate " + cert), 0);
   auto j = nlohmann::json::parse(read_text(cert));
-  EXPECT_EQ(j["schema_version"], 1);
+  EXPECT_EQ(j["schema_version"], fr::kCertificateSchemaVersion);
+  EXPECT_EQ(j["kind"], "step");
   EXPECT_EQ(j["verdict"], "verified");
   EXPECT_EQ(j["inputs"]["w"], "-0.42");
   EXPECT_EQ(j["inputs"]["params"]["phi"], "-pi/2");

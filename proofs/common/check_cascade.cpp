@@ -223,7 +223,7 @@ void check_level(Checker& ck, const std::string& name, const IPParams& P, const 
     std::vector<MP> x(Z.begin(), Z.begin() + p);
     for (int i = 0; i < p; ++i) {
       rigorous::BoxJet<MP> bj = rigorous::box_jet<MP>(jc, x[std::size_t(i)], rigorous::VerifiedStepOptions{});
-      if (bj.status != rigorous::CascadeStatus::verified)
+      if (bj.status != rigorous::ProofStatus::verified)
         ck.fail(name, "jet over orbit point " + std::to_string(i) + ": " + bj.reason);
       ctx.jets.push_back(bj.jet);
     }
@@ -531,9 +531,9 @@ Result check_cascade_certificate(const json& j) {
     ck.note("regions", std::to_string(j["regions"].size()) +
                            " region classifications are outside all_proven and NOT re-verified by check-certificate");
   note_unknown_keys(ck, "certificate", j,
-                    {"schema_version", "kind", "generator", "inputs", "claims", "levels", "deltas", "windows", "chaos",
-                     "regions", "all_proven", "feigenbaum_delta", "phi_inf_estimate", "git_hash", "created_utc", "tool",
-                     "compiler"});
+                    {"schema_version", "kind", "inputs", "claims", "levels", "deltas", "windows", "chaos", "regions",
+                     "all_proven", "feigenbaum_delta", "phi_inf_estimate", "git_hash", "created_utc", "tool", "compiler",
+                     "arithmetic", "precision_bits", "checks", "verdict"});
   return ck.res;
 }
 

@@ -1,5 +1,5 @@
-// proofs/common/check_cascade.hpp -- independent re-verification of a prove-cascade certificate
-// (kind "fog.cascade_certificate") for check-certificate. The implementation is its own
+// proofs/common/check_cascade.hpp -- the ONE re-verification of a prove-cascade certificate (same-code re-run in MPFI)
+// (kind "cascade") for check-certificate. The implementation is its own
 // translation unit (check_cascade.cpp, compiled into check-certificate only), which keeps the
 // cascade checks apart from the certificate.hpp checks of the other kinds.
 //

@@ -29,6 +29,9 @@
 #include "fog/cli_flags.hpp"
 #include "fog/ip_model.hpp"
 #include "fog/params.hpp"
+#include "fog/rigorous/certificate.hpp"
+#include "fog/rigorous/interval.hpp"
+#include "fog/rigorous/krawczyk.hpp"
 #include "fog/value.hpp"
 
 namespace fog::proofs {
@@ -121,21 +124,33 @@ IPRaw<I> ip_raw_box(const IPParams& p, const IPBox& b, Hull hull) {
   return r;
 }
 
-/// Exact text of every parameter (for certificates).
+/// The boxes of b as the orbit engine's ParamBox: each boxed parameter ranges over
+/// [lower end of the enclosure of its value, upper end of the enclosure of its -hi value] (outward:
+/// the exact decimal box lies inside).
+inline rigorous::ParamBox param_box(const IPParams& p, const IPBox& b) {
+  using I = rigorous::IntervalD;
+  rigorous::ParamBox out;
+  auto put = [](std::optional<rigorous::ParamBounds>& dst, const Value& lo, const std::optional<Value>& hi) {
+    if (!hi) return;
+    const I a = Math<I>::from_value(lo), c = Math<I>::from_value(*hi);
+    dst = rigorous::ParamBounds{std::min(a.lower(), c.lower()), std::max(a.upper(), c.upper())};
+  };
+  put(out.g, p.g, b.g_hi);
+  put(out.l, p.l, b.l_hi);
+  put(out.m, p.m, b.m_hi);
+  put(out.theta_reset, p.theta_reset, b.theta_reset_hi);
+  put(out.f1, p.f1, b.f1_hi);
+  put(out.f2, p.f2, b.f2_hi);
+  put(out.tau_l, p.tau_l, b.tau_l_hi);
+  put(out.tau_r, p.tau_r, b.tau_r_hi);
+  put(out.phi, p.phi, b.phi_hi);
+  return out;
+}
+
+/// Exact text of every parameter (the certificates' one params object, rigorous::params_to_json),
+/// plus the upper ends of the parameter boxes ("tau_l_hi": ...) when box is given.
 inline nlohmann::json ip_params_json(const IPParams& p, const IPBox* box = nullptr) {
-  nlohmann::json j;
-  j["g"] = p.g.text();
-  j["l"] = p.l.text();
-  j["m"] = p.m.text();
-  j["theta_reset"] = p.theta_reset.text();
-  j["f1"] = p.f1.text();
-  j["f2"] = p.f2.text();
-  j["tau_l"] = p.tau_l.text();
-  j["tau_r"] = p.tau_r.text();
-  j["phi"] = p.phi.text();
-  j["hip_rule"] = to_string(p.hip_rule);
-  if (p.hip_rule == HipAngleRule::fixed) j["theta_h"] = p.theta_h.text();
-  j["clock"] = to_string(p.clock);
+  nlohmann::json j = rigorous::params_to_json(p);
   if (box) {
     auto put = [&](const char* k, const std::optional<Value>& v) {
       if (v) j[k] = v->text();

@@ -48,7 +48,7 @@ struct PeriodicRun {
   double w0 = -0.433;
   int transient = 500;
   std::string certificate;    ///< path or empty
-  rigorous::KrawczykOptions kopt;
+  rigorous::OrbitOptions kopt;
   IPBox box;                  ///< optional parameter boxes (--tau-l-hi ...): the claims hold for all
 };
 
@@ -123,32 +123,28 @@ inline int run_periodic_orbit(const IPParams& p, PeriodicRun run) {
       std::printf(" %s=%s", it.key().c_str(), it.value().get<std::string>().c_str());
     std::printf(" (every claim holds for every parameter in the box)\n");
   }
-  IPConstants<IntervalD> c =
-      ip_constants(ip_raw_box<IntervalD>(p, run.box, [](const IntervalD& a, const IntervalD& b) { return IV<IntervalD>::hull(a, b); }));
-  PeriodicOrbitProof<IntervalD> r = prove_periodic_orbit(c, run.guess, run.kopt);
-  bool unique = r.status == KrawczykStatus::zero_exists_unique;
-  std::printf("%s krawczyk_uniqueness_box: %s: %s\n", mark(unique), to_string(r.status).c_str(), r.message.c_str());
+  run.kopt.params = param_box(p, run.box);
+  std::vector<IntervalD> guess;
+  for (double g : run.guess) guess.push_back(IntervalD(g));
+  PeriodicOrbitProof<IntervalD> r = prove_periodic_orbit<IntervalD>(p, guess, run.kopt);
+  const bool unique = r.status == ProofStatus::verified;
+  std::printf("%s krawczyk: %s: %s\n", mark(unique), to_string(r.status).c_str(), r.reason.c_str());
   if (unique) {
-    for (size_t i = 0; i < r.uniqueness_box.size(); ++i)
-      std::printf("       U_%zu = %s  width %.3g\n", i + 1, box_text(r.uniqueness_box[i]).c_str(),
-                  rigorous::IV<IntervalD>::width(r.uniqueness_box[i]));
-    std::printf("%s krawczyk_enclosure: K(E) strictly inside E%s\n", mark(r.enclosure_inside_uniqueness),
-                r.enclosure_inside_uniqueness ? ", E inside U" : ", but E not inside U");
-    for (size_t i = 0; i < r.enclosure.size(); ++i)
-      std::printf("       x_%zu in E_%zu = %s = %s  width %.3g\n", i + 1, i + 1, box_text(r.enclosure[i]).c_str(),
-                  rigorous::IV<IntervalD>::str(r.enclosure[i]).c_str(), rigorous::IV<IntervalD>::width(r.enclosure[i]));
-    std::printf("%s minimal_period: %s\n", mark(r.minimal_period_proven), r.period_reason.c_str());
-    if (!r.df.empty())
-      std::printf("%s stability: multiplier (f^%d)' in %s: %s\n", mark(r.stability != Stability::unknown), run.period,
-                  box_text(r.multiplier).c_str(), to_string(r.stability).c_str());
-    else
-      std::printf("[FAIL] stability: %s\n", r.message.c_str());
+    for (size_t i = 0; i < r.box.size(); ++i)
+      std::printf("       X_%zu = %s  width %.3g (K(X) strictly inside X: the orbit is unique in X)\n", i + 1,
+                  box_text(r.box[i]).c_str(), rigorous::IV<IntervalD>::width(r.box[i]));
+    for (size_t i = 0; i < r.x.size(); ++i)
+      std::printf("       x_%zu in E_%zu = %s = %s  width %.3g\n", i + 1, i + 1, box_text(r.x[i]).c_str(),
+                  rigorous::IV<IntervalD>::str(r.x[i]).c_str(), rigorous::IV<IntervalD>::width(r.x[i]));
+    std::printf("%s minimal_period: %s\n", mark(r.minimal_period_proven()), r.period_reason.c_str());
+    std::printf("%s stability: multiplier (f^%d)' in %s: %s\n", mark(r.stability != Stability::unknown), run.period,
+                box_text(r.multiplier).c_str(), to_string(r.stability).c_str());
   }
-  bool proven = unique && r.enclosure_inside_uniqueness && r.minimal_period_proven;
+  bool proven = unique && r.minimal_period_proven();
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!run.certificate.empty()) {
     try {
-      nlohmann::json cert = periodic_orbit_certificate(p, r);
+      nlohmann::json cert = periodic_orbit_certificate(p, r, run.guess);
       cert["inputs"]["param_box"] = param_box_json(run.box);
       write_certificate(run.certificate, cert);
       std::printf("certificate: %s\n", run.certificate.c_str());

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# prove-cascade's flip normal form: the certificate entry "normal_form" is written, re-verified by
-# prove-cascade --check and by the independent check-certificate (MPFI), and a tampered entry
+# prove-cascade's flip normal form: the certificate entry "normal_form" is written, re-verified by the one
+# cascade checker (prove-cascade --check and check-certificate, a same-code MPFI re-run), and a tampered entry
 # (c interval not containing the recomputed c, or a flag that the stored c does not support) is rejected.
 # Usage: bash cascade_normal_form.sh <bin-dir>. Exit 0 = pass.
 set -u
@@ -27,7 +27,7 @@ for L in c["levels"]:
     assert a <= -1 <= b
 PY
 "$BIN/prove-cascade" --check "$T/c.json" > "$T/k.log" 2>&1 || { cat "$T/k.log"; fail "valid certificate rejected"; }
-[ "$(grep -c 'normal form: re-verified' "$T/k.log")" -eq 3 ] || { cat "$T/k.log"; fail "normal form not re-verified"; }
+[ "$(grep -c '^\[PASS\] level [0-9]* normal_form' "$T/k.log")" -eq 3 ] || { cat "$T/k.log"; fail "normal form not re-verified"; }
 "$BIN/check-certificate" "$T/c.json" > "$T/i.log" 2>&1 || { cat "$T/i.log"; fail "check-certificate rejected a valid certificate"; }
 [ "$(grep -c '^\[PASS\] level [0-9]* normal_form' "$T/i.log")" -eq 3 ] || { cat "$T/i.log"; fail "check-certificate did not re-verify 3 normal forms"; }
 
@@ -41,7 +41,7 @@ PY
   "$BIN/prove-cascade" --check "$T/$1.json" > "$T/$1.log" 2>&1
   local rc=$?
   [ $rc -eq 1 ] || { cat "$T/$1.log"; fail "tampered certificate '$1' not rejected (exit $rc)"; }
-  grep -q "normal form: FAILED" "$T/$1.log" || { cat "$T/$1.log"; fail "no 'normal form: FAILED' line for '$1'"; }
+  grep -q "^\[FAIL\] level [0-9]* normal_form" "$T/$1.log" || { cat "$T/$1.log"; fail "no normal_form [FAIL] line for '$1'"; }
   "$BIN/check-certificate" "$T/$1.json" > "$T/$1.i.log" 2>&1
   rc=$?
   [ $rc -ne 0 ] || { cat "$T/$1.i.log"; fail "check-certificate accepted tampered certificate '$1'"; }

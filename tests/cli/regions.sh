@@ -44,6 +44,26 @@ awk -F, -v ref="$T/ref.csv" '
         if (u1 > u0 + 1e-9) { print "undecided area grew: " u1 " > " u0; exit 1 } }' "$T/ud.csv" ||
   fail "--undecided-depth 1 is not a refinement of the undecided boxes"
 
+# --- a repeated orbit never gets a minimal period (the false-theorem regression) ---
+#     --periods 6,9 makes the prover try the detected period-2 (phi = -1.035) and period-3
+#     (defaults) orbits as 6- and 9-point candidates; the engine proves the orbit but must refuse the
+#     minimal period. Control: the same boxes with the true period listed are proven attracting.
+RP=(--coarse 2 --max-depth 0 --chaos-depth 0 --no-timing -q --checkpoint none)
+"$PR" --plane phi --phi-lo -1.0351 --phi-hi -1.0349 "${RP[@]}" --periods 2 --out "$T/p2.csv" > /dev/null || fail "period-2 control run failed"
+[ "$(grep -c ',attracting_p2,' "$T/p2.csv")" -eq 2 ] || fail "control: the period-2 boxes are not proven attracting_p2: $(cat "$T/p2.csv")"
+"$PR" --plane phi --phi-lo -1.0351 --phi-hi -1.0349 "${RP[@]}" --periods 6,9 --out "$T/p6.csv" > /dev/null || fail "period-6 run failed"
+grep -q 'attracting_p6\|orbit_p6' "$T/p6.csv" && fail "a period-2 orbit tripled was given minimal period 6: $(cat "$T/p6.csv")"
+[ "$(grep -c 'cannot exclude period 2' "$T/p6.csv")" -eq 2 ] || fail "no 'cannot exclude period 2' reason: $(cat "$T/p6.csv")"
+TP=(--plane tau --tau-l-lo 4.9999 --tau-l-hi 5.0001 --tau-r-lo 34.9999 --tau-r-hi 35.0001 --coarse 1x1 --max-depth 0
+    --p3-depth 0 --no-period3 --no-chaos --no-timing -q --checkpoint none)
+"$PR" "${TP[@]}" --periods 3 --out "$T/p3.csv" > /dev/null || fail "period-3 control run failed"
+grep -q ',attracting_p3,' "$T/p3.csv" || fail "control: the period-3 box is not proven attracting_p3: $(cat "$T/p3.csv")"
+for P in 6 9 6,9; do
+  "$PR" "${TP[@]}" --periods $P --out "$T/p3x.csv" > /dev/null || fail "--periods $P run failed"
+  grep -q 'attracting_p[69]\|orbit_p[69]' "$T/p3x.csv" && fail "a repeated period-3 orbit was given minimal period $P: $(cat "$T/p3x.csv")"
+  grep -q 'cannot exclude period 3' "$T/p3x.csv" || fail "--periods $P: no 'cannot exclude period 3' reason: $(cat "$T/p3x.csv")"
+done
+
 # --- kill -9 midway, then resume ---
 "$PR" "${ARGS[@]}" --threads 1 --checkpoint-every 0.05 --out "$T/run.csv" > /dev/null &
 PID=$!

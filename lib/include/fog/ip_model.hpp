@@ -82,6 +82,37 @@ IPConstants<S> ip_constants(const IPParams& p) {
   return ip_constants(ip_raw<S>(p));
 }
 
+// ---- field maps: the ONE place that lists the fields of IPRaw / IPConstants ----
+// Every conversion between scalar types (double -> Dual, interval -> Taylor jet, dual -> value
+// part, ...) goes through these, so a field added to either struct cannot silently stay unset in
+// a hand-kept copy: the static_asserts fail until the map is extended.
+static_assert(sizeof(IPRaw<double>) == 10 * sizeof(double), "IPRaw gained a field: extend map_raw");
+static_assert(sizeof(IPConstants<double>) == 14 * sizeof(double), "IPConstants gained a field: extend map_constants");
+
+/// IPRaw<T> with every field fn(field) (fn: const S& -> T).
+template <class S, class Fn>
+auto map_raw(const IPRaw<S>& r, Fn fn) -> IPRaw<decltype(fn(r.g))> {
+  return {fn(r.g),  fn(r.l),  fn(r.m),     fn(r.theta_reset), fn(r.theta_h),
+          fn(r.f1), fn(r.f2), fn(r.tau_l), fn(r.tau_r),       fn(r.phi)};
+}
+
+/// IPConstants<T> with every field fn(field).
+template <class S, class Fn>
+auto map_constants(const IPConstants<S>& c, Fn fn) -> IPConstants<decltype(fn(c.k))> {
+  return {fn(c.k),   fn(c.k2),  fn(c.A),  fn(c.B),           fn(c.c),       fn(c.W1),     fn(c.W2),
+          fn(c.phi), fn(c.D1),  fn(c.D2), fn(c.theta_reset), fn(c.theta_h), fn(c.cos_th), fn(c.sin_th)};
+}
+
+/// The same parameters as constants of a richer scalar T (Dual<S>, Taylor<S, N>, ...): T(x).
+template <class T, class S>
+IPRaw<T> lift_raw(const IPRaw<S>& r) {
+  return map_raw(r, [](const S& x) { return T(x); });
+}
+template <class T, class S>
+IPConstants<T> lift_constants(const IPConstants<S>& c) {
+  return map_constants(c, [](const S& x) { return T(x); });
+}
+
 /// Value of the forcing Gamma(t) = A (sin(W1 t + phi) + 1) - B (sin(W2 t) + 1) at clock time t.
 template <class S>
 S ip_forcing(const IPConstants<S>& c, const S& t) {
@@ -115,6 +146,7 @@ template <class S>
 struct FlowState {
   S theta, omega, alpha;  ///< angle, angular velocity, angular acceleration omega'
   S ch, sh;               ///< cosh(k t), sinh(k t) (reused by derivative formulas)
+  S dp, ddp;              ///< p'(t0 + t), p''(t0 + t) of the particular solution
 };
 
 /// The closed-form flow of one segment from (theta0, omega0) at clock time t0.
@@ -122,7 +154,8 @@ template <class S>
 struct IPFlow {
   IPConstants<S> c;
   S theta0, omega0, t0;
-  S a, b;  ///< homogeneous coefficients
+  S a, b;  ///< homogeneous coefficients: theta_hom = a cosh(kt) + b sinh(kt)
+  S u, v;  ///< the same in exponential form: theta_hom = u e^{kt} + v e^{-kt}, u = (a+b)/2, v = (a-b)/2
   Particular<S> p0;
 
   IPFlow(const IPConstants<S>& cst, const S& th0, const S& om0, const S& clock0)
@@ -130,6 +163,9 @@ struct IPFlow {
     p0 = ip_particular(c, t0);
     a = theta0 - p0.p;
     b = (omega0 - p0.dp) / c.k;
+    const S two = Math<S>::from_int(2);
+    u = (a + b) / two;
+    v = (a - b) / two;
   }
 
   FlowState<S> at(const S& t) const {
@@ -142,6 +178,37 @@ struct IPFlow {
     s.theta = hom + q.p;
     s.omega = dhom + q.dp;
     s.alpha = c.k2 * hom + q.ddp;
+    s.dp = q.dp;
+    s.ddp = q.ddp;
+    return s;
+  }
+
+  /// The same state (the same real function of t) with the homogeneous part in exponential form
+  /// u E + v / E, E = e^{kt}. Along a walking step the growing amplitude u is small while a and b
+  /// are not (a cosh(kt) and b sinh(kt) both ~ 15 while theta ~ 0.1), so this form avoids their
+  /// cancellation: ~2 digits in double, and in interval arithmetic over a time interval the
+  /// dependency overestimation ~ (|a| + |b|) / |a + b| of enclosing the two terms independently.
+  /// e^{-kt} is enclosed as 1 / [e^{kt}] (a monotone function: exact range from one exp).
+  FlowState<S> at_exp(const S& t) const {
+    const S E = Math<S>::exp(c.k * t);
+    const S Ei = Math<S>::from_int(1) / E;
+    return from_exp(t, E, Ei, ip_particular(c, t0 + t));
+  }
+
+  /// at_exp from given enclosures E of e^{kt}, Ei of e^{-kt} and q of the particular solution at
+  /// t0 + t (for callers that march these incrementally).
+  FlowState<S> from_exp(const S& /*t*/, const S& E, const S& Ei, const Particular<S>& q) const {
+    FlowState<S> s;
+    const S two = Math<S>::from_int(2);
+    const S uE = u * E, vEi = v * Ei;
+    s.ch = (E + Ei) / two;
+    s.sh = (E - Ei) / two;
+    const S hom = uE + vEi, dhom = c.k * (uE - vEi);
+    s.theta = hom + q.p;
+    s.omega = dhom + q.dp;
+    s.alpha = c.k2 * hom + q.ddp;
+    s.dp = q.dp;
+    s.ddp = q.ddp;
     return s;
   }
 

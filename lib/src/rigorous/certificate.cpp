@@ -105,31 +105,6 @@ std::pair<double, double> box_from_json(const json& j) {
   return {lo, hi};
 }
 
-json matrix_to_json(const DMatrix& Y) {
-  json a = json::array();
-  for (auto& row : Y) {
-    json r = json::array();
-    for (double v : row) r.push_back(hex(v));
-    a.push_back(r);
-  }
-  return a;
-}
-
-DMatrix matrix_from_json(const json& j) {
-  if (!j.is_array()) throw std::invalid_argument("matrix: not an array");
-  DMatrix Y;
-  for (auto& row : j) {
-    if (!row.is_array() || row.size() != j.size()) throw std::invalid_argument("matrix: not square");
-    std::vector<double> r;
-    for (auto& v : row) {
-      if (!v.is_string()) throw std::invalid_argument("matrix: entries must be hex strings");
-      r.push_back(parse_hex(v.get<std::string>()));
-    }
-    Y.push_back(r);
-  }
-  return Y;
-}
-
 json int_matrix_to_json(const IntMatrix& A) { return json(A); }
 
 IntMatrix int_matrix_from_json(const json& j) {
@@ -156,35 +131,33 @@ json boxes_json(const std::vector<IntervalD>& X) {
 }
 }  // namespace
 
-json periodic_orbit_certificate(const IPParams& p, const PeriodicOrbitProof<IntervalD>& r) {
+json periodic_orbit_certificate(const IPParams& p, const PeriodicOrbitProof<IntervalD>& r,
+                                const std::vector<double>& guess) {
   json j = certificate_header("periodic_orbit", "IntervalD (binary64, outward rounding; MPFR transcendentals)", 53);
   j["inputs"] = {{"params", params_to_json(p)}, {"guess", json::array()}};
-  for (double g : r.guess) j["inputs"]["guess"].push_back(hex(g));
-  const bool proven = r.status == KrawczykStatus::zero_exists_unique;
+  for (double g : guess) j["inputs"]["guess"].push_back(hex(g));
+  const bool proven = r.status == ProofStatus::verified;
   j["claims"] = {{"period", r.period},
-                 {"minimal_period", r.minimal_period_proven ? r.minimal_period : 0},
+                 {"minimal_period", r.minimal_period_proven() ? r.minimal_period : 0},
                  {"unique_in_box", proven},
                  {"stability", to_string(r.stability)}};
-  j["boxes"] = {{"uniqueness", boxes_json(r.uniqueness_box)},
-                {"Y_uniqueness", matrix_to_json(r.Y_uniqueness)},
-                {"enclosure", boxes_json(r.enclosure)},
-                {"Y_enclosure", matrix_to_json(r.Y_enclosure)}};
+  // uniqueness: the verification box X (K(X) strictly inside X); enclosure: E = K(X) cap X
+  j["boxes"] = {{"uniqueness", boxes_json(r.box)}, {"enclosure", boxes_json(r.x)}};
   json res;
-  if (proven && !r.df.empty()) {
+  if (proven) {
     res["multiplier"] = box_to_json(r.multiplier.lower(), r.multiplier.upper());
     res["multiplier_text"] = "[" + fmt_double(r.multiplier.lower()) + ", " + fmt_double(r.multiplier.upper()) + "]";
   }
   res["max_enclosure_width"] = proven ? fmt_double(r.max_width()) : "";
-  res["krawczyk_tests"] = r.tests;
-  res["message"] = r.message;
+  res["step_calls"] = r.step_calls;
+  res["message"] = r.reason;
   res["period_reason"] = r.period_reason;
   j["results"] = res;
-  j["verdicts"] = {{"krawczyk_uniqueness_box", proven ? "proven" : to_string(r.status)},
-                   {"krawczyk_enclosure", proven ? "proven" : "not_proven"},
-                   {"enclosure_inside_uniqueness", r.enclosure_inside_uniqueness ? "proven" : "not_proven"},
-                   {"minimal_period", r.minimal_period_proven ? "proven" : "not_proven"},
-                   {"stability", r.stability == Stability::unknown ? "unknown" : "proven"}};
-  j["verdict"] = (proven && r.minimal_period_proven && r.enclosure_inside_uniqueness) ? "proven" : "not_proven";
+  j["checks"] = {{"krawczyk_uniqueness_box", proven ? "proven" : to_string(r.status)},
+                 {"enclosure_inside_uniqueness", proven ? "proven" : "not_proven"},
+                 {"minimal_period", r.minimal_period_proven() ? "proven" : "not_proven"},
+                 {"stability", r.stability == Stability::unknown ? "unknown" : "proven"}};
+  j["verdict"] = (proven && r.minimal_period_proven()) ? "proven" : "not_proven";
   return j;
 }
 
@@ -227,12 +200,12 @@ json covering_certificate(const IPParams& p, const CoveringResult& r, const IntM
                   {"claims_reason", r.claims_reason}};
   bool cont = true;
   for (auto& s : r.intervals) cont = cont && s.continuous && s.endpoints_ok;
-  j["verdicts"] = {{"continuity", cont ? "proven" : "not_proven"},
-                   {"coverings", r.claims_proven ? "proven" : "not_proven"},
-                   {"endpoint_condition", r.endpoint_condition ? "proven" : "not_proven"},
-                   {"entropy_bound", r.entropy_proven ? "proven" : "not_proven"},
-                   {"periods", r.exact_periods ? "proven (minimal periods)"
-                                               : (r.loops_valid ? "proven (periods divide n)" : "not_proven")}};
+  j["checks"] = {{"continuity", cont ? "proven" : "not_proven"},
+                 {"coverings", r.claims_proven ? "proven" : "not_proven"},
+                 {"endpoint_condition", r.endpoint_condition ? "proven" : "not_proven"},
+                 {"entropy_bound", r.entropy_proven ? "proven" : "not_proven"},
+                 {"periods", r.exact_periods ? "proven (minimal periods)"
+                                             : (r.loops_valid ? "proven (periods divide n)" : "not_proven")}};
   j["verdict"] = (cont && r.claims_proven && r.entropy_proven) ? "proven" : "not_proven";
   return j;
 }

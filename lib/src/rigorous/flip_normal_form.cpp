@@ -32,41 +32,41 @@ FlipNormalForm<I> flip_normal_form(const IPParams& P, const std::vector<I>& x, c
   FlipNormalForm<I> nf;
   const std::size_t p = x.size();
   nf.period = static_cast<int>(p);
-  auto finish = [&](CascadeStatus st, std::string why) {
+  auto finish = [&](ProofStatus st, std::string why) {
     nf.status = st;
     nf.reason = std::move(why);
     nf.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return nf;
   };
-  if (p == 0) return finish(CascadeStatus::not_verified, "empty orbit");
+  if (p == 0) return finish(ProofStatus::not_verified, "empty orbit");
   try {
     IPRaw<I> raw = ip_raw<I>(P);
     raw.phi = phi;
     const IPConstants<I> c = ip_constants(raw);
-    const IPConstants<TI> ct = ip_constants(cascade::lift_raw_taylor<N>(raw));
+    const IPConstants<TI> ct = ip_constants(fog::lift_raw<TI>(raw));
     TI w = TI::variable(x[0]);  // the jet of the identity at x_0*
     for (std::size_t i = 0; i < p; ++i) {
       // T(w) over the box w[0] (which contains x_i*), first crossing proven
       VerifiedStep<I> vs = verified_step(c, w[0], so);
       ++nf.step_calls;
       if (vs.status != VStatus::verified)
-        return finish(vs.status == VStatus::domain_error ? CascadeStatus::domain_error : CascadeStatus::not_verified,
+        return finish(vs.status == VStatus::domain_error ? ProofStatus::domain_error : ProofStatus::not_verified,
                       "step " + std::to_string(i) + " from " + V::str(w[0]) + ": verified_step " +
                           to_string(vs.status) + ": " + vs.reason);
       // Taylor coefficients of f at x_i* (enclosed over the box), then the chain rule
       cascade::StepTaylor<I, N> st = cascade::step_taylor(ct, TI::variable(w[0]), vs.T);
       if (!V::certainly_neg(st.omega))
-        return finish(CascadeStatus::not_verified,
+        return finish(ProofStatus::not_verified,
                       "step " + std::to_string(i) + ": omega(T) < 0 not certain: " + V::str(st.omega));
       TI f = cascade::compose(st.f, w);
       // x_{i+1}* = f(x_i*) lies in f's constant part, in verified_step's f and in the next box
       I tmp;
       if (!V::intersect(f[0], vs.f, tmp))
-        return finish(CascadeStatus::not_verified, "step " + std::to_string(i) + ": jet and verified_step images disjoint");
+        return finish(ProofStatus::not_verified, "step " + std::to_string(i) + ": jet and verified_step images disjoint");
       f[0] = tmp;
       const I& next = x[(i + 1) % p];
       if (!V::intersect(f[0], next, tmp))
-        return finish(CascadeStatus::not_verified, "f(x_" + std::to_string(i) + ") = " + V::str(f[0]) +
+        return finish(ProofStatus::not_verified, "f(x_" + std::to_string(i) + ") = " + V::str(f[0]) +
                                                        " misses the box of x_" + std::to_string((i + 1) % p) +
                                                        ": the boxes do not contain an orbit");
       f[0] = tmp;
@@ -84,14 +84,14 @@ FlipNormalForm<I> flip_normal_form(const IPParams& P, const std::vector<I>& x, c
     nf.supercritical = V::certainly_pos(nf.c);
     nf.subcritical = V::certainly_neg(nf.c);
     if (!V::contains(nf.g1, -1.0))
-      return finish(CascadeStatus::not_verified,
+      return finish(ProofStatus::not_verified,
                     "g' = " + V::str(nf.g1) + " does not contain -1: the boxes do not enclose a flip point");
     if (!nf.nondegenerate)
-      return finish(CascadeStatus::not_verified, "0 in c = " + V::str(nf.c) + " (degeneracy not excluded)");
-    return finish(CascadeStatus::verified, std::string("c = a^2 + b in ") + V::str(nf.c) + " excludes 0: " +
+      return finish(ProofStatus::not_verified, "0 in c = " + V::str(nf.c) + " (degeneracy not excluded)");
+    return finish(ProofStatus::verified, std::string("c = a^2 + b in ") + V::str(nf.c) + " excludes 0: " +
                                                (nf.supercritical ? "supercritical" : "subcritical") + " flip");
   } catch (const std::exception& e) {
-    return finish(CascadeStatus::domain_error, std::string("interval evaluation failed: ") + e.what());
+    return finish(ProofStatus::domain_error, std::string("interval evaluation failed: ") + e.what());
   }
 }
 

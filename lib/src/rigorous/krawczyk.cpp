@@ -1,22 +1,22 @@
-// krawczyk.cpp -- Krawczyk operator on the multiple-shooting system of the step map.
-// See fog/rigorous/krawczyk.hpp for the mathematics.
+// krawczyk.cpp -- the one orbit engine: Krawczyk proofs of periodic orbits and period-doubling
+// points of the IP step map (see fog/rigorous/krawczyk.hpp for the mathematics).
 #include "fog/rigorous/krawczyk.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <limits>
+#include <exception>
 #include <sstream>
 
 namespace fog::rigorous {
 
-std::string to_string(KrawczykStatus s) {
+std::string to_string(ProofStatus s) {
   switch (s) {
-    case KrawczykStatus::zero_exists_unique: return "zero_exists_unique";
-    case KrawczykStatus::no_zero: return "no_zero";
-    case KrawczykStatus::unknown: return "unknown";
-    case KrawczykStatus::step_not_verified: return "step_not_verified";
-    case KrawczykStatus::step_freezes: return "step_freezes";
-    case KrawczykStatus::domain_error: return "domain_error";
+    case ProofStatus::verified: return "verified";
+    case ProofStatus::not_verified: return "not_verified";
+    case ProofStatus::domain_error: return "domain_error";
   }
   return "?";
 }
@@ -30,194 +30,22 @@ std::string to_string(Stability s) {
   return "?";
 }
 
-bool shooting_inverse(const std::vector<double>& d, DMatrix& Y) {
-  const size_t p = d.size();
-  if (p == 0) return false;
-  // augmented [J | I]
-  DMatrix a(p, std::vector<double>(2 * p, 0.0));
-  for (size_t i = 0; i < p; ++i) {
-    a[i][i] += d[i];
-    a[i][(i + 1) % p] -= 1.0;
-    a[i][p + i] = 1.0;
-  }
-  for (size_t col = 0; col < p; ++col) {
-    size_t piv = col;
-    for (size_t r = col + 1; r < p; ++r)
-      if (std::fabs(a[r][col]) > std::fabs(a[piv][col])) piv = r;
-    if (!(std::fabs(a[piv][col]) > 1e-300)) return false;
-    std::swap(a[piv], a[col]);
-    double inv = 1.0 / a[col][col];
-    for (auto& v : a[col]) v *= inv;
-    for (size_t r = 0; r < p; ++r) {
-      if (r == col || a[r][col] == 0.0) continue;
-      double f = a[r][col];
-      for (size_t j = 0; j < 2 * p; ++j) a[r][j] -= f * a[col][j];
-    }
-  }
-  Y.assign(p, std::vector<double>(p, 0.0));
-  for (size_t i = 0; i < p; ++i)
-    for (size_t j = 0; j < p; ++j) {
-      Y[i][j] = a[i][p + j];
-      if (!std::isfinite(Y[i][j])) return false;
-    }
-  return true;
-}
-
-namespace {
-
-template <class I>
-double mid_d(const I& x) {
-  return 0.5 * IV<I>::lo_d(x) + 0.5 * IV<I>::hi_d(x);
-}
-
-KrawczykStatus from_step(VStatus s) {
-  switch (s) {
-    case VStatus::verified: return KrawczykStatus::zero_exists_unique;  // unused
-    case VStatus::not_verified: return KrawczykStatus::step_not_verified;
-    case VStatus::freezes: return KrawczykStatus::step_freezes;
-    case VStatus::domain_error: return KrawczykStatus::domain_error;
-  }
-  return KrawczykStatus::domain_error;
-}
-
-double pred(double x) { return std::nextafter(x, -std::numeric_limits<double>::infinity()); }
-double succ(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
-
-/// [lo - delta, hi + delta] with exact double end points (rounded outwards).
-template <class I>
-I widen_out(const I& x, double delta) {
-  double lo = pred(IV<I>::lo_d(x) - delta), hi = succ(IV<I>::hi_d(x) + delta);
-  return IV<I>::from_bounds(lo, hi);
-}
-
-/// a few ulps of the magnitude of x
-template <class I>
-double ulps(const I& x, double n) {
-  double m = std::max(std::fabs(IV<I>::lo_d(x)), std::fabs(IV<I>::hi_d(x)));
-  return n * std::max(m, 1e-300) * std::numeric_limits<double>::epsilon();
-}
-
-}  // namespace
-
-template <class I>
-I tight_point_image(const IPConstants<I>& c, const I& w, const VerifiedStep<I>& vs) {
-  using V = IV<I>;
-  // Precondition: vs.status == verified for the point box w, so the first crossing T* is the
-  // unique zero of theta(t) - theta_reset in vs.T and omega < 0 on vs.T. Interval Newton
-  // contracts vs.T; the mean-value form omega(T*) in omega(t~) + alpha(T)(T - t~) with a point t~
-  // avoids the cancellation of the closed form evaluated on an interval time.
-  try {
-    IPFlow<I> fl(c, -c.theta_reset, w, I(0));
-    I T = vs.T;
-    for (int it = 0; it < 6; ++it) {
-      I tm = V::mid(T);
-      I g = fl.at(tm).theta - c.theta_reset;
-      I om = fl.at(T).omega;
-      if (!V::certainly_neg(om)) break;
-      I N = tm - g / om, X;
-      if (!V::intersect(N, T, X)) return vs.f;  // cannot happen if vs is right; keep vs.f
-      T = X;
-    }
-    I tm = V::mid(T);
-    FlowState<I> sm = fl.at(tm), sT = fl.at(T);
-    I f = (sm.omega + sT.alpha * (T - tm)) * c.cos_th, out;
-    if (!V::intersect(f, vs.f, out)) return vs.f;
-    return out;
-  } catch (const DomainError&) {
-    return vs.f;
-  }
-}
-
-template <class I>
-KrawczykTest<I> krawczyk_test(const IPConstants<I>& c, const std::vector<I>& X, const DMatrix* Y_in,
-                              const VerifiedStepOptions& opt) {
-  using V = IV<I>;
-  KrawczykTest<I> r;
-  const size_t p = X.size();
-  if (p == 0) {
-    r.status = KrawczykStatus::domain_error;
-    r.message = "empty box";
-    return r;
-  }
-  try {
-    std::vector<I> m(p), fm(p), D(p);
-    for (size_t i = 0; i < p; ++i) {
-      m[i] = V::mid(X[i]);
-      VerifiedStep<I> sx = verified_step(c, X[i], opt);
-      if (sx.status != VStatus::verified) {
-        r.status = from_step(sx.status);
-        r.failed_component = int(i);
-        r.message = "component " + std::to_string(i + 1) + " box " + V::str(X[i]) + ": " + to_string(sx.status) +
-                    ": " + sx.reason;
-        return r;
-      }
-      D[i] = sx.df_dw;
-      VerifiedStep<I> sm = verified_step(c, m[i], opt);
-      if (sm.status != VStatus::verified) {
-        r.status = from_step(sm.status);
-        r.failed_component = int(i);
-        r.message = "midpoint of component " + std::to_string(i + 1) + ": " + to_string(sm.status) + ": " + sm.reason;
-        return r;
-      }
-      fm[i] = tight_point_image(c, m[i], sm);
-    }
-    if (Y_in) {
-      if (Y_in->size() != p) throw std::invalid_argument("preconditioner size mismatch");
-      for (auto& row : *Y_in)
-        if (row.size() != p) throw std::invalid_argument("preconditioner size mismatch");
-      r.Y = *Y_in;
-    } else {
-      std::vector<double> d(p);
-      for (size_t i = 0; i < p; ++i) d[i] = mid_d(D[i]);
-      if (!shooting_inverse(d, r.Y)) {
-        r.status = KrawczykStatus::domain_error;
-        r.message = "DF(mid X) numerically singular (multiplier close to 1?)";
-        return r;
-      }
-    }
-    std::vector<I> F(p);
-    for (size_t i = 0; i < p; ++i) F[i] = fm[i] - m[(i + 1) % p];
-    r.K.resize(p);
-    bool inside = true, disjoint = false;
-    int bad = -1;
-    for (size_t row = 0; row < p; ++row) {
-      I acc = m[row];
-      for (size_t j = 0; j < p; ++j) acc = acc - V::make_point(r.Y[row][j]) * F[j];
-      for (size_t j = 0; j < p; ++j) {
-        I Mrj = V::make_point(r.Y[row][(j + p - 1) % p]) - V::make_point(r.Y[row][j]) * D[j];
-        if (row == j) Mrj = Mrj + I(1);
-        acc = acc + Mrj * (X[j] - m[j]);
-      }
-      r.K[row] = acc;
-      I tmp;
-      if (!V::intersect(acc, X[row], tmp)) disjoint = true;
-      if (!V::interior(acc, X[row])) {
-        inside = false;
-        if (bad < 0) bad = int(row);
-      }
-    }
-    if (disjoint) {
-      r.status = KrawczykStatus::no_zero;
-      r.message = "K(X) does not meet X: no zero in X";
-    } else if (inside) {
-      r.status = KrawczykStatus::zero_exists_unique;
-      r.message = "K(X) strictly inside X";
-    } else {
-      r.status = KrawczykStatus::unknown;
-      r.message = "K(X) not strictly inside X (component " + std::to_string(bad + 1) + ": K = " + V::str(r.K[size_t(bad)]) +
-                  ", X = " + V::str(X[size_t(bad)]) + ")";
-    }
-  } catch (const DomainError& e) {
-    r.status = KrawczykStatus::domain_error;
-    r.message = std::string("interval domain error: ") + e.what();
-  }
-  return r;
+std::string ParamBox::invalid() const {
+  auto bad = [](const std::optional<ParamBounds>& v) {
+    return v && !(std::isfinite(v->lo) && std::isfinite(v->hi) && v->lo <= v->hi);
+  };
+  const std::pair<const char*, const std::optional<ParamBounds>*> all[] = {
+      {"g", &g},   {"l", &l},   {"m", &m},         {"theta_reset", &theta_reset}, {"f1", &f1},
+      {"f2", &f2}, {"phi", &phi}, {"tau_l", &tau_l}, {"tau_r", &tau_r}};
+  for (const auto& [name, v] : all)
+    if (bad(*v)) return std::string(name) + " box: need finite lo <= hi";
+  return "";
 }
 
 template <class I>
 int proven_minimal_period(const std::vector<I>& E, std::string& reason) {
   using V = IV<I>;
-  const size_t p = E.size();
+  const std::size_t p = E.size();
   if (p == 0) {
     reason = "no enclosure";
     return 0;
@@ -227,11 +55,11 @@ int proven_minimal_period(const std::vector<I>& E, std::string& reason) {
     return 1;
   }
   std::ostringstream os;
-  for (size_t q = 1; q < p; ++q) {
+  for (std::size_t q = 1; q < p; ++q) {
     if (p % q) continue;
     bool excluded = false;
-    size_t witness = 0;
-    for (size_t i = 0; i < p && !excluded; ++i) {
+    std::size_t witness = 0;
+    for (std::size_t i = 0; i < p && !excluded; ++i) {
       const I& a = E[i];
       const I& b = E[(i + q) % p];
       if (V::certainly_lt(a, b) || V::certainly_gt(a, b)) {
@@ -240,7 +68,9 @@ int proven_minimal_period(const std::vector<I>& E, std::string& reason) {
       }
     }
     if (!excluded) {
-      reason = "cannot exclude period " + std::to_string(q) + " (E_i meets E_{i+" + std::to_string(q) + "} for all i)";
+      reason = "cannot exclude period " + std::to_string(q) + " (E_i meets E_{i+" + std::to_string(q) +
+               "} for every i: the orbit may be a period-" + std::to_string(q) + " orbit traversed " +
+               std::to_string(p / q) + " times)";
       return 0;
     }
     os << "period " << q << " excluded: E_" << (witness + 1) << " and E_" << ((witness + q) % p + 1)
@@ -248,13 +78,13 @@ int proven_minimal_period(const std::vector<I>& E, std::string& reason) {
   }
   os << "so the minimal period is " << p;
   reason = os.str();
-  return int(p);
+  return static_cast<int>(p);
 }
 
 template <class I>
 Stability classify_multiplier(const I& mult) {
   using V = IV<I>;
-  I one(1), mone(-1);
+  const I one(1), mone(-1);
   if (V::certainly_gt(mult, mone) && V::certainly_lt(mult, one)) return Stability::attracting;
   if (V::certainly_gt(mult, one) || V::certainly_lt(mult, mone)) return Stability::repelling;
   return Stability::unknown;
@@ -263,174 +93,649 @@ Stability classify_multiplier(const I& mult) {
 template <class I>
 double PeriodicOrbitProof<I>::max_width() const {
   double w = 0;
-  for (auto& e : enclosure) w = std::max(w, IV<I>::width(e));
+  for (auto& e : x) w = std::max(w, IV<I>::width(e));
   return w;
 }
 
+namespace {
+
+using cascade::JetConstants;
+using cascade::StepJet;
+
 template <class I>
-PeriodicOrbitProof<I> prove_periodic_orbit(const IPConstants<I>& c, const std::vector<double>& guess,
-                                           const KrawczykOptions& opt) {
+double mid_d(const I& x) {
+  return 0.5 * IV<I>::lo_d(x) + 0.5 * IV<I>::hi_d(x);
+}
+template <class I>
+double mag_d(const I& x) {  // upper bound of |x|
+  return std::max(std::fabs(IV<I>::lo_d(x)), std::fabs(IV<I>::hi_d(x)));
+}
+template <class I>
+unsigned precision_of();
+template <>
+unsigned precision_of<IntervalD>() {
+  return 53;
+}
+template <>
+unsigned precision_of<IntervalMP>() {
+  return mp_precision_bits();
+}
+
+/// The bordered cyclic Jacobian over a box: A_ii = a_i, A_{i,i+1} = -1, last column b / e,
+/// last row c (the border exists only when phi is an unknown).
+template <class I>
+struct Border {
+  std::size_t p = 0;
+  bool with_phi = false;
+  std::vector<I> a, b, c;
+  I e;
+  I multiplier;  ///< prod f'(x_i) over the box
+  std::size_t n() const { return p + (with_phi ? 1 : 0); }
+};
+
+template <class I>
+struct Evaluation {
+  bool ok = false;
+  ProofStatus status = ProofStatus::not_verified;
+  std::string reason;
+  std::vector<I> G;
+  Border<I> J;
+  I multiplier;
+};
+
+/// Reset-time hulls: for orbit point i, verified_step over a hull box (x_i +- rho, phi +- rho)
+/// proves, for every (w, phi) in the hull, a unique first crossing T(w, phi) inside T_hull. Any
+/// sub-box then gets its T enclosure by a parametric interval Newton contraction of T_hull
+/// (valid since T(w, phi) lies in the convex T_hull, where omega < 0 is re-checked for the
+/// sub-box): a few closed-form evaluations instead of a full first-crossing search.
+template <class I>
+struct HullEntry {
+  bool valid = false;
+  I x, phi, T;
+  I tau_l, tau_r;  ///< the amplitude boxes the hull was proven for (a query must lie inside)
+};
+template <class I>
+struct ResetCache {
+  std::vector<HullEntry<I>> e;
+  double rho = 1e-8;
+};
+
+/// Parametric interval Newton: T(w) in T_hull for every w in the box and every parameter in c;
+/// returns a narrower enclosure, or false if omega < 0 on T_hull cannot be confirmed.
+template <class I>
+bool contract_reset(const IPConstants<I>& c, const I& w, const I& T_hull, I& T) {
   using V = IV<I>;
-  PeriodicOrbitProof<I> out;
-  const size_t p = guess.size();
-  out.period = int(p);
-  if (p == 0) {
-    out.status = KrawczykStatus::domain_error;
-    out.message = "empty guess";
-    return out;
+  T = T_hull;
+  FlowState<I> sT = cascade::stable_state(c, w, T);
+  if (!V::certainly_neg(sT.omega)) return false;
+  I dg = sT.omega;
+  for (int it = 0; it < 40; ++it) {
+    I m = V::mid(T);
+    I gm = cascade::stable_state(c, w, m).theta - c.theta_reset;
+    I N = m - gm / dg, Tn;
+    if (!V::intersect(N, T, Tn)) return false;  // cannot happen for a valid hull
+    bool stalled = !(V::width(Tn) < 0.5 * V::width(T));
+    T = Tn;
+    if (stalled && it > 1) break;
+    FlowState<I> s2 = cascade::stable_state(c, w, T);
+    if (V::certainly_neg(s2.omega)) dg = s2.omega;
   }
-  for (double g : guess)
-    if (!(std::isfinite(g) && g < 0)) {
-      out.status = KrawczykStatus::domain_error;
-      out.message = "guess entries must be finite and < 0";
-      return out;
+  return true;
+}
+
+/// Centred form in T: jet(T*) in jet(T_m) + d jet/dT([T]) ([T] - T_m), d/dT by a dual number.
+template <class I>
+StepJet<I> centred_jet(const JetConstants<I>& jc, const JetConstants<Dual<I>>& jc2, const I& w, const I& T) {
+  using V = IV<I>;
+  using D = Dual<I>;
+  I Tm = V::mid(T);
+  StepJet<I> j0 = cascade::step_jet_stable(jc, w, Tm);
+  StepJet<D> jt = cascade::step_jet_stable(jc2, D(w), D(T, I(1)));
+  I dT = T - Tm;
+  StepJet<I> j;
+  j.T = T;
+  j.f = j0.f + jt.f.d * dT;
+  j.fx = j0.fx + jt.fx.d * dT;
+  j.fphi = j0.fphi + jt.fphi.d * dT;
+  j.d = j0.d + jt.d.d * dT;
+  j.dx = j0.dx + jt.dx.d * dT;
+  j.dphi = j0.dphi + jt.dphi.d * dT;
+  j.T_x = j0.T_x + jt.T_x.d * dT;
+  j.T_phi = j0.T_phi + jt.T_phi.d * dT;
+  return j;
+}
+
+/// Jet over the box w (phi box inside jc) for orbit point i, using / filling the hull cache.
+template <class I>
+BoxJet<I> cached_jet(const IPRaw<I>& base, bool with_phi, const JetConstants<I>& jc, const JetConstants<Dual<I>>& jc2,
+                     const I& w, const I& phibox,
+                     std::size_t i, ResetCache<I>* cache, const VerifiedStepOptions& so, long& calls) {
+  using V = IV<I>;
+  if (cache) {
+    if (cache->e.size() <= i) cache->e.resize(i + 1);
+    HullEntry<I>& h = cache->e[i];
+    bool inside = h.valid && V::subset(w, h.x) && V::subset(phibox, h.phi) && V::subset(base.tau_l, h.tau_l) &&
+                  V::subset(base.tau_r, h.tau_r);
+    if (!inside) {
+      HullEntry<I> nh;
+      const I R = V::from_bounds(-cache->rho, cache->rho);
+      nh.x = w + R;
+      nh.phi = with_phi ? phibox + R : phibox;
+      nh.tau_l = base.tau_l;
+      nh.tau_r = base.tau_r;
+      IPRaw<I> raw = base;
+      raw.phi = nh.phi;
+      IPConstants<I> cH = ip_constants(raw);
+      VerifiedStep<I> vs = verified_step(cH, nh.x, so);
+      ++calls;
+      if (vs.status == VStatus::verified) {
+        nh.T = vs.T;
+        nh.valid = true;
+        h = nh;
+        inside = true;
+      }
     }
+    if (inside) {
+      I T;
+      if (contract_reset(jc.c, w, h.T, T)) {
+        BoxJet<I> out;
+        out.jet = centred_jet(jc, jc2, w, T);
+        out.status = ProofStatus::verified;
+        return out;
+      }
+    }
+  }
+  ++calls;
+  return box_jet(jc, w, so);
+}
+
+/// Evaluates G and the Jacobian over the box X (x boxes, and phi box if with_phi), for every
+/// parameter in the box pbox (if given; with_phi: X's phase replaces pbox->phi).
+template <class I>
+Evaluation<I> evaluate(const IPParams& P, bool with_phi, const std::vector<I>& X, const VerifiedStepOptions& so,
+                       long& calls, ResetCache<I>* cache = nullptr, const ParamBox* pbox = nullptr) {
+  Evaluation<I> ev;
+  const std::size_t p = X.size() - (with_phi ? 1 : 0);
   try {
-    // 1. non-rigorous point Newton refinement of the guess (the result is only a guess)
-    std::vector<double> x = guess;
-    for (int it = 0; it < opt.newton_steps; ++it) {
-      std::vector<double> fx(p), d(p);
-      bool ok = true;
-      for (size_t i = 0; i < p && ok; ++i) {
-        VerifiedStep<I> s = verified_step(c, V::make_point(x[i]), opt.step);
-        if (s.status != VStatus::verified) {
-          ok = false;
-          break;
+    IPRaw<I> raw = pbox ? boxed_raw<I>(P, *pbox) : ip_raw<I>(P);
+    if (with_phi) raw.phi = X[p];
+    JetConstants<I> jc(raw);
+    JetConstants<Dual<I>> jc2(cascade::lift_raw(raw, false));
+    std::vector<I> x(X.begin(), X.begin() + static_cast<long>(p));
+    std::vector<StepJet<I>> jets(p);
+    for (std::size_t i = 0; i < p; ++i) {
+      BoxJet<I> bj = cached_jet(raw, with_phi, jc, jc2, x[i], raw.phi, i, cache, so, calls);
+      if (bj.status != ProofStatus::verified) {
+        ev.status = bj.status;
+        ev.reason = "step from orbit point " + std::to_string(i) + " " + IV<I>::str(x[i]) + ": " + bj.reason;
+        return ev;
+      }
+      jets[i] = bj.jet;
+    }
+    if (!with_phi) {
+      // Fixed-phase proofs over boxes: mean-value forms in x and in the phase box tighten
+      // f and f' (the naive box evaluation loses the correlation between w and T(w)).
+      //   f'(X, Phi) in f'(m, pc) + d f'/dphi(m, Phi) (Phi - pc) + f''(X, Phi) (X - m), same for f.
+      // Amplitude boxes (tau_l, tau_r) likewise: + sum_k d/dtau_k (m, box) (tau_k - tau_k centre), the
+      // derivatives from constants seeded in tau_k (amplitude_seeded), the centre jet at all
+      // boxed parameters' midpoints (multivariate mean value theorem).
+      using VV = IV<I>;
+      const bool phibox = !VV::is_point(raw.phi);
+      const bool tbox[2] = {!VV::is_point(raw.tau_l), !VV::is_point(raw.tau_r)};
+      const bool parbox = phibox || tbox[0] || tbox[1];
+      IPRaw<I> rawc = raw;
+      rawc.phi = VV::mid(raw.phi);
+      rawc.tau_l = VV::mid(raw.tau_l);
+      rawc.tau_r = VV::mid(raw.tau_r);
+      JetConstants<I> jcc(rawc);
+      JetConstants<Dual<I>> jcc2(cascade::lift_raw(rawc, false));
+      std::vector<JetConstants<I>> jct;
+      std::vector<JetConstants<Dual<I>>> jct2;
+      std::vector<I> dtau;
+      for (int k = 0; k < 2; ++k)
+        if (tbox[k]) {
+          jct.push_back(cascade::amplitude_seeded(raw, k + 1));
+          jct2.push_back(cascade::amplitude_seeded(cascade::lift_raw(raw, false), k + 1));
+          dtau.push_back(k == 0 ? raw.tau_l - rawc.tau_l : raw.tau_r - rawc.tau_r);
         }
-        fx[i] = mid_d(s.f);
-        d[i] = mid_d(s.df_dw);
-      }
-      DMatrix Y;
-      if (!ok || !shooting_inverse(d, Y)) break;
-      std::vector<double> F(p), nx(p);
-      for (size_t i = 0; i < p; ++i) F[i] = fx[i] - x[(i + 1) % p];
-      double step = 0;
-      for (size_t i = 0; i < p; ++i) {
-        double s = 0;
-        for (size_t j = 0; j < p; ++j) s += Y[i][j] * F[j];
-        nx[i] = x[i] - s;
-        step = std::max(step, std::fabs(s));
-      }
-      bool finite = true;
-      for (double v : nx) finite = finite && std::isfinite(v) && v < 0;
-      if (!finite) break;
-      x = nx;
-      if (step < 1e-15) break;
-    }
-    out.guess = x;
-    // 2. epsilon inflation
-    std::vector<I> X(p);
-    for (size_t i = 0; i < p; ++i) {
-      double r = opt.initial_radius * std::max(1.0, std::fabs(x[i]));
-      X[i] = V::from_bounds(pred(x[i] - r), succ(x[i] + r));
-    }
-    bool proven = false;
-    KrawczykTest<I> last;
-    while (out.tests < opt.max_inflation) {
-      last = krawczyk_test(c, X, nullptr, opt.step);
-      ++out.tests;
-      if (last.status == KrawczykStatus::zero_exists_unique) {
-        proven = true;
-        break;
-      }
-      if (last.status != KrawczykStatus::unknown && last.status != KrawczykStatus::no_zero) {
-        out.status = last.status;
-        out.message = "epsilon inflation, test " + std::to_string(out.tests) + ": " + last.message;
-        return out;
-      }
-      bool too_wide = false;
-      for (size_t i = 0; i < p; ++i) {
-        I h = V::hull(last.K[i], X[i]);
-        if (last.status == KrawczykStatus::no_zero) h = last.K[i];
-        X[i] = widen_out(h, opt.inflate_rel * V::width(h) + ulps(h, 4));
-        if (V::rad(X[i]) > opt.max_radius) too_wide = true;
-      }
-      if (too_wide) {
-        out.status = KrawczykStatus::unknown;
-        out.message = "epsilon inflation diverged (radius > " + std::to_string(opt.max_radius) + ") after " +
-                      std::to_string(out.tests) + " tests; last: " + last.message;
-        return out;
-      }
-    }
-    if (!proven) {
-      out.status = KrawczykStatus::unknown;
-      out.message = "no inclusion after " + std::to_string(out.tests) + " Krawczyk tests (iteration bound); last: " +
-                    last.message;
-      return out;
-    }
-    out.uniqueness_box = X;
-    out.Y_uniqueness = last.Y;
-    // 3. tightening: C = widen_out(K(B)) cap B, accept if K(C) strictly inside C
-    std::vector<I> B = X;
-    DMatrix YB = last.Y;
-    std::vector<I> KB = last.K;
-    for (int it = 0; it < opt.max_tighten; ++it) {
-      bool accepted = false;
-      for (double factor : {0.05, 0.5, 1.5}) {
-        std::vector<I> C(p);
-        double wB = 0, wC = 0;
-        bool ok = true;
-        for (size_t i = 0; i < p && ok; ++i) {
-          I cand = widen_out(KB[i], factor * V::width(KB[i]) + ulps(KB[i], 8));
-          ok = V::intersect(cand, B[i], C[i]);
-          wB = std::max(wB, V::width(B[i]));
-          wC = std::max(wC, V::width(C[i]));
+      for (std::size_t i = 0; i < p; ++i) {
+        const bool xbox = !VV::is_point(x[i]);
+        if (!xbox && !parbox) continue;
+        I xm = VV::mid(x[i]);
+        StepJet<I> jm = jets[i];
+        if (xbox) {
+          BoxJet<I> b = cached_jet(raw, with_phi, jc, jc2, xm, raw.phi, i, cache, so, calls);
+          if (b.status != ProofStatus::verified) continue;
+          jm = b.jet;
         }
-        if (!ok || !(wC < 0.95 * wB)) continue;
-        KrawczykTest<I> t = krawczyk_test(c, C, nullptr, opt.step);
-        ++out.tests;
-        if (t.status != KrawczykStatus::zero_exists_unique) continue;
-        B = C;
-        YB = t.Y;
-        KB = t.K;
-        accepted = true;
-        break;
+        I dm = jm.d, fm = jm.f, tmp;
+        if (parbox) {
+          BoxJet<I> b = cached_jet(rawc, with_phi, jcc, jcc2, xm, rawc.phi, i, cache, so, calls);
+          bool ok = b.status == ProofStatus::verified;
+          I mvd = b.jet.d, mvf = b.jet.f;
+          if (ok && phibox) {
+            I dphi = raw.phi - rawc.phi;
+            mvd += jm.dphi * dphi;
+            mvf += jm.fphi * dphi;
+          }
+          for (std::size_t k = 0; ok && k < jct.size(); ++k) {
+            BoxJet<I> t = cached_jet(raw, with_phi, jct[k], jct2[k], xm, raw.phi, i, cache, so, calls);
+            ok = t.status == ProofStatus::verified;
+            if (ok) {
+              mvd += t.jet.dphi * dtau[k];
+              mvf += t.jet.fphi * dtau[k];
+            }
+          }
+          if (ok) {
+            if (VV::intersect(dm, mvd, tmp)) dm = tmp;
+            if (VV::intersect(fm, mvf, tmp)) fm = tmp;
+          }
+        }
+        I a = dm, f = fm;
+        if (xbox) {
+          I dx = x[i] - xm;
+          a = dm + jets[i].dx * dx;
+          f = fm + jets[i].fx * dx;
+        }
+        if (VV::intersect(jets[i].d, a, tmp)) jets[i].d = jets[i].fx = tmp;
+        if (VV::intersect(jets[i].f, f, tmp)) jets[i].f = tmp;
       }
-      if (!accepted) break;
     }
-    out.enclosure = B;
-    out.Y_enclosure = YB;
-    out.enclosure_inside_uniqueness = true;
-    for (size_t i = 0; i < p; ++i)
-      out.enclosure_inside_uniqueness = out.enclosure_inside_uniqueness && V::subset(B[i], out.uniqueness_box[i]);
-    out.status = KrawczykStatus::zero_exists_unique;
-    out.message = "K(U) strictly inside U after " + std::to_string(out.tests) + " Krawczyk tests in total";
-    // 4. minimal period and multiplier
-    out.minimal_period = proven_minimal_period(B, out.period_reason);
-    out.minimal_period_proven = out.minimal_period == int(p);
-    out.df.resize(p);
-    out.multiplier = I(1);
-    for (size_t i = 0; i < p; ++i) {
-      VerifiedStep<I> s = verified_step(c, B[i], opt.step);
-      if (s.status != VStatus::verified) {
-        out.stability = Stability::unknown;
-        out.message += "; multiplier: step on E_" + std::to_string(i + 1) + " not verified: " + s.reason;
-        out.multiplier = I(0);
-        out.df.clear();
-        return out;
-      }
-      out.df[i] = s.df_dw;
-      out.multiplier = out.multiplier * s.df_dw;
+    cascade::ExtendedSystem<I> E = cascade::extended_system(x, jets);
+    ev.G.assign(E.G.begin(), E.G.begin() + static_cast<long>(p + (with_phi ? 1 : 0)));
+    ev.J.p = p;
+    ev.J.with_phi = with_phi;
+    ev.J.a = E.a;
+    ev.J.b = E.b;
+    ev.J.c = E.c;
+    ev.J.e = E.e;
+    ev.multiplier = E.multiplier;
+    ev.J.multiplier = E.multiplier;
+    ev.ok = true;
+    ev.status = ProofStatus::verified;
+  } catch (const std::exception& e) {
+    ev.status = ProofStatus::domain_error;
+    ev.reason = std::string("interval evaluation failed: ") + e.what();
+  }
+  return ev;
+}
+
+/// Preconditioner: inverse of the midpoint Jacobian (double).
+template <class I>
+bool preconditioner(const Border<I>& B, Eigen::MatrixXd& C) {
+  const std::size_t p = B.p, n = B.n();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(static_cast<long>(n), static_cast<long>(n));
+  for (std::size_t i = 0; i < p; ++i) {
+    long li = static_cast<long>(i);
+    J(li, li) += mid_d(B.a[i]);
+    J(li, static_cast<long>((i + 1) % p)) -= 1.0;
+    if (B.with_phi) {
+      J(li, static_cast<long>(p)) = mid_d(B.b[i]);
+      J(static_cast<long>(p), li) = mid_d(B.c[i]);
     }
-    out.stability = classify_multiplier(out.multiplier);
-  } catch (const DomainError& e) {
-    out.status = KrawczykStatus::domain_error;
-    out.message = std::string("interval domain error: ") + e.what();
+  }
+  if (B.with_phi) J(static_cast<long>(p), static_cast<long>(p)) = mid_d(B.e);
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(J);
+  C = lu.inverse();
+  return C.allFinite();
+}
+
+/// C * v in interval arithmetic (C exact doubles).
+template <class I>
+std::vector<I> mul_C(const Eigen::MatrixXd& C, const std::vector<I>& v) {
+  const std::size_t n = v.size();
+  std::vector<I> out(n, I(0));
+  for (std::size_t r = 0; r < n; ++r) {
+    I acc(0);
+    for (std::size_t j = 0; j < n; ++j) acc += I(C(static_cast<long>(r), static_cast<long>(j))) * v[j];
+    out[r] = acc;
   }
   return out;
 }
 
-#define FOG_KRAWCZYK_INSTANTIATE(I)                                                                                  \
-  template KrawczykTest<I> krawczyk_test<I>(const IPConstants<I>&, const std::vector<I>&, const DMatrix*,          \
-                                            const VerifiedStepOptions&);                                           \
-  template I tight_point_image<I>(const IPConstants<I>&, const I&, const VerifiedStep<I>&);                   \
-  template int proven_minimal_period<I>(const std::vector<I>&, std::string&);                                      \
-  template Stability classify_multiplier<I>(const I&);                                                             \
-  template struct PeriodicOrbitProof<I>;                                                                           \
-  template PeriodicOrbitProof<I> prove_periodic_orbit<I>(const IPConstants<I>&, const std::vector<double>&,         \
-                                                         const KrawczykOptions&);
+/// (Id - C J) Z for every J in the interval Jacobian B, computed row by row (O(n^2), no matrix stored).
+template <class I>
+std::vector<I> apply_M(const Eigen::MatrixXd& C, const Border<I>& B, const std::vector<I>& Z) {
+  const std::size_t p = B.p, n = B.n();
+  std::vector<I> out(n, I(0));
+  const I one(1), zero(0);
+  for (std::size_t r = 0; r < n; ++r) {
+    const long lr = static_cast<long>(r);
+    I acc(0);
+    I crp = B.with_phi ? I(C(lr, static_cast<long>(p))) : zero;
+    for (std::size_t j = 0; j < p; ++j) {
+      I cj = I(C(lr, static_cast<long>(j))) * B.a[j] - I(C(lr, static_cast<long>((j + p - 1) % p)));
+      if (B.with_phi) cj += crp * B.c[j];
+      I m = (r == j ? one : zero) - cj;
+      acc += m * Z[j];
+    }
+    if (B.with_phi) {
+      I s = crp * B.e;
+      for (std::size_t i = 0; i < p; ++i) s += I(C(lr, static_cast<long>(i))) * B.b[i];
+      acc += ((r == p ? one : zero) - s) * Z[p];
+    }
+    out[r] = acc;
+  }
+  return out;
+}
 
+template <class I>
+I symmetric(double r) {
+  return IV<I>::from_bounds(-r, r);
+}
+
+struct KrawczykOutcome {
+  bool ok = false;
+  std::string reason;
+  int refinements = 0, iterations = 0;
+};
+
+/// Generic Krawczyk driver: refines the centre m, then inflates a box around it until
+/// K(X) lies in the interior of X. On success X holds K(X) intersected with X and B the
+/// interval Jacobian over the last (larger) box.
+template <class I>
+KrawczykOutcome krawczyk(const IPParams& P, bool with_phi, std::vector<I>& m, std::vector<I>& X, std::vector<I>& Xv,
+                         Border<I>& Bx, Eigen::MatrixXd& C, const OrbitOptions& opt, ResetCache<I>& cache,
+                         long& calls) {
+  using V = IV<I>;
+  KrawczykOutcome out;
+  const std::size_t n = m.size();
+  const double ulp = std::ldexp(1.0, -static_cast<int>(precision_of<I>()));
+  ParamBox pbox = opt.params;
+  if (with_phi) pbox.phi.reset();  // phi is an unknown
+  const ParamBox* pf = pbox.any() ? &pbox : nullptr;
+  if (std::string bad = pbox.invalid(); !bad.empty()) {
+    out.reason = bad;
+    return out;
+  }
+  Evaluation<I> em;
+  // ---- centre refinement (non-rigorous: any centre is fine for the proof) ----
+  double prev_rel = 1e300;
+  for (int it = 0;; ++it) {
+    em = evaluate(P, with_phi, m, opt.step, calls, &cache, pf);
+    if (!em.ok) {
+      out.reason = "at the centre: " + em.reason;
+      return out;
+    }
+    if (!preconditioner(em.J, C)) {
+      out.reason = "singular midpoint Jacobian";
+      return out;
+    }
+    if (it >= opt.max_refine) break;
+    std::vector<I> d = mul_C(C, em.G);
+    double rel = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      rel = std::max(rel, std::fabs(mid_d(d[i])) / std::max(1.0, mag_d(m[i])));
+      m[i] = V::mid(m[i] - d[i]);
+    }
+    out.refinements = it + 1;
+    // stop at the rounding level, or when the Newton correction stops shrinking (it is then
+    // dominated by the width of G(m), e.g. over a parameter box)
+    bool stalled = it >= 2 && rel > 0.25 * prev_rel;
+    prev_rel = rel;
+    if (rel < 16 * ulp || stalled) {
+      em = evaluate(P, with_phi, m, opt.step, calls, &cache, pf);
+      if (!em.ok || !preconditioner(em.J, C)) {
+        out.reason = "at the refined centre: " + em.reason;
+        return out;
+      }
+      break;
+    }
+  }
+  // ---- Krawczyk with epsilon-inflation ----
+  std::vector<I> CG = mul_C(C, em.G);
+  std::vector<double> r(n), floor_r(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    floor_r[i] = 8 * ulp * std::max(mag_d(m[i]), 1e-300);
+    r[i] = std::max(2 * mag_d(CG[i]), floor_r[i]);
+  }
+  for (int it = 0; it < opt.max_iterations; ++it) {
+    out.iterations = it + 1;
+    X.resize(n);
+    std::vector<I> D(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      X[i] = m[i] + symmetric<I>(r[i]);
+      D[i] = X[i] - m[i];  // encloses x - m for every x in X (X may be rounded outward)
+    }
+    Evaluation<I> ex = evaluate(P, with_phi, X, opt.step, calls, &cache, pf);
+    if (!ex.ok) {
+      out.reason = "over the box (radius " + std::to_string(*std::max_element(r.begin(), r.end())) + "): " + ex.reason;
+      return out;
+    }
+    std::vector<I> MD = apply_M(C, ex.J, D);
+    bool inside = true;
+    std::vector<I> K(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      K[i] = m[i] - CG[i] + MD[i];
+      if (!V::interior(K[i], X[i])) inside = false;
+    }
+    if (inside) {
+      Xv = X;
+      for (std::size_t i = 0; i < n; ++i) {
+        I k;
+        V::intersect(K[i], X[i], k);
+        X[i] = k;
+      }
+      Bx = ex.J;
+      out.ok = true;
+      return out;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      double dev = mag_d(K[i] - m[i]);
+      r[i] = std::max(opt.inflation * dev + floor_r[i], r[i]);
+    }
+  }
+  out.reason = "Krawczyk operator not inside the box after " + std::to_string(opt.max_iterations) +
+               " inflation steps (ill-conditioned or precision exhausted)";
+  return out;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+template <class I>
+BoxJet<I> box_jet(const JetConstants<I>& jc, const I& w, const VerifiedStepOptions& opt) {
+  BoxJet<I> out;
+  VerifiedStep<I> vs = verified_step(jc.c, w, opt);
+  if (vs.status != VStatus::verified) {
+    out.status = (vs.status == VStatus::domain_error) ? ProofStatus::domain_error : ProofStatus::not_verified;
+    out.reason = "verified_step " + to_string(vs.status) + ": " + vs.reason;
+    return out;
+  }
+  try {
+    out.jet = cascade::step_jet(jc, w, vs.T);
+    out.status = ProofStatus::verified;
+  } catch (const std::exception& e) {
+    out.status = ProofStatus::domain_error;
+    out.reason = std::string("jet evaluation: ") + e.what();
+  }
+  return out;
+}
+
+template <class I>
+PeriodDoublingProof<I> prove_period_doubling(const IPParams& P, const std::vector<I>& x_guess, const I& phi_guess,
+                                             const OrbitOptions& opt) {
+  using V = IV<I>;
+  auto t0 = std::chrono::steady_clock::now();
+  PeriodDoublingProof<I> pr;
+  const std::size_t p = x_guess.size();
+  pr.period = static_cast<int>(p);
+  if (p == 0) {
+    pr.reason = "empty orbit guess";
+    return pr;
+  }
+  std::vector<I> m(x_guess);
+  for (auto& v : m) v = V::mid(v);
+  m.push_back(V::mid(phi_guess));
+  std::vector<I> X;
+  Border<I> B;
+  Eigen::MatrixXd C;
+  ResetCache<I> cache;
+  KrawczykOutcome ko = krawczyk(P, true, m, X, pr.box, B, C, opt, cache, pr.step_calls);
+  pr.refinements = ko.refinements;
+  pr.iterations = ko.iterations;
+  if (!ko.ok) {
+    pr.reason = ko.reason;
+    pr.seconds = seconds_since(t0);
+    return pr;
+  }
+  pr.x.assign(X.begin(), X.begin() + static_cast<long>(p));
+  pr.phi = X[p];
+  pr.minimal_period = proven_minimal_period(pr.x, pr.period_reason);
+  // transversality: y = J^{-1} e_p by linear Krawczyk with the same preconditioner; y_p = 1/slope
+  try {
+    const std::size_t n = p + 1;
+    std::vector<I> Ce(n);
+    for (std::size_t i = 0; i < n; ++i) Ce[i] = I(C(static_cast<long>(i), static_cast<long>(p)));
+    std::vector<double> r(n);
+    for (std::size_t i = 0; i < n; ++i) r[i] = 2 * mag_d(Ce[i]) + 1e-300;
+    bool ok = false;
+    std::vector<I> Y(n), K(n);
+    for (int it = 0; it < opt.max_iterations && !ok; ++it) {
+      for (std::size_t i = 0; i < n; ++i) Y[i] = Ce[i] + symmetric<I>(r[i]);
+      std::vector<I> MY = apply_M(C, B, Y);
+      ok = true;
+      for (std::size_t i = 0; i < n; ++i) {
+        K[i] = Ce[i] + MY[i];
+        if (!V::interior(K[i], Y[i])) ok = false;
+      }
+      for (std::size_t i = 0; i < n && !ok; ++i) r[i] = std::max(opt.inflation * mag_d(K[i] - Ce[i]), r[i]);
+    }
+    if (ok && !V::possibly_zero(K[p])) {
+      pr.slope = I(1) / K[p];
+      pr.transversal = true;
+    }
+  } catch (const std::exception&) {
+    pr.transversal = false;
+  }
+  pr.status = ProofStatus::verified;
+  pr.reason = "Krawczyk K(X) in int(X): unique zero of the extended system; multiplier = -1 at phi in " +
+              V::str(pr.phi) + (pr.transversal ? "; transversal crossing proven" : "; slope not enclosed") +
+              (pr.minimal_period_proven() ? "" : "; minimal period NOT proven: " + pr.period_reason);
+  pr.seconds = seconds_since(t0);
+  return pr;
+}
+
+template <class I>
+PeriodicOrbitProof<I> prove_periodic_orbit(const IPParams& P, const std::vector<I>& guess, const OrbitOptions& opt) {
+  using V = IV<I>;
+  auto t0 = std::chrono::steady_clock::now();
+  PeriodicOrbitProof<I> pr;
+  const std::size_t p = guess.size();
+  pr.period = static_cast<int>(p);
+  auto fail = [&](ProofStatus st, std::string why) {
+    pr.status = st;
+    pr.reason = std::move(why);
+    pr.seconds = seconds_since(t0);
+    return pr;
+  };
+  if (p == 0) return fail(ProofStatus::domain_error, "empty orbit guess");
+  for (const I& g : guess)
+    if (!V::is_finite(g) || !V::certainly_neg(g))
+      return fail(ProofStatus::domain_error, "guess entries must be finite and < 0 (got " + V::str(g) + ")");
+  std::vector<I> m(guess);
+  for (auto& v : m) v = V::mid(v);
+  std::vector<I> X;
+  Border<I> B;
+  Eigen::MatrixXd C;
+  ResetCache<I> cache;
+  KrawczykOutcome ko = krawczyk(P, false, m, X, pr.box, B, C, opt, cache, pr.step_calls);
+  pr.refinements = ko.refinements;
+  pr.iterations = ko.iterations;
+  if (!ko.ok) return fail(ProofStatus::not_verified, ko.reason);
+  pr.x = X;
+  pr.minimal_period = proven_minimal_period(pr.x, pr.period_reason);
+  // multiplier over the tight enclosure E (inside the verification box, so the reset-time hulls
+  // of the cache still apply); the verification box's multiplier is the fallback
+  pr.multiplier = B.multiplier;
+  ParamBox pbox = opt.params;
+  Evaluation<I> ee = evaluate(P, false, pr.x, opt.step, pr.step_calls, &cache, pbox.any() ? &pbox : nullptr);
+  I tight;
+  if (ee.ok && V::intersect(ee.multiplier, B.multiplier, tight)) pr.multiplier = tight;
+  pr.stability = classify_multiplier(pr.multiplier);
+  pr.status = ProofStatus::verified;
+  pr.reason = "Krawczyk K(X) in int(X): exactly one zero of the period-" + std::to_string(p) +
+              " shooting system in X (a periodic orbit whose period divides " + std::to_string(p) + "); " +
+              (pr.minimal_period_proven() ? "minimal period " + std::to_string(p) : "minimal period NOT proven: " + pr.period_reason) +
+              "; multiplier " + V::str(pr.multiplier) + " (" + to_string(pr.stability) + ")";
+  pr.seconds = seconds_since(t0);
+  return pr;
+}
+
+template <class I>
+KrawczykCheck<I> krawczyk_check(const IPParams& P, bool with_phi, const std::vector<I>& X, const VerifiedStepOptions& so,
+                                const ParamBox& params) {
+  using V = IV<I>;
+  KrawczykCheck<I> out;
+  const std::size_t n = X.size();
+  if (n < (with_phi ? 2u : 1u)) {
+    out.reason = "box has too few components";
+    return out;
+  }
+  ParamBox pbox = params;
+  if (with_phi) pbox.phi.reset();
+  if (std::string bad = pbox.invalid(); !bad.empty()) {
+    out.reason = bad;
+    return out;
+  }
+  const ParamBox* pf = pbox.any() ? &pbox : nullptr;
+  try {
+    std::vector<I> m(n), D(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      m[i] = V::mid(X[i]);
+      D[i] = X[i] - m[i];
+    }
+    ResetCache<I> cache;
+    Evaluation<I> em = evaluate(P, with_phi, m, so, out.step_calls, &cache, pf);
+    if (!em.ok) {
+      out.status = em.status;
+      out.reason = "at the centre: " + em.reason;
+      return out;
+    }
+    Eigen::MatrixXd C;
+    if (!preconditioner(em.J, C)) {
+      out.reason = "singular midpoint Jacobian";
+      return out;
+    }
+    Evaluation<I> ex = evaluate(P, with_phi, X, so, out.step_calls, &cache, pf);
+    if (!ex.ok) {
+      out.status = ex.status;
+      out.reason = "over the box: " + ex.reason;
+      return out;
+    }
+    std::vector<I> CG = mul_C(C, em.G), MD = apply_M(C, ex.J, D);
+    out.K.resize(n);
+    out.inside = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      out.K[i] = m[i] - CG[i] + MD[i];
+      if (!V::interior(out.K[i], X[i])) out.inside = false;
+    }
+    out.multiplier = ex.multiplier;
+    out.status = out.inside ? ProofStatus::verified : ProofStatus::not_verified;
+    out.reason = out.inside ? "K(X) in int(X)" : "K(X) not inside int(X)";
+  } catch (const std::exception& e) {
+    out.status = ProofStatus::domain_error;
+    out.reason = std::string("interval evaluation failed: ") + e.what();
+  }
+  return out;
+}
+
+#define FOG_KRAWCZYK_INSTANTIATE(I)                                                                          \
+  template BoxJet<I> box_jet<I>(const JetConstants<I>&, const I&, const VerifiedStepOptions&);               \
+  template struct PeriodicOrbitProof<I>;                                                                     \
+  template PeriodicOrbitProof<I> prove_periodic_orbit<I>(const IPParams&, const std::vector<I>&,             \
+                                                         const OrbitOptions&);                               \
+  template PeriodDoublingProof<I> prove_period_doubling<I>(const IPParams&, const std::vector<I>&, const I&, \
+                                                           const OrbitOptions&);                             \
+  template KrawczykCheck<I> krawczyk_check<I>(const IPParams&, bool, const std::vector<I>&,                  \
+                                              const VerifiedStepOptions&, const ParamBox&);                  \
+  template int proven_minimal_period<I>(const std::vector<I>&, std::string&);                                \
+  template Stability classify_multiplier<I>(const I&);
 FOG_KRAWCZYK_INSTANTIATE(IntervalD)
 FOG_KRAWCZYK_INSTANTIATE(IntervalMP)
+#undef FOG_KRAWCZYK_INSTANTIATE
 
 }  // namespace fog::rigorous

@@ -40,38 +40,6 @@ std::string fmt(const char* f, double x) {
   return buf;
 }
 
-// The closed-form flow of IPFlow::at, with the homogeneous part in exponential form:
-//   a cosh(kt) + b sinh(kt) = cp e^{kt} + cm e^{-kt},  cp = (a + b)/2,  cm = (a - b)/2
-// (same real function). Over a time interval this avoids the dependency overestimation of the
-// cosh / sinh form: on a step |a + b| << |a - b| (the growing mode nearly cancels), so the two
-// independently enclosed terms a cosh, b sinh overestimate by a factor ~ (|a|+|b|)/|a+b|.
-// e^{-kt} is enclosed by 1 / [e^{kt}] (exact range of a monotone function: one MPFR exp call
-// per end point). sinh, cosh (for the jet) are (E -+ 1/E)/2.
-template <class I>
-struct ExpFlow {
-  const IPFlow<I>& fl;
-  I cp, cm;
-  explicit ExpFlow(const IPFlow<I>& f) : fl(f) {
-    cp = (fl.a + fl.b) * 0.5;
-    cm = (fl.a - fl.b) * 0.5;
-  }
-  FlowState<I> at(const I& t) const {
-    const IPConstants<I>& c = fl.c;
-    FlowState<I> s;
-    I E = Math<I>::exp(c.k * t);
-    I Ei = Math<I>::from_int(1) / E;
-    I up = cp * E, dn = cm * Ei;
-    I hom = up + dn, dhom = c.k * (up - dn);
-    s.sh = (E - Ei) * 0.5;
-    s.ch = (E + Ei) * 0.5;
-    Particular<I> q = ip_particular(c, I(fl.t0 + t));
-    s.theta = hom + q.p;
-    s.omega = dhom + q.dp;
-    s.alpha = c.k2 * hom + q.ddp;
-    return s;
-  }
-};
-
 template <class I>
 VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOptions& opt) {
   using V = IV<I>;
@@ -97,8 +65,10 @@ VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOpti
     return fail(VStatus::domain_error, "theta_reset box " + V::str(c.theta_reset) + " must be certainly < 0");
 
   const I zero = Math<I>::from_int(0);
-  IPFlow<I> flow(c, -c.theta_reset, w, zero);
-  ExpFlow<I> fl(flow);
+  // The homogeneous part in exponential form (IPFlow::at_exp): far less dependency
+  // overestimation over a time cell than a cosh + b sinh.
+  const IPFlow<I> flow(c, -c.theta_reset, w, zero);
+  auto fl_at = [&flow](const I& t) { return flow.at_exp(t); };
   auto g_of = [&](const FlowState<I>& s) -> I { return s.theta - c.theta_reset; };
 
   // t = 0: omega(0) = w < 0, g(0) = -2 theta_reset > 0 (checked above), so the invariants hold.
@@ -123,14 +93,14 @@ VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOpti
     // most of the dependency overestimation of a sinh(kt) + b cosh(kt) (cancelling modes).
     // (The centred form costs one more evaluation: it is computed only when the natural
     // extension alone does not prove omega < 0 and g > 0 on the cell.)
-    FlowState<I> s = fl.at(cell);
+    FlowState<I> s = fl_at(cell);
     ++r.cells;
     I gcell = g_of(s);
     I tm = V::mid(cell);
     FlowState<I> sm;
     bool have_sm = false;
     if (!(V::certainly_neg(s.omega) && V::certainly_pos(gcell))) {
-      sm = fl.at(tm);
+      sm = fl_at(tm);
       have_sm = true;
       ++r.cells;
       I dt = cell - tm, tmp;
@@ -146,7 +116,7 @@ VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOpti
       }
       om_hull = have_om ? V::hull(om_hull, s.omega) : s.omega;
       have_om = true;
-      FlowState<I> sb = fl.at(V::make_point(tb));
+      FlowState<I> sb = fl_at(V::make_point(tb));
       ++r.cells;
       I gb = g_of(sb);
       ta = tb;
@@ -160,8 +130,8 @@ VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOpti
       I T = V::from_bounds(tp, tb);
       for (int it = 0; it < opt.max_newton; ++it) {
         I m = V::mid(T);
-        I gm = g_of(fl.at(m));
-        FlowState<I> sT = fl.at(T);
+        I gm = g_of(fl_at(m));
+        FlowState<I> sT = fl_at(T);
         r.cells += 2;
         I dg = om_hull;
         if (V::certainly_neg(sT.omega)) {
@@ -183,10 +153,10 @@ VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOpti
       // hull of the cell enclosures over [tp, tb] (proven < 0) and with its centred form.
       MapJet<I> j;
       j.T = T;
-      j.at_T = fl.at(T);
+      j.at_T = fl_at(T);
       {
         I tm = V::mid(T);
-        FlowState<I> smT = fl.at(tm);
+        FlowState<I> smT = fl_at(tm);
         r.cells += 2;
         I om = j.at_T.omega, tmp;
         if (V::intersect(om, om_hull, tmp)) om = tmp;
@@ -231,11 +201,11 @@ VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOpti
       for (int ip = 0; ip < np; ++ip) {
         double ts = probes[ip];
         if (!(ts > ta) || !(ts <= ta + 1.0)) continue;
-        FlowState<I> sb = fl.at(V::make_point(ts));
+        FlowState<I> sb = fl_at(V::make_point(ts));
         ++r.cells;
         if (!V::certainly_pos(sb.omega)) continue;
         I sub = V::from_bounds(ta, ts);
-        I gsub = ts == tb ? gcell : g_of(fl.at(sub));
+        I gsub = ts == tb ? gcell : g_of(fl_at(sub));
         ++r.cells;
         if (V::certainly_pos(gsub) && V::certainly_pos(g_of(sb))) {
           r.status = VStatus::freezes;
@@ -253,7 +223,7 @@ VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOpti
       continue;
     }
     // cannot decide: explain
-    FlowState<I> sa = fl.at(V::make_point(tb));
+    FlowState<I> sa = fl_at(V::make_point(tb));
     ++r.cells;
     std::string where = " near t = " + fmt("%.17g", ta) + " s";
     if (tp < ta)
@@ -302,11 +272,7 @@ VerifiedStep<I> impl_box(const IPConstants<I>& c, const I& w, const VerifiedStep
   // f'(W) in f'(wm) + f''(W)(W - wm).
   {
     using D = Dual<I>;
-    IPConstants<D> cd;
-    auto L = [](const I& x) { return D(x); };
-    cd.k = L(c.k), cd.k2 = L(c.k2), cd.A = L(c.A), cd.B = L(c.B), cd.c = L(c.c);
-    cd.W1 = L(c.W1), cd.W2 = L(c.W2), cd.phi = L(c.phi), cd.D1 = L(c.D1), cd.D2 = L(c.D2);
-    cd.theta_reset = L(c.theta_reset), cd.theta_h = L(c.theta_h), cd.cos_th = L(c.cos_th), cd.sin_th = L(c.sin_th);
+    const IPConstants<D> cd = lift_constants<D>(c);
     MapJet<D> jd = ip_map_jet(cd, D(w, Math<I>::from_int(1)), D(r.T, r.dT_dw));
     if (V::is_finite(jd.dT_dw.d) && V::intersect(r.dT_dw, pm.dT_dw + jd.dT_dw.d * dw, tmp)) r.dT_dw = tmp;
     if (V::is_finite(jd.df_dw.d) && V::intersect(r.df_dw, pm.df_dw + jd.df_dw.d * dw, tmp)) r.df_dw = tmp;

@@ -27,18 +27,8 @@ namespace fog::cascade {
 /// Lift raw parameters to dual numbers; when `seed_phi` the phase carries derivative 1.
 template <class S>
 IPRaw<Dual<S>> lift_raw(const IPRaw<S>& r, bool seed_phi) {
-  using D = Dual<S>;
-  IPRaw<D> d;
-  d.g = D(r.g);
-  d.l = D(r.l);
-  d.m = D(r.m);
-  d.theta_reset = D(r.theta_reset);
-  d.theta_h = D(r.theta_h);
-  d.f1 = D(r.f1);
-  d.f2 = D(r.f2);
-  d.tau_l = D(r.tau_l);
-  d.tau_r = D(r.tau_r);
-  d.phi = seed_phi ? D(r.phi, Math<S>::from_int(1)) : D(r.phi);
+  IPRaw<Dual<S>> d = fog::lift_raw<Dual<S>>(r);
+  if (seed_phi) d.phi = Dual<S>(r.phi, Math<S>::from_int(1));
   return d;
 }
 
@@ -53,42 +43,23 @@ struct JetConstants {
         cphi(ip_constants(lift_raw(raw, true))) {}
 };
 
-/// Closed-form state at time t in a cancellation-free form. With u = (a + b)/2, v = (a - b)/2 and
-/// E = exp(k t) the homogeneous part a cosh + b sinh equals u E + v / E; along walking steps the
-/// unstable amplitude u is small, so this avoids the cancellation between a cosh(kt) and
-/// b sinh(kt) (both ~ 15 while theta ~ 0.1), which in double intervals costs ~2 digits.
+/// JetConstants whose "phi" dual slot (cphi) is seeded in tau_l (which == 1) or tau_r (which == 2)
+/// instead: step_jet's fphi / dphi / T_phi are then the total derivatives in that amplitude.
 template <class S>
-struct StableState {
-  S theta, omega, alpha;  ///< angle, angular velocity, omega'
-  S ch, sh;               ///< cosh(k t), sinh(k t)
-  S dp, ddp;              ///< p'(t), p''(t)
-  S b;                    ///< homogeneous coefficient b = (omega0 - p'(0))/k
-};
+JetConstants<S> amplitude_seeded(const IPRaw<S>& raw, int which) {
+  JetConstants<S> jc(raw);
+  IPRaw<Dual<S>> d = lift_raw(raw, false);
+  if (which == 1) d.tau_l = Dual<S>(raw.tau_l, Math<S>::from_int(1));
+  else d.tau_r = Dual<S>(raw.tau_r, Math<S>::from_int(1));
+  jc.cphi = ip_constants(d);
+  return jc;
+}
 
+/// The state of the step starting at w (theta0 = -theta_reset, clock 0) at time t, in the
+/// cancellation-free exponential form IPFlow::at_exp.
 template <class S>
-StableState<S> stable_state(const IPConstants<S>& c, const S& w, const S& t) {
-  using M = Math<S>;
-  const S zero = M::from_int(0);
-  Particular<S> p0 = ip_particular(c, zero);
-  Particular<S> q = ip_particular(c, t);
-  S a = -c.theta_reset - p0.p;
-  S b = (w - p0.dp) / c.k;
-  S two = M::from_int(2);
-  S u = (a + b) / two, v = (a - b) / two;
-  S E = M::exp(c.k * t);
-  S Ei = M::from_int(1) / E;
-  S uE = u * E, vEi = v * Ei;
-  StableState<S> s;
-  s.ch = (E + Ei) / two;
-  s.sh = (E - Ei) / two;
-  S hom = uE + vEi, dhom = c.k * (uE - vEi);
-  s.theta = hom + q.p;
-  s.omega = dhom + q.dp;
-  s.alpha = c.k2 * hom + q.ddp;
-  s.dp = q.dp;
-  s.ddp = q.ddp;
-  s.b = b;
-  return s;
+FlowState<S> stable_state(const IPConstants<S>& c, const S& w, const S& t) {
+  return IPFlow<S>(c, -c.theta_reset, w, Math<S>::from_int(0)).at_exp(t);
 }
 
 /// f, T', f' at a known reset time T from the stable state; f' in the form
@@ -97,11 +68,12 @@ StableState<S> stable_state(const IPConstants<S>& c, const S& w, const S& t) {
 /// cancellation).
 template <class S>
 void stable_map_jet(const IPConstants<S>& c, const S& w, const S& T, S& f, S& dT_dw, S& df_dw, S& theta, S& omega) {
-  StableState<S> s = stable_state(c, w, T);
+  IPFlow<S> fl(c, -c.theta_reset, w, Math<S>::from_int(0));
+  FlowState<S> s = fl.at_exp(T);
   f = s.omega * c.cos_th;
   S kom = c.k * s.omega;
   dT_dw = -s.sh / kom;
-  df_dw = c.cos_th * (c.k2 * s.b + c.k * s.dp * s.ch - s.ddp * s.sh) / kom;
+  df_dw = c.cos_th * (c.k2 * fl.b + c.k * s.dp * s.ch - s.ddp * s.sh) / kom;
   theta = s.theta;
   omega = s.omega;
 }

@@ -1,17 +1,26 @@
-// fog/rigorous/certificate.hpp -- machine-checkable proof certificates (JSON).
+// fog/rigorous/certificate.hpp -- machine-checkable proof certificates (JSON), ONE schema for
+// every prove-* executable.
 //
-// A certificate records everything needed to re-check a proof from scratch without the search:
-// the exact parameter text (fog::Value), the boxes as hex floats ("%a", exact), the claims and a
-// verdict per sub-check, plus provenance (schema version, tool version, git hash, compiler,
-// arithmetic and precision). proofs/check-certificate re-verifies the claims with IntervalMP
-// (MPFI, 128 bits), a different arithmetic from the IntervalD prover.
-//
-// Kinds (field "kind"):
-//   "periodic_orbit": boxes.uniqueness / boxes.enclosure (lists of [lo, hi] hex pairs),
-//       boxes.Y_uniqueness / boxes.Y_enclosure (Krawczyk preconditioners, hex),
-//       claims {period, minimal_period, unique_in_box, stability}, results {multiplier}.
-//   "covering": intervals (list of [lo, hi] hex), claims {edges (k x k 0/1), log_entropy_lower
-//       (hex), spectral {m, n, c_num, c_den}, exact_periods, periods [{n, loop [1-based]}]}.
+// Schema version 2. Every certificate is one JSON object with
+//   schema_version  2
+//   kind            "step" | "periodic_orbit" | "covering" | "cascade" | "regions"
+//   tool, git_hash, compiler, arithmetic, precision_bits, created_utc   (certificate_header)
+//   inputs          {"params": every IP parameter as its exact text (params_to_json), and the
+//                    kind's own inputs (parameter boxes, guesses, w box...)}; numbers that are
+//                    intervals are [lo, hi] pairs of hex floats ("%a": exact)
+//   checks          {check name: "proven" | "not_proven" | ...}: a verdict per named sub-check
+//   verdict         the overall verdict ("proven" / "not_proven"; step: verified / freezes / ...)
+// and the payload of its kind:
+//   "step":           w_enclosure [lo, hi], enclosures {T, f, df_dw, dT_dw} or {t_freeze_window}
+//   "periodic_orbit": boxes.uniqueness (verification box X, K(X) strictly inside X) and
+//                     boxes.enclosure (E = K(X) cap X), claims {period, minimal_period,
+//                     unique_in_box, stability}, results {multiplier}
+//   "covering":       intervals, claims {edges (k x k 0/1), log_entropy_lower (hex), spectral
+//                     {m, n, c_num, c_den}, exact_periods, periods [{n, loop [1-based]}]}
+//   "cascade":        levels, windows, deltas, chaos, regions (prove-cascade)
+//   "regions":        the certified parameter tiling (prove-regions)
+// Re-verification: fog-check (independent implementation) and check-certificate (same-code re-run
+// in MPFI) dispatch on `kind`.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -25,7 +34,7 @@
 
 namespace fog::rigorous {
 
-constexpr int kCertificateSchemaVersion = 1;
+constexpr int kCertificateSchemaVersion = 2;
 constexpr const char* kToolVersion = "fog-toolkit 0.1.0";
 
 /// `git rev-parse HEAD` in the working directory at run time, or "unknown".
@@ -42,13 +51,12 @@ IPParams params_from_json(const nlohmann::json& j);
 
 nlohmann::json box_to_json(double lo, double hi);
 std::pair<double, double> box_from_json(const nlohmann::json& j);  ///< throws on malformed input
-nlohmann::json matrix_to_json(const DMatrix& Y);
-DMatrix matrix_from_json(const nlohmann::json& j);
 nlohmann::json int_matrix_to_json(const IntMatrix& A);
 IntMatrix int_matrix_from_json(const nlohmann::json& j);
 
 /// Certificate of a periodic-orbit proof made in IntervalD.
-nlohmann::json periodic_orbit_certificate(const IPParams& p, const PeriodicOrbitProof<IntervalD>& r);
+nlohmann::json periodic_orbit_certificate(const IPParams& p, const PeriodicOrbitProof<IntervalD>& r,
+                                          const std::vector<double>& guess);
 /// Certificate of a covering proof (claimed = the graph whose coverings are asserted).
 nlohmann::json covering_certificate(const IPParams& p, const CoveringResult& r, const IntMatrix& claimed);
 

@@ -44,24 +44,6 @@
 
 namespace fog::cascade {
 
-/// Raw parameters as constant jets.
-template <int N, class S>
-IPRaw<Taylor<S, N>> lift_raw_taylor(const IPRaw<S>& r) {
-  using T = Taylor<S, N>;
-  IPRaw<T> t;
-  t.g = T(r.g);
-  t.l = T(r.l);
-  t.m = T(r.m);
-  t.theta_reset = T(r.theta_reset);
-  t.theta_h = T(r.theta_h);
-  t.f1 = T(r.f1);
-  t.f2 = T(r.f2);
-  t.tau_l = T(r.tau_l);
-  t.tau_r = T(r.tau_r);
-  t.phi = T(r.phi);
-  return t;
-}
-
 /// Jet of one step: reset time T(eps), image f(eps) and omega(T_0; w_0) (the divisor).
 template <class S, int N>
 struct StepTaylor {
@@ -76,7 +58,7 @@ StepTaylor<S, N> step_taylor(const IPConstants<Taylor<S, N>>& c, const Taylor<S,
   using TS = Taylor<S, N>;
   StepTaylor<S, N> out;
   TS T(T0);
-  StableState<TS> s = stable_state(c, w, T);
+  FlowState<TS> s = stable_state(c, w, T);
   out.omega = s.omega[0];
   for (int k = 1; k <= N; ++k) {
     // T_k .. T_N are 0 here, and T_k enters coefficient k only through omega(T_0) T_k
@@ -105,7 +87,7 @@ namespace fog::rigorous {
 
 template <class I>
 struct FlipNormalForm {
-  CascadeStatus status = CascadeStatus::not_verified;
+  ProofStatus status = ProofStatus::not_verified;
   std::string reason;
   int period = 0;
   I g1, g2, g3;      ///< enclosures of g'(x*), g''(x*), g'''(x*), g = f^p (g1 must contain -1)
