@@ -350,6 +350,35 @@ TEST(IntervalTransc, WideArgumentsContainMpfrValuesAtInteriorPoints) {
   }
 }
 
+// The one-call thin paths of sincos and sinhcosh (width <= 2^-20: one MPFR call at the lower end
+// plus a Lipschitz bound): every 256-bit value at the ends and inside must be enclosed.
+TEST(IntervalTransc, ThinSinCosAndSinhCoshPairsContainMpfrValues) {
+  std::mt19937_64 rng(9090);
+  Mp x(256), ys(256), yc(256);
+  std::uniform_real_distribution<double> u(0, 1);
+  const int n = 3000 * multiplier();
+  for (int i = 0; i < n; ++i) {
+    const bool trig = i % 2 == 0;
+    double a = trig ? random_arg(rng, -1e6, 1e6) : random_arg(rng, -700, 700);
+    double w = std::pow(10.0, -16 + 10.5 * u(rng));  // 1e-16 .. 3e-6: both sides of 2^-20
+    double b = a + w;
+    if (!(b > a) || (!trig && std::fabs(b) > 709)) continue;
+    IntervalD s, c;
+    if (trig) MD::sincos(IntervalD(a, b), s, c);
+    else MD::sinhcosh(IntervalD(a, b), s, c);
+    for (int k = 0; k < 6; ++k) {
+      double t = k == 0 ? a : (k == 1 ? b : std::min(b, a + (b - a) * u(rng)));
+      mpfr_set_d(x, t, MPFR_RNDN);
+      if (trig) mpfr_sin_cos(ys, yc, x, MPFR_RNDN);
+      else mpfr_sinh_cosh(ys, yc, x, MPFR_RNDN);
+      ASSERT_TRUE(contains_mp(s, ys)) << (trig ? "sin" : "sinh") << "[" << fr::hex(a) << ", " << fr::hex(b) << "] = "
+                                      << VD::str(s) << " misses the value at " << fr::hex(t);
+      ASSERT_TRUE(contains_mp(c, yc)) << (trig ? "cos" : "cosh") << "[" << fr::hex(a) << ", " << fr::hex(b) << "] = "
+                                      << VD::str(c) << " misses the value at " << fr::hex(t);
+    }
+  }
+}
+
 // The extremum analysis of sin / cos: tiny intervals around the double nearest to j pi/2 contain
 // the true critical point (checked with MPFR); then the enclosure must reach the extremum +-1.
 // Evaluating only the end points (no extremum analysis) fails this test.

@@ -147,12 +147,46 @@ long mod4(long j) { return ((j % 4) + 4) % 4; }
 
 IntervalD make(double lo, double hi) { return IntervalD(lo, hi); }
 
+// ---- thin arguments: ONE correctly rounded MPFR call at the lower end plus a Lipschitz bound ----
+// For x = [a, b] with 0 < d = b - a <= kThin (d rounded up), every value f(t), t in [a, b], lies
+// within L d of f(a), L a bound of |f'| on [a, b]:
+//   sin, cos: L = 1;   exp: exp(t) <= exp(a) e^d <= exp(a) (1 + d + d^2) (e^d <= 1 + d + d^2 for
+//   0 <= d <= 1), and exp is increasing;   sinh, cosh: |f'(t)| <= cosh(t) <= e^{|t|} <=
+//   (cosh(a) + |sinh(a)|) e^d <= (cosh(a) + |sinh(a)|)(1 + d + d^2).
+// All bounds are rounded outward (rounded_arith_rn_eft). This halves the MPFR calls of the thin
+// enclosures that dominate point evaluations (a point time times an interval constant) and
+// skips the search for multiples of pi/2 (the Lipschitz bound covers an extremum inside).
+constexpr double kThin = 0x1p-20;
+
+bool thin(const IntervalD& x, double& d) {
+  if (!(x.lower() < x.upper())) return false;
+  d = rounded_arith_rn_eft().sub_up(x.upper(), x.lower());
+  return d <= kThin && std::isfinite(x.lower()) && std::isfinite(x.upper());
+}
+
+/// [lo - L d, hi + L d] rounded outward.
+IntervalD lipschitz_widen(const Bounds& f, double L, double d) {
+  rounded_arith_rn_eft r;
+  const double e = r.mul_up(L, d);
+  return make(r.sub_down(f.lo, e), r.add_up(f.hi, e));
+}
+
+/// 1 + d + d^2 rounded up (an upper bound of e^d for 0 <= d <= 1).
+double exp_d_upper(double d) {
+  rounded_arith_rn_eft r;
+  return r.add_up(1.0, r.add_up(d, r.mul_up(d, d)));
+}
+
 }  // namespace
 
 IntervalD exp(const IntervalD& x) {
   check_input(x, "exp");
   Bounds a = eval1(mpfr_exp, x.lower());
   if (x.lower() == x.upper()) return make(a.lo, a.hi);
+  if (double d; thin(x, d)) {
+    rounded_arith_rn_eft r;
+    return make(a.lo, r.mul_up(a.hi, exp_d_upper(d)));
+  }
   Bounds b = eval1(mpfr_exp, x.upper());
   return make(a.lo, b.hi);
 }
@@ -188,6 +222,14 @@ void sinhcosh(const IntervalD& x, IntervalD& s, IntervalD& c) {
   if (x.lower() == x.upper()) {
     s = make(sa.lo, sa.hi);
     c = make(ca.lo, ca.hi);
+    return;
+  }
+  if (double d; thin(x, d)) {
+    rounded_arith_rn_eft r;
+    const double L = r.mul_up(r.add_up(ca.hi, std::max(std::fabs(sa.lo), std::fabs(sa.hi))), exp_d_upper(d));
+    s = lipschitz_widen(sa, L, d);
+    IntervalD cw = lipschitz_widen(ca, L, d);
+    c = make(std::max(cw.lower(), 1.0), cw.upper());  // cosh >= 1
     return;
   }
   Bounds sb, cb;
@@ -227,6 +269,12 @@ void sincos(const IntervalD& x, IntervalD& s, IntervalD& c) {
   if (x.lower() == x.upper()) {
     s = make(sa.lo, sa.hi);
     c = make(ca.lo, ca.hi);
+    return;
+  }
+  if (double d; thin(x, d)) {
+    IntervalD sw = lipschitz_widen(sa, 1.0, d), cw = lipschitz_widen(ca, 1.0, d);
+    s = make(std::max(sw.lower(), -1.0), std::min(sw.upper(), 1.0));
+    c = make(std::max(cw.lower(), -1.0), std::min(cw.upper(), 1.0));
     return;
   }
   Bounds sb, cb;
