@@ -428,7 +428,7 @@ void check_cascade(const json& j, Report& r) {
   P.phi = Ball(0);  // replaced per item
   require_known(j, {"schema_version", "kind", "generator", "inputs", "claims", "levels", "deltas", "windows", "chaos", "regions",
                     "all_proven", "feigenbaum_delta", "phi_inf_estimate", "git_hash", "created_utc", "tool", "compiler",
-                    "arithmetic", "precision_bits", "params", "checks"},
+                    "arithmetic", "precision_bits", "params", "checks", "verdict"},
                 "certificate", r);
   if (!j.contains("all_proven") || j["all_proven"] != true)
     r.fail("all_proven", "", "the certificate does not claim all_proven = true (a partial proof is not confirmed)");
@@ -449,18 +449,27 @@ void check_cascade(const json& j, Report& r) {
     return j[key];
   };
   json LV = list("levels", true);
+  int f0 = r.failed();
   if (LV.empty()) r.fail("levels", "", "no levels");
   for (size_t i = 0; i < LV.size(); ++i) {
     std::string name = "level " + (LV[i].is_object() && LV[i].contains("k") ? LV[i]["k"].dump() : "#" + std::to_string(i + 1));
     check_level(P, LV[i], name, levels, r);
   }
+  const bool levels_ok = r.failed() == f0;
+  f0 = r.failed();
   for (const auto& W : list("windows", false))
     check_window(P, W, "window " + (W.is_object() && W.contains("window") ? W["window"].dump() : std::string("?")), levels, r);
+  const bool windows_ok = r.failed() == f0 && !list("windows", false).empty();
+  f0 = r.failed();
   for (const auto& D : list("deltas", false))
     check_delta(D, "delta_" + (D.is_object() && D.contains("k") ? D["k"].dump() : std::string("?")), levels, r);
+  const bool deltas_ok = r.failed() == f0 && !list("deltas", false).empty();
+  f0 = r.failed();
   for (const auto& C : list("chaos", false))
     check_chaos(P, C, "chaos phi=" + (C.is_object() && C.contains("phi") && C["phi"].is_string() ? C["phi"].get<std::string>() : std::string("?")),
                 levels, r);
+  const bool chaos_ok = r.failed() == f0 && !list("chaos", false).empty();
+  f0 = r.failed();
   for (const auto& R : list("regions", false)) {
     if (!R.is_object()) throw BadInput("regions: entries must be objects");
     std::string st = R.value("status", std::string("?"));
@@ -468,16 +477,17 @@ void check_cascade(const json& j, Report& r) {
     if (st == "undecided") continue;  // no claim
     r.fail("region", box, "claims \"" + st + "\"; the entry stores no orbit boxes, horseshoe points or w0 to re-prove it from");
   }
-  if (j.contains("checks")) {
-    // schema 2: every check stated proven must be one of the confirmed item groups
-    const json& cks = j["checks"];
-    if (!cks.is_object()) throw BadInput("checks: must be an object");
-    for (auto it = cks.begin(); it != cks.end(); ++it) {
-      std::string v = it.value().is_string() ? it.value().get<std::string>() : "";
-      if (v.rfind("proven", 0) != 0) continue;
-      r.note("stated check " + it.key() + " = " + v + ": covered by the item checks above");
-    }
-  }
+  const bool regions_ok = r.failed() == f0;
+  std::vector<std::string> conf;
+  if (levels_ok) conf.insert(conf.end(), {"levels", "normal_form", "transversality"});
+  if (windows_ok) conf.push_back("windows");
+  if (deltas_ok) conf.push_back("deltas");
+  if (chaos_ok) conf.push_back("chaos");
+  if (regions_ok) conf.push_back("regions");
+  check_stated_checks(j, {"levels", "normal_form", "transversality", "windows", "deltas", "chaos", "regions"}, conf, r);
+  if (j.contains("verdict") && j["verdict"] == "proven" && !(levels_ok && (windows_ok || list("windows", false).empty()) &&
+                                                           (chaos_ok || list("chaos", false).empty())))
+    r.fail("verdict", "", "\"proven\" but not every level, window and chaos item is confirmed");
 }
 
 }  // namespace fogcheck

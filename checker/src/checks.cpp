@@ -136,6 +136,7 @@ void check_step(const json& j, Report& r) {
     }
     if (contradiction) {
       r.fail("verdict", box, "stated " + verdict + " but " + why);
+      check_stated_checks(j, {"first_crossing", "freeze"}, {}, r);
       return;
     }
     if (!all) {
@@ -151,6 +152,9 @@ void check_step(const json& j, Report& r) {
     for (auto& kv : claims)
       for (auto& I : kv.second) contained = contained && inside(I, kv.first);
     if (contained || N == 256) {
+      std::vector<std::string> conf;
+      if (contained) conf.push_back(want_step ? "first_crossing" : "freeze");
+      check_stated_checks(j, {"first_crossing", "freeze"}, conf, r);
       r.pass("verdict", std::string(want_step ? "a unique first heel strike with omega < 0 before it" : "a freeze (omega reaches 0 while theta > theta_reset)") +
                             " for every w in the stated domain (" + std::to_string(N) + " piece(s))");
       for (auto& kv : claims)
@@ -163,6 +167,7 @@ void check_step(const json& j, Report& r) {
     }
   }
   r.fail("verdict", box, "stated " + verdict + " not re-proven: " + last_why);
+  check_stated_checks(j, {"first_crossing", "freeze"}, {}, r);
 }
 
 // ======================================================================== periodic orbit

@@ -52,7 +52,7 @@ int check_file(const std::string& path) {
     else if (j.contains("program") && j["program"] == "prove-step") kind = "step";
     else throw BadInput("certificate.kind: missing");
     if (schema == 2)
-      for (const char* k : {"tool", "params", "checks"})
+      for (const char* k : {"tool", "checks"})
         if (!j.contains(k)) throw BadInput(std::string("certificate.") + k + ": missing (schema 2 header)");
     std::printf("kind: %s (schema %ld)\n", kind.c_str(), schema);
     if (kind == "step") check_step(j, r);

@@ -84,6 +84,7 @@ tamper step_w_changed         "$T/step.json"    'j["inputs"]["w"] = "-0.43"'
 tamper step_w_into_freeze     "$T/step.json"    'j["w_enclosure"] = ["-0x1.ae147ae147ae2p-2", "-0x1.999999999999ap-4"]; j["inputs"]["w_hi"] = "-0.1"'
 tamper stepbox_w_hi_outside   "$T/stepbox.json" 'j["inputs"]["w_hi"] = "-0.41"'
 tamper steppar_box_widened    "$T/steppar.json" 'j["inputs"]["params"]["tau_l_hi"] = "5.5"'
+tamper step_checks_freeze     "$T/step.json"    'j.setdefault("checks", {})["freeze"] = "proven"'
 # freeze
 tamper freeze_w_into_walking  "$T/freeze.json"  'j["w_enclosure"] = ["-0x1.ae147ae147ae2p-2", "-0x1.9999999999999p-4"]'
 tamper freeze_window_moved    "$T/freeze.json"  'j["enclosures"]["t_freeze_window"] = ["0x1.8p-3", "0x1p-2"]'
@@ -97,7 +98,7 @@ tamper p3_stability           "$T/p3.json"      'j["claims"]["stability"] = "rep
 tamper p3_E1_shift            "$T/p3.json"      'b = j["boxes"]["enclosure"][0]; j["boxes"]["enclosure"][0] = [add(b[0], 1e-11), add(b[1], 1e-11)]'
 tamper p3_U2_shift            "$T/p3.json"      'b = j["boxes"]["uniqueness"][1]; j["boxes"]["uniqueness"][1] = [add(b[0], 1e-6), add(b[1], 1e-6)]'
 tamper p3_param_phi           "$T/p3.json"      'j["inputs"]["params"]["phi"] = "-1.5707"'
-tamper p3_extra_check         "$T/p3.json"      'j["verdicts"]["chaos"] = "proven"'
+tamper p3_extra_check         "$T/p3.json"      '(j["checks"] if "checks" in j else j["verdicts"])["entropy_bound"] = "proven"'
 tamper p2_E_swapped_period    "$T/p2.json"      'j["boxes"]["enclosure"] = [j["boxes"]["enclosure"][0]] * 2; j["boxes"]["uniqueness"] = [j["boxes"]["uniqueness"][0]] * 2'
 # covering
 tamper hs_entropy_changed     "$T/hs.json"      'j["claims"]["log_entropy_lower"] = add(j["claims"]["log_entropy_lower"], 1e-3)'
@@ -129,6 +130,7 @@ tamper k6_level_min_period    "$T/k6.json"      'j["levels"][4]["minimal_period"
 tamper c3_flip_subcritical    "$T/c3.json"      'j["levels"][0]["normal_form"]["supercritical"] = False'
 tamper c3_normal_form_c       "$T/c3.json"      'c = j["levels"][1]["normal_form"]["c"]; j["levels"][1]["normal_form"]["c"] = [c[1], c[1]]'
 tamper c3_normal_form_g1      "$T/c3.json"      'j["levels"][2]["normal_form"]["g1"] = ["-0x1.8p+0", "-0x1.4p+0"]'
+tamper c3_checks_chaos        "$T/c3.json"      'j.setdefault("checks", {})["chaos"] = "proven"'
 # regions CSV: relabel a proven box, claim a fact for an undecided box
 tamper regions_relabel        "$T/regions_phi.csv" '
 i = next(k for k, l in enumerate(lines) if ",attracting_p1," in l)
