@@ -234,6 +234,20 @@ for f in "$C"/*.json "$C"/horseshoe_phi/*.json "$C"/steps/*.json; do
   echo "$rel,$kind,$chk,$rc" >> "$C/checks.csv"
 done
 printf '[make_all] %-8s %-34s %s\n' check "re-verify certificates" "$(tail -n +2 "$C/checks.csv" | awk -F, '$4=="0"{a++} {n++} END{printf "%d of %d accepted", a, n}')"
+# the INDEPENDENT checker fog-check (FLINT/Arb, its own model and algorithms, checker/) on every
+# certificate and region CSV; exit 0 = every claim re-proven (checker/README.md)
+echo "certificate,checker,exit_code" > "$C/fog_check.csv"
+for f in "$C"/*.json "$C"/horseshoe_phi/*.json "$C"/steps/*.json "$OUT"/regions_tau.csv "$OUT"/regions_phi.csv; do
+  [ -f "$f" ] || continue
+  rel=${f#"$OUT/"}
+  if [ -x "$BIN/fog-check" ]; then
+    set +e; "$BIN/fog-check" "$f" > "$OUT/logs/fog_check_$(basename "$f" | tr '/' '_').log" 2>&1; rc=$?; set -e
+  else
+    rc=not_available
+  fi
+  echo "$rel,fog-check,$rc" >> "$C/fog_check.csv"
+done
+printf '[make_all] %-8s %-34s %s\n' check "fog-check (independent, Arb)" "$(tail -n +2 "$C/fog_check.csv" | awk -F, '$3=="0"{a++} {n++} END{printf "%d of %d confirmed", a, n}')"
 
 # ------------------------------------------------------------------ sensitivity (m and readings)
 # Variants: m in SENS_M with MODEL.md's readings; "eq38": m = 70 with the reset factor cos(theta_n)

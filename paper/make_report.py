@@ -535,7 +535,7 @@ def main():
                 else:
                     w("- No period-3 orbit proven on this tiling (quick grids are too coarse for period-3 proofs).\n")
         w("- The region CSVs record the exact hex endpoints of every box with its proven facts; they are re-derivable by re-running `prove-regions` "
-          "(deterministic; `--shard i/N` + `--merge` for clusters) but are not re-checked by the independent certificate checker.\n")
+          "(deterministic; `--shard i/N` + `--merge` for clusters); `fog-check` re-proves each row's freeze and attracting-orbit facts from the box (entropy rows store no horseshoe and are not confirmed).\n")
     else:
         w("- `prove-regions` not available in this run.\n")
 
@@ -545,7 +545,11 @@ def main():
     if have("certificates/checks.csv"):
         _, cc = read_csv(os.path.join(D, "certificates", "checks.csv"))
         checks = {r["certificate"]: r for r in cc}
-    w("| # | theorem (claim of the certificate) | parameters | certificate | re-verify | independent check |\n|---|---|---|---|---|---|\n")
+    fogc = {}
+    if have("certificates/fog_check.csv"):
+        _, fc = read_csv(os.path.join(D, "certificates", "fog_check.csv"))
+        fogc = {r["certificate"]: r for r in fc}
+    w("| # | theorem (claim of the certificate) | parameters | certificate | re-verify | same-code re-run (check-certificate, MPFI) | independent checker (fog-check) |\n|---|---|---|---|---|---|---|\n")
     nth = 0
     for p in sorted(glob.glob(os.path.join(D, "certificates", "*.json"))):
         j = load_json(p)
@@ -578,13 +582,22 @@ def main():
             continue
         chk = checks.get(rel)
         res = "not run" if not chk else ("accepted" if chk["exit_code"] == "0" else "REJECTED / failed (exit %s)" % chk["exit_code"])
-        w("| %d | %s | %s | `%s` | %s | %s |\n" % (nth, text, par, rel, cmd, res))
+        fr = fogc.get(rel)
+        ind = ("not run" if not fr else "re-verified by the independent checker (Arb, separate implementation)" if fr["exit_code"] == "0"
+               else "NOT confirmed by the independent checker (exit %s)" % fr["exit_code"])
+        w("| %d | %s | %s | `%s` | %s | %s | %s |\n" % (nth, text, par, rel, cmd, res, ind))
     N("thm.count", nth)
     if have("certificates/steps"):
-        w("| | + one `prove-step` certificate per box of the certified-regions figure (`certificates/steps/`) | | | `build/bin/check-certificate FILE` (MPFI, 128 bits) | |\n")
+        w("| | + one `prove-step` certificate per box of the certified-regions figure (`certificates/steps/`) | | | `build/bin/check-certificate FILE` (MPFI, 128 bits) | | %s of %s confirmed by fog-check |\n"
+          % (sum(1 for k, r in fogc.items() if k.startswith("certificates/steps/") and r["exit_code"] == "0"), sum(1 for k in fogc if k.startswith("certificates/steps/"))))
     if hs:
-        w("| | + one `prove-horseshoe` certificate per proven phase of the entropy figure (`certificates/horseshoe_phi/`) | | | `build/bin/check-certificate FILE` | %s of %s accepted |\n"
-          % (N("thm.hs_scan_accepted", sum(1 for k, r in checks.items() if k.startswith("certificates/horseshoe_phi/") and r["exit_code"] == "0")), len(ok)))
+        w("| | + one `prove-horseshoe` certificate per proven phase of the entropy figure (`certificates/horseshoe_phi/`) | | | `build/bin/check-certificate FILE` | %s of %s accepted | %s confirmed by fog-check |\n"
+          % (N("thm.hs_scan_accepted", sum(1 for k, r in checks.items() if k.startswith("certificates/horseshoe_phi/") and r["exit_code"] == "0")), len(ok),
+             sum(1 for k, r in fogc.items() if k.startswith("certificates/horseshoe_phi/") and r["exit_code"] == "0")))
+    for reg in ("regions_tau.csv", "regions_phi.csv"):
+        if reg in fogc:
+            w("| | + the certified-regions CSV `%s` (every classified box) | | | | | %s |\n" % (reg, "every row re-verified by the independent checker (Arb, separate implementation)"
+              if fogc[reg]["exit_code"] == "0" else "NOT all rows confirmed by fog-check (exit %s; see logs/fog_check_%s.log)" % (fogc[reg]["exit_code"], reg)))
     notav = [r for r in status if r["kind"] == "proof" and r["status"] in ("not_available", "failed", "not_proven")]
     if notav:
         w("\nNot available / not proven in this run: %s.\n" % ", ".join("%s (%s)" % (r["step"], r["status"]) for r in notav))

@@ -2,7 +2,8 @@
 # Sets everything up and runs the main job on the embedded defaults (outputs in out/):
 #   1. a short tour: one map step, a walk that freezes (Fig. 7 reading);
 #   2. the default proof: period-3 orbit and chaos at tau_l = 5, tau_r = 35, phi = -pi/2,
-#      certificates re-verified by the independent 128-bit checker;
+#      certificates re-verified by check-certificate (same code, MPFI) and by the independent
+#      checker fog-check (FLINT/Arb, its own model and algorithms: checker/);
 #   3. paper/make_all.sh: every experiment and proof at the paper's parameters, every figure,
 #      and the reproduction report out/REPORT.md.
 # FOG_MAIN_QUICK=1 uses the small CI grids in step 3.
@@ -20,7 +21,8 @@ $B/fog simulate --model ip --clock global --reset-factor strike_angle --tau-l 2 
 echo "== default proof: period-3 orbit and chaos"
 $B/prove-default --out out/certificates
 for c in out/certificates/periodic-orbit-p3.json out/certificates/horseshoe.json; do
-  $B/check-certificate "$c"
+  $B/check-certificate "$c"   # same-code re-run (MPFI)
+  $B/fog-check "$c"           # the independent checker (FLINT/Arb, checker/)
 done
 echo "== every figure, proof and the report (paper/make_all.sh)"
 if [ "${FOG_MAIN_QUICK:-0}" = "1" ]; then
