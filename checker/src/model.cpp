@@ -100,8 +100,12 @@ Consts make_consts(const Params& p) {
   Ball two_pi = Ball(2) * pi_ball();
   c.W1 = two_pi * p.f1;
   c.W2 = two_pi * p.f2;
-  c.a1 = c.A / (c.k2 + c.W1 * c.W1);
-  c.b2 = c.B / (c.k2 + c.W2 * c.W2);
+  c.D1 = c.k2 + c.W1 * c.W1;
+  c.D2 = c.k2 + c.W2 * c.W2;
+  c.a1 = c.A / c.D1;
+  c.b2 = c.B / c.D2;
+  c.dA = Ball(1) / (p.m * p.l * p.l);
+  c.dB = sth / (p.m * p.l);
   c.c_over_k2 = (c.A - c.B) / c.k2;
   c.phi = p.phi;
   c.theta_reset = p.theta_reset;
@@ -154,7 +158,7 @@ void sincos_ser(const Ser& x, Ser& s, Ser& c) {
 // cp = (a + b)/2, cm = (a - b)/2: on a bounded trajectory cp is small, so the growing exponential
 // is multiplied by a small number and interval wrapping over long time cells stays small
 // (cosh and sinh separately would cancel).
-FlowSer flow(const Consts& c, const Ser& w, const Ser& phi, const Ser& t) {
+FlowSer flow(const Consts& c, const Ser& w, const Ser& phi, const Ser& t, int pdir) {
   const slong n = std::max(w.n(), std::max(phi.n(), t.n()));
   FlowSer F;
   Ser kt = c.k * t;
@@ -169,13 +173,23 @@ FlowSer flow(const Consts& c, const Ser& w, const Ser& phi, const Ser& t) {
   sincos_ser(c.W1 * t + phi, s1, c1);
   sincos_ser(c.W2 * t, s2, c2);
   sincos_ser(phi, s10, c10);  // the forcing phase at t = 0
-  const Ser minus_ck2 = cst(-c.c_over_k2, n);
+  // the forcing amplitudes as series (they move with e when pdir names tau_l or tau_r)
+  Ser a1 = cst(c.a1, n), b2 = cst(c.b2, n), ck2 = cst(c.c_over_k2, n);
+  if (pdir == 2) {
+    a1.set_coeff(1, c.dA / c.D1);
+    ck2.set_coeff(1, c.dA / c.k2);
+  } else if (pdir == 3) {
+    b2.set_coeff(1, c.dB / c.D2);
+    ck2.set_coeff(1, -c.dB / c.k2);
+  }
+  const Ser minus_ck2 = Ball(-1) * ck2;
   // particular solution and its derivatives at t, and at 0
-  Ser p = minus_ck2 - c.a1 * s1 + c.b2 * s2;
-  Ser dp = (c.b2 * c.W2) * c2 - (c.a1 * c.W1) * c1;
-  Ser ddp = (c.a1 * c.W1 * c.W1) * s1 - (c.b2 * c.W2 * c.W2) * s2;
-  Ser p0 = minus_ck2 - c.a1 * s10;
-  Ser dp0 = cst(c.b2 * c.W2, n) - (c.a1 * c.W1) * c10;
+  Ser a1s1 = a1 * s1, b2s2 = b2 * s2;
+  Ser p = minus_ck2 - a1s1 + b2s2;
+  Ser dp = c.W2 * (b2 * c2) - c.W1 * (a1 * c1);
+  Ser ddp = (c.W1 * c.W1) * a1s1 - (c.W2 * c.W2) * b2s2;
+  Ser p0 = minus_ck2 - a1 * s10;
+  Ser dp0 = c.W2 * b2 - c.W1 * (a1 * c10);
   Ser a = cst(c.theta0, n) - p0;
   Ser b = (Ball(1) / c.k) * (w - dp0);
   Ser cp = half * (a + b), cm = half * (a - b);
@@ -404,17 +418,18 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
   return r;
 }
 
-Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, bool along_phi) {
+Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, int dir) {
   Ser w(W, n), ph(c.phi, n);
-  if (along_phi) ph.set_coeff(1, Ball(1));
-  else w.set_coeff(1, Ball(1));
+  if (dir == 1) ph.set_coeff(1, Ball(1));
+  else if (dir == 0) w.set_coeff(1, Ball(1));
+  const int pdir = dir >= 2 ? dir : 0;
   Ser T(sp.T, n);
   for (slong j = 1; j < n; ++j) {
-    FlowSer F = flow(c, w, ph, T);
+    FlowSer F = flow(c, w, ph, T, pdir);
     Ball R = F.theta.coeff(j);
     T.set_coeff(j, -R / sp.omT);
   }
-  FlowSer F = flow(c, w, ph, T);
+  FlowSer F = flow(c, w, ph, T, pdir);
   // omega(T(e)): its constant term is also enclosed by the proof's omT
   Ball o0 = F.omega.coeff(0), tmp;
   if (intersect(o0, sp.omT, tmp)) F.omega.set_coeff(0, tmp);

@@ -44,6 +44,7 @@ Params params_from_json(const nlohmann::json& j, bool phi_required, const std::s
 struct Consts {
   Ball k, k2, A, B, a1, b2, W1, W2, phi, theta_reset, theta0, cos_th, c_over_k2;
   Ball a_hom, dp0;  ///< a = theta0 - p(0) and p'(0) (depend on phi only)
+  Ball D1, D2, dA, dB;  ///< k^2 + W_i^2; dA/dtau_l = 1/(m l^2), dB/dtau_r = sin(theta_h)/(m l)
 };
 Consts make_consts(const Params& p);
 
@@ -91,7 +92,8 @@ struct FlowSer {
   Ser theta, omega, alpha, sh, ch;
   Ser b, dp, ddp;  ///< b = (w - p'(0))/k, p'(t), p''(t)
 };
-FlowSer flow(const Consts& c, const Ser& w, const Ser& phi, const Ser& t);
+/// `pdir`: 2 = the series variable also moves tau_l (A = A0 + dA e), 3 = tau_r (B = B0 + dB e).
+FlowSer flow(const Consts& c, const Ser& w, const Ser& phi, const Ser& t, int pdir = 0);
 
 /// Scalar flow state (series of length 1).
 struct FlowAt {
@@ -116,7 +118,8 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max = 30.0);
 struct Jet {
   Ser T, f, fp;
 };
-Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, bool along_phi = false);
+/// `dir`: 0 = along w, 1 = along phi, 2 = along tau_l, 3 = along tau_r.
+Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, int dir = 0);
 
 /// A step over a w ball with tight enclosures (mean-value forms around the centre).
 struct StepBox {

@@ -47,6 +47,7 @@ bool invert(DM A, DM& inv) {
 /// Per orbit point: f, f_x (and with phi: f_phi, f_xx, f'_phi) enclosed over (x, phase).
 struct PointDerivs {
   Ball f, fx, fp, fxx, fphi, fpphi;
+  Ball fq[4];  ///< derivatives of f along phi (1), tau_l (2), tau_r (3) over the parameter box
 };
 
 bool derivs(const Params& P, const Ball& x, const Ball& phase, bool with_phi, PointDerivs& d, std::string& why) {
@@ -67,11 +68,34 @@ bool derivs(const Params& P, const Ball& x, const Ball& phase, bool with_phi, Po
   d.fp = d.fx;
   d.fxx = J.fp.coeff(1);
   if (with_phi) {
-    Jet Jp = step_jet(c, x, sp, 2, true);
+    Jet Jp = step_jet(c, x, sp, 2, 1);
     d.fphi = Jp.f.coeff(1);
     d.fpphi = Jp.fp.coeff(1);
   }
   return true;
+}
+
+/// f(x; q) over the parameter box Q of P by the mean-value form around the box centre:
+/// f(x; q_c) + sum_k df/dq_k(x; Q) (Q_k - q_c,k), intersected with the naive enclosure `naive`.
+Ball f_param_mv(const Params& P, const Ball& x, const Ball& naive, std::string& why) {
+  const bool bp = P.phi.rad_d() > 0, bl = P.tau_l.rad_d() > 0, br = P.tau_r.rad_d() > 0;
+  if (!(bp || bl || br) || x.rad_d() > 0) return naive;
+  Params Pc = P;
+  Pc.phi = P.phi.mid();
+  Pc.tau_l = P.tau_l.mid();
+  Pc.tau_r = P.tau_r.mid();
+  Consts cc = make_consts(Pc), cb = make_consts(P);
+  StepProof sc = prove_step(cc, x), sb = prove_step(cb, x);
+  if (sc.status != StepStatus::step || sb.status != StepStatus::step) {
+    why = "parameter mean-value form: step not verified";
+    return naive;
+  }
+  Ball r = cc.cos_th * sc.omT;
+  if (bp) r += step_jet(cb, x, sb, 2, 1).f.coeff(1) * (P.phi - Pc.phi);
+  if (bl) r += step_jet(cb, x, sb, 2, 2).f.coeff(1) * (P.tau_l - Pc.tau_l);
+  if (br) r += step_jet(cb, x, sb, 2, 3).f.coeff(1) * (P.tau_r - Pc.tau_r);
+  Ball t;
+  return intersect(r, naive, t) ? t : r;
 }
 
 }  // namespace
@@ -115,7 +139,7 @@ KrawczykResult krawczyk(const Params& P, const std::vector<Ball>& X, bool extend
     }
   };
   std::vector<Ball> F(n);
-  for (size_t i = 0; i < p; ++i) F[i] = dm[i].f - m[(i + 1) % p];
+  for (size_t i = 0; i < p; ++i) F[i] = (extended ? dm[i].f : f_param_mv(P, m[i], dm[i].f, r.why)) - m[(i + 1) % p];
   if (extended) {
     Ball prod(1);
     for (size_t i = 0; i < p; ++i) prod = prod * dm[i].fp;
