@@ -6,6 +6,11 @@
 
 namespace fogcheck {
 
+bool debug_enabled() {
+  static const bool on = std::getenv("FOGCHECK_DEBUG") != nullptr;
+  return on;
+}
+
 slong& prec() {
   static slong p = 128;
   return p;

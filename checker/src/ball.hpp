@@ -16,6 +16,8 @@ namespace fogcheck {
 
 /// Working precision in bits (default 128).
 slong& prec();
+/// Diagnostic output on stderr (environment variable FOGCHECK_DEBUG set).
+bool debug_enabled();
 
 class Ball {
  public:

@@ -59,15 +59,15 @@ void dflow(const DConsts& c, double w, double t, double& th, double& om) {
 }
 /// one double step (untrusted): false on a freeze or no crossing
 bool dstep(const DConsts& c, double w, double& f) {
-  const double h = 1.0 / 256;
+  const double h = 1.0 / 32;  // coarse march (a guess only): omega's sign is checked at the grid points
   double t = 0, th, om;
-  for (int i = 0; i < 30 * 256; ++i) {
+  for (int i = 0; i < 30 * 32; ++i) {
     double t1 = t + h;
     dflow(c, w, t1, th, om);
     if (om >= 0) return false;
     if (th < c.thr) {
       double a = t, b = t1;
-      for (int k = 0; k < 60; ++k) {
+      for (int k = 0; k < 45; ++k) {
         double m = 0.5 * (a + b);
         dflow(c, w, m, th, om);
         (th > c.thr ? a : b) = m;
@@ -229,20 +229,21 @@ bool prove_walk_freezes(const Params& P, double w0, int max_steps, std::string& 
 
 /// Untrusted candidates of period-P orbits at the centre: the attractor from w0 (if it settles
 /// to period P), then every root of f^P(x) = x on [-2.5, -0.05] of minimal period P.
-std::vector<std::vector<double>> find_orbits(const Params& Pc, double w0, int P) {
+std::vector<std::vector<double>> find_orbits(const Params& Pc, double w0, int P, bool roots, int transient = 300) {
   DConsts d = dconsts(make_consts(Pc));
   std::vector<std::vector<double>> out;
   {
     double w = w0, f;
     std::vector<double> tail;
     bool ok = true;
-    for (int i = 0; i < 300 + 4 * P && ok; ++i) {
+    for (int i = 0; i < transient + 4 * P && ok; ++i) {
       ok = dstep(d, w, f);
       w = f;
-      if (i >= 300) tail.push_back(w);
+      if (i >= transient) tail.push_back(w);
     }
     if (ok && std::fabs(tail.back() - tail[tail.size() - 1 - size_t(P)]) < 1e-7) out.push_back(std::vector<double>(tail.end() - P, tail.end()));
   }
+  if (!roots) return out;
   auto g = [&](double x, double& r, std::vector<double>* pts) {
     double y = x, f;
     for (int k = 0; k < P; ++k) {
@@ -290,7 +291,7 @@ bool prove_orbit(const Params& P, const std::vector<double>& guess, int period, 
     }
     bool inside = true;
     for (size_t i = 0; i < X.size(); ++i) inside = inside && arb_contains_interior(X[i].get(), k.K[i].get());
-    if (std::getenv("FOGCHECK_DEBUG")) std::fprintf(stderr, "krawczyk it %d: X0 %s K0 %s tau_l %s tau_r %s\n", it, X[0].str(10).c_str(), k.K[0].str(10).c_str(), P.tau_l.str(8).c_str(), P.tau_r.str(8).c_str());
+    if (debug_enabled()) std::fprintf(stderr, "krawczyk it %d: X0 %s K0 %s tau_l %s tau_r %s\n", it, X[0].str(10).c_str(), k.K[0].str(10).c_str(), P.tau_l.str(8).c_str(), P.tau_r.str(8).c_str());
     if (inside) {
       std::vector<Ball> Z(X.size());
       for (size_t i = 0; i < X.size(); ++i) intersect(k.K[i], X[i], Z[i]);
@@ -299,11 +300,11 @@ bool prove_orbit(const Params& P, const std::vector<double>& guess, int period, 
     }
     for (size_t i = 0; i < X.size(); ++i) {
       Ball h = union_of(X[i], k.K[i]);
-      if (h.rad_d() > 0.1) {
-        why = "Krawczyk test did not succeed (the inflated box grows beyond 0.1: split the parameter box)";
+      if (h.rad_d() > 0.5) {
+        why = "Krawczyk test did not succeed (the inflated box grows beyond 0.5: split the parameter box)";
         return false;
       }
-      Ball inflate = union_of(Ball::exact_d(-1), Ball::exact_d(1)) * (Ball::exact_d(0.1) * Ball::exact_d(h.rad_d()) + Ball::exact_d(eps));
+      Ball inflate = union_of(Ball::exact_d(-1), Ball::exact_d(1)) * (Ball::exact_d(0.5) * Ball::exact_d(h.rad_d()) + Ball::exact_d(eps));
       X[i] = h + inflate;
     }
   }
@@ -398,6 +399,7 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
     }
     auto orbit_fact = [&](int per, bool attracting, const char* mlo, const char* mhi, bool attractor, const char* name) {
       Interval M;
+      std::vector<double> hint;
       bool have_m = !r.at(mlo).empty();
       if (have_m) {
         parse_hex(M.lo(), r.at(mlo), mlo);
@@ -405,18 +407,41 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
       }
       bool proved = try_split([&](const Params& q) {
         (void)attractor;
-        std::vector<std::vector<double>> cands = find_orbits(centre(q), w0, per);
+        // the attractor from w0 first; the (costly) root scan of f^P = x only if that fails
+        // a neighbouring sub-box's proven orbit is the best start (short transient)
+        std::vector<std::vector<double>> cands, more;
+        if (!hint.empty()) cands = find_orbits(centre(q), hint[0], per, false, 40);
+        if (cands.empty()) cands = find_orbits(centre(q), w0, per, false);
+        bool scanned = false;
+        if (cands.empty()) {
+          cands = find_orbits(centre(q), w0, per, true);
+          scanned = true;
+        }
         if (cands.empty()) {
           why = "no period-" + std::to_string(per) + " candidate found at the centre";
           return false;
         }
-        for (const auto& g : cands) {
+        if (debug_enabled()) std::fprintf(stderr, "  sub-box %s x %s: %zu candidates\n", q.tau_l.str(6).c_str(), q.tau_r.str(6).c_str(), cands.size());
+        for (size_t ci = 0; ci < cands.size(); ++ci) {
+          const std::vector<double> g = cands[ci];
           Ball mult;
           if (!prove_orbit(q, g, per, mult, why)) continue;
           if (attracting && !lt(abs(mult), Ball(1))) {
             why = "|multiplier| < 1 not proven: " + mult.str(12);
             continue;
           }
+          if (have_m && !M.contains(mult)) {
+            why = "stated multiplier " + M.str() + " does not contain the checker's " + mult.str(17);
+            continue;
+          }
+          hint = g;
+          return true;
+        }
+        if (!scanned) more = find_orbits(centre(q), w0, per, true);
+        for (const auto& g : more) {
+          Ball mult;
+          if (!prove_orbit(q, g, per, mult, why)) continue;
+          if (attracting && !lt(abs(mult), Ball(1))) continue;
           if (have_m && !M.contains(mult)) {
             why = "stated multiplier " + M.str() + " does not contain the checker's " + mult.str(17);
             continue;
@@ -436,6 +461,7 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
       rep.fail("region entropy", box, "h_top >= log(2)/" + std::to_string(en) + " claimed; the row stores no horseshoe intervals to re-prove it from");
       ok = false;
     }
+    if (debug_enabled()) std::fprintf(stderr, "row %s done\n", box.c_str());
     if (ok) rep.pass("region " + cls, box);
   }
   if (n_claims == 0) rep.note("no classified region (every row undecided)");
