@@ -98,26 +98,6 @@ Ball f_param_mv(const Params& P, const Ball& x, const Ball& naive, std::string& 
   return intersect(r, naive, t) ? t : r;
 }
 
-/// f'(x; q) over a w box X and the parameter box of P: f'(X; q_c) + sum_k d f'/dq_k(X; Q) (Q_k - q_c,k),
-/// intersected with the naive enclosure.
-Ball fx_param_mv(const Params& P, const Ball& X, const Ball& naive) {
-  const bool bp = P.phi.rad_d() > 0, bl = P.tau_l.rad_d() > 0, br = P.tau_r.rad_d() > 0;
-  if (!(bp || bl || br)) return naive;
-  Params Pc = P;
-  Pc.phi = P.phi.mid();
-  Pc.tau_l = P.tau_l.mid();
-  Pc.tau_r = P.tau_r.mid();
-  Consts cc = make_consts(Pc), cb = make_consts(P);
-  StepProof sc = prove_step(cc, X), sb = prove_step(cb, X);
-  if (sc.status != StepStatus::step || sb.status != StepStatus::step) return naive;
-  Ball r = step_jet(cc, X, sc, 2).fp.coeff(0);
-  if (bp) r += step_jet(cb, X, sb, 2, 1).fp.coeff(1) * (P.phi - Pc.phi);
-  if (bl) r += step_jet(cb, X, sb, 2, 2).fp.coeff(1) * (P.tau_l - Pc.tau_l);
-  if (br) r += step_jet(cb, X, sb, 2, 3).fp.coeff(1) * (P.tau_r - Pc.tau_r);
-  Ball t;
-  return intersect(r, naive, t) ? t : r;
-}
-
 }  // namespace
 
 KrawczykResult krawczyk(const Params& P, const std::vector<Ball>& X, bool extended) {
@@ -165,8 +145,6 @@ KrawczykResult krawczyk(const Params& P, const std::vector<Ball>& X, bool extend
     for (size_t i = 0; i < p; ++i) prod = prod * dm[i].fp;
     F[p] = prod + Ball(1);
   }
-  if (!extended)
-    for (size_t i = 0; i < p; ++i) dX[i].fx = dX[i].fp = fx_param_mv(P, X[i], dX[i].fx);
   std::vector<std::vector<Ball>> Jm, JX;
   jac(dm, Jm);
   jac(dX, JX);

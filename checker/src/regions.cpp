@@ -315,6 +315,12 @@ bool prove_orbit(const Params& P, const std::vector<double>& guess, int period, 
 }  // namespace
 
 void check_regions_csv(const std::string& text, const std::string& path, Report& rep) {
+  // the rows' claims are binary64 numbers: 80 bits are ample and faster than the default 128
+  struct PrecGuard {
+    slong saved = prec();
+    PrecGuard() { prec() = std::min<slong>(saved, 80); }
+    ~PrecGuard() { prec() = saved; }
+  } guard;
   std::istringstream in(text);
   std::string line;
   std::map<std::string, std::string> hdr;
