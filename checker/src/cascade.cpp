@@ -384,7 +384,7 @@ void check_chaos(const Params& P0, const json& C, const std::string& name, const
       if (iterate(c, union_of(lo, hi), n, out, why)) continue;
       if (debug_enabled()) std::fprintf(stderr, "split %s: %s\n", union_of(lo, hi).str(17).c_str(), why.c_str());
       Ball mid = ((lo + hi) / Ball(2)).mid();
-      if (!(lt(lo, mid) && lt(mid, hi)) || (hi - lo).rad_d() > 0 ? false : (hi - lo).mid_d() < 1e-14) {
+      if (!(lt(lo, mid) && lt(mid, hi)) || (hi - lo).mid_d() < 1e-15) {
         r.fail(name + " continuity", box, "cannot split further: " + why);
         ok = false;
         break;

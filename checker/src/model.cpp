@@ -363,7 +363,8 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
       return r;
     }
     // omega not certainly < 0 on the cell: a freeze (omega > 0 somewhere, theta > theta_reset up to there)?
-    if (tP == tA) {
+    // (only for w < 0: then omega(0) = w < 0 and omega has a first zero before the probe)
+    if (tP == tA && W.neg()) {
       double probes[8];
       int np = 0;
       Ball m = cell.mid();
