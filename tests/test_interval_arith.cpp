@@ -4,6 +4,10 @@
 // are built so that they FAIL under plain round-to-nearest arithmetic (see the comments).
 // FOG_TEST_MULTIPLIER=k runs k times more random cases.
 #include <gtest/gtest.h>
+
+#include <cfloat>
+#include <cstdint>
+#include <cstring>
 #include <mpfr.h>
 
 #include <cmath>
@@ -157,6 +161,25 @@ TEST(IntervalConstants, FromIntLargeIsEnclosed) {
 // enclosure of 0.1 times 10^6 = 1.4e-11), so this test fails unless every addition rounds
 // outward. The companion test below shows that an interval type WITHOUT directed rounding
 // (Boost's rounded_arith_exact) indeed fails the same check.
+TEST(IntervalArith, SuccPredAgreeWithNextafter) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> xs = {0.0, -0.0, 1.0, -1.0, DBL_MIN, -DBL_MIN, DBL_MAX, -DBL_MAX, inf, -inf,
+                            std::numeric_limits<double>::denorm_min(), -std::numeric_limits<double>::denorm_min(),
+                            0x1p-1022, 0x1.fffffffffffffp-1023, 0.1, -0.1, 1e300, -1e-300};
+  std::mt19937_64 rng(31337);
+  for (int i = 0; i < 20000; ++i) {
+    std::uint64_t u = rng();
+    double d;
+    std::memcpy(&d, &u, sizeof d);
+    if (!std::isnan(d)) xs.push_back(d);
+  }
+  for (double x : xs) {
+    EXPECT_EQ(fr::detail::succ(x), std::nextafter(x, inf)) << fr::hex(x);
+    EXPECT_EQ(fr::detail::pred(x), std::nextafter(x, -inf)) << fr::hex(x);
+  }
+  EXPECT_TRUE(std::isnan(fr::detail::succ(std::nan(""))));
+}
+
 TEST(IntervalArith, MillionTenthsEncloseHundredThousand) {
   IntervalD tenth = MD::from_value(Value("0.1"));
   IntervalD s(0.0);
@@ -377,6 +400,41 @@ TEST(IntervalTransc, ThinSinCosAndSinhCoshPairsContainMpfrValues) {
                                       << VD::str(c) << " misses the value at " << fr::hex(t);
     }
   }
+}
+
+// exp_small / sincos_small (Taylor polynomial + Lagrange remainder, |x| <= 1/2): every 256-bit
+// value at the ends and inside of random thin and wider boxes must be enclosed, the enclosure of a
+// point must be within a few ulps, and |x| > 1/2 is a domain error.
+TEST(IntervalTransc, SmallArgumentSeriesContainMpfrValues) {
+  std::mt19937_64 rng(2718);
+  Mp x(256), y(256), ys(256), yc(256);
+  std::uniform_real_distribution<double> u(-0.5, 0.5), v(0, 1);
+  const int n = 4000 * multiplier();
+  for (int i = 0; i < n; ++i) {
+    double a = u(rng);
+    double w = i % 3 == 0 ? 0.0 : std::pow(10.0, -16 + 14 * v(rng));
+    double b = std::min(0.5, a + w);
+    IntervalD X(a, b);
+    IntervalD e = fr::exp_small(X), s, c;
+    fr::sincos_small(X, s, c);
+    for (int k = 0; k < 4; ++k) {
+      double t = k == 0 ? a : (k == 1 ? b : std::min(b, a + (b - a) * v(rng)));
+      mpfr_set_d(x, t, MPFR_RNDN);
+      mpfr_exp(y, x, MPFR_RNDN);
+      mpfr_sin_cos(ys, yc, x, MPFR_RNDN);
+      ASSERT_TRUE(contains_mp(e, y)) << "exp_small " << VD::str(X) << " = " << VD::str(e) << " at " << fr::hex(t);
+      ASSERT_TRUE(contains_mp(s, ys)) << "sin_small " << VD::str(X) << " = " << VD::str(s) << " at " << fr::hex(t);
+      ASSERT_TRUE(contains_mp(c, yc)) << "cos_small " << VD::str(X) << " = " << VD::str(c) << " at " << fr::hex(t);
+    }
+    if (a == b) {  // tight: within 16 ulps of the value
+      EXPECT_LE(VD::width(e), 16 * std::ldexp(1.0, -52) * std::fabs(e.upper())) << fr::hex(a);
+      EXPECT_LE(VD::width(c), 16 * std::ldexp(1.0, -52)) << fr::hex(a);
+      EXPECT_LE(VD::width(s), 16 * std::ldexp(1.0, -52)) << fr::hex(a);
+    }
+  }
+  IntervalD s, c;
+  EXPECT_THROW(fr::exp_small(IntervalD(0.25, 0.75)), fr::DomainError);
+  EXPECT_THROW(fr::sincos_small(IntervalD(-0.6), s, c), fr::DomainError);
 }
 
 // The extremum analysis of sin / cos: tiny intervals around the double nearest to j pi/2 contain

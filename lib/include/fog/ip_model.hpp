@@ -128,17 +128,48 @@ struct Particular {
   S s1, c1, s2, c2;             ///< sin/cos(W1 tau + phi), sin/cos(W2 tau)
 };
 
+/// The coefficients of the particular solution, per parameter set:
+///   p = p_c - a1 s1 + b2 s2,  p' = -a1 W1 c1 + b2 W2 c2,  p'' = a1 W1^2 s1 - b2 W2^2 s2,
+///   p_c = -c / k^2,  a1 = A / (k^2 + W1^2),  b2 = B / (k^2 + W2^2).
+template <class S>
+struct ParticularCoeffs {
+  S p_c, a1, b2, a1W1, b2W2, a1W1W1, b2W2W2;
+};
+template <class S>
+ParticularCoeffs<S> particular_coeffs(const IPConstants<S>& c) {
+  ParticularCoeffs<S> k;
+  k.p_c = -c.c / c.k2;
+  k.a1 = c.A / c.D1;
+  k.b2 = c.B / c.D2;
+  k.a1W1 = k.a1 * c.W1;
+  k.b2W2 = k.b2 * c.W2;
+  k.a1W1W1 = k.a1W1 * c.W1;
+  k.b2W2W2 = k.b2W2 * c.W2;
+  return k;
+}
+
+/// The particular solution from given sin/cos(W1 tau + phi) = (s1, c1), sin/cos(W2 tau) = (s2, c2)
+/// (for callers that march the rotations incrementally; ip_particular evaluates them).
+template <class S>
+Particular<S> ip_particular_sc(const ParticularCoeffs<S>& k, const S& s1, const S& c1, const S& s2, const S& c2) {
+  Particular<S> q;
+  q.s1 = s1;
+  q.c1 = c1;
+  q.s2 = s2;
+  q.c2 = c2;
+  q.p = k.p_c - k.a1 * s1 + k.b2 * s2;
+  q.dp = k.b2W2 * c2 - k.a1W1 * c1;
+  q.ddp = k.a1W1W1 * s1 - k.b2W2W2 * s2;
+  return q;
+}
+
 template <class S>
 Particular<S> ip_particular(const IPConstants<S>& c, const S& tau) {
   using M = Math<S>;
-  Particular<S> q;
-  M::sincos(c.W1 * tau + c.phi, q.s1, q.c1);
-  M::sincos(c.W2 * tau, q.s2, q.c2);
-  S a1 = c.A / c.D1, b2 = c.B / c.D2;
-  q.p = -c.c / c.k2 - a1 * q.s1 + b2 * q.s2;
-  q.dp = -a1 * c.W1 * q.c1 + b2 * c.W2 * q.c2;
-  q.ddp = a1 * c.W1 * c.W1 * q.s1 - b2 * c.W2 * c.W2 * q.s2;
-  return q;
+  S s1, c1, s2, c2;
+  M::sincos(c.W1 * tau + c.phi, s1, c1);
+  M::sincos(c.W2 * tau, s2, c2);
+  return ip_particular_sc(particular_coeffs(c), s1, c1, s2, c2);
 }
 
 /// State of the flow at time t after the start of a segment.
@@ -157,10 +188,14 @@ struct IPFlow {
   S a, b;  ///< homogeneous coefficients: theta_hom = a cosh(kt) + b sinh(kt)
   S u, v;  ///< the same in exponential form: theta_hom = u e^{kt} + v e^{-kt}, u = (a+b)/2, v = (a-b)/2
   Particular<S> p0;
+  ParticularCoeffs<S> pk;  ///< particular_coeffs(c), once per flow
 
   IPFlow(const IPConstants<S>& cst, const S& th0, const S& om0, const S& clock0)
-      : c(cst), theta0(th0), omega0(om0), t0(clock0) {
-    p0 = ip_particular(c, t0);
+      : IPFlow(cst, th0, om0, clock0, ip_particular(cst, clock0)) {}
+  /// The same with the particular solution at the start given (ip_particular(cst, clock0)), for
+  /// callers that keep it per parameter set.
+  IPFlow(const IPConstants<S>& cst, const S& th0, const S& om0, const S& clock0, const Particular<S>& p_start)
+      : c(cst), theta0(th0), omega0(om0), t0(clock0), p0(p_start), pk(particular_coeffs(cst)) {
     a = theta0 - p0.p;
     b = (omega0 - p0.dp) / c.k;
     const S two = Math<S>::from_int(2);
@@ -172,7 +207,7 @@ struct IPFlow {
     using M = Math<S>;
     FlowState<S> s;
     M::sinhcosh(c.k * t, s.sh, s.ch);
-    Particular<S> q = ip_particular(c, t0 + t);
+    Particular<S> q = particular_at(t0 + t);
     S hom = a * s.ch + b * s.sh;           // homogeneous part of theta
     S dhom = c.k * (a * s.sh + b * s.ch);  // its derivative
     s.theta = hom + q.p;
@@ -192,7 +227,15 @@ struct IPFlow {
   FlowState<S> at_exp(const S& t) const {
     const S E = Math<S>::exp(c.k * t);
     const S Ei = Math<S>::from_int(1) / E;
-    return from_exp(t, E, Ei, ip_particular(c, t0 + t));
+    return from_exp(t, E, Ei, particular_at(t0 + t));
+  }
+
+  /// The particular solution at clock time tau (with the flow's coefficients).
+  Particular<S> particular_at(const S& tau) const {
+    S s1, c1, s2, c2;
+    Math<S>::sincos(c.W1 * tau + c.phi, s1, c1);
+    Math<S>::sincos(c.W2 * tau, s2, c2);
+    return ip_particular_sc(pk, s1, c1, s2, c2);
   }
 
   /// at_exp from given enclosures E of e^{kt}, Ei of e^{-kt} and q of the particular solution at
@@ -226,7 +269,7 @@ struct IPFlow {
   /// d/dA, d/dB, d/dphi at fixed k, W, theta0, omega0 (the forcing enters only through p).
   void d_forcing(const S& t, const FlowState<S>& s, S& th_A, S& om_A, S& th_B, S& om_B, S& th_phi,
                  S& om_phi) const {
-    Particular<S> q = ip_particular(c, t0 + t);
+    Particular<S> q = particular_at(t0 + t);
     S one = Math<S>::from_int(1);
     auto combine = [&](const S& P0, const S& dP0, const S& Pt, const S& dPt, S& th, S& om) {
       th = -P0 * s.ch - dP0 * s.sh / c.k + Pt;

@@ -5,6 +5,11 @@
 #include <mpfr.h>
 
 #include <algorithm>
+#include <vector>
+#include <limits>
+#include <cstring>
+#include <cstdint>
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -177,10 +182,77 @@ double exp_d_upper(double d) {
   return r.add_up(1.0, r.add_up(d, r.mul_up(d, d)));
 }
 
+// ---- anchored small arguments: exp / sin / cos of a narrow x from the values at a grid point ----
+// x0 = the multiple of 1/16 nearest to mid(x) (a pure function of x: the result does not depend on
+// what was evaluated before, so sweeps stay bit-for-bit deterministic); the correctly rounded
+// MPFR values at x0 are memoised per thread; then, with d = x - x0 (|d| <= 1/32 + width,
+// outward-rounded interval subtraction),
+//   exp(x) = exp(x0) exp(d),  sin(x) = sin(x0) cos(d) + cos(x0) sin(d),  cos(x) = cos(x0) cos(d) - sin(x0) sin(d)
+// with exp(d), sin(d), cos(d) by the small-argument series (exp_small / sincos_small: Taylor
+// polynomial plus Lagrange remainder, outward interval Horner). Exact identities, so the
+// enclosure holds; the result is 2-3 ulps wide instead of 1, at ~1/10 of the cost of MPFR calls.
+// Point arguments keep the direct correctly rounded evaluation (1 ulp).
+constexpr double kGrid = 0x1p-4;
+constexpr double kAnchorMaxWidth = 0x1p-6;
+constexpr int kSlots = 1024;
+struct ExpAnchor {
+  double key = std::numeric_limits<double>::quiet_NaN();
+  Bounds v{0, 0};
+};
+struct TrigAnchor {
+  double key = std::numeric_limits<double>::quiet_NaN();
+  Bounds s{0, 0}, c{0, 0};
+};
+std::size_t slot_of(double key) {
+  std::uint64_t u;
+  std::memcpy(&u, &key, sizeof u);
+  u ^= u >> 29;
+  u *= 0xbf58476d1ce4e5b9ULL;
+  u ^= u >> 32;
+  return static_cast<std::size_t>(u % kSlots);
+}
+bool anchor_point(const IntervalD& x, double max_abs, double& x0) {
+  if (!(x.lower() < x.upper()) || !(x.upper() - x.lower() <= kAnchorMaxWidth)) return false;
+  const double m = 0.5 * x.lower() + 0.5 * x.upper();
+  if (!(std::fabs(m) <= max_abs)) return false;
+  x0 = std::nearbyint(m / kGrid) * kGrid;  // exact: scaling by powers of two, integer rounding
+  return true;
+}
+/// The correctly rounded exp at a double (memoised per thread; also serves point arguments).
+const Bounds& exp_at_anchor(double x0) {
+  thread_local std::vector<ExpAnchor> slots(kSlots);
+  ExpAnchor& a = slots[slot_of(x0)];
+  if (!(a.key == x0)) {
+    a.key = x0;
+    a.v = eval1(mpfr_exp, x0);
+  }
+  return a.v;
+}
+/// The correctly rounded sin/cos pair at a double (memoised per thread: a pure function). Also
+/// serves point arguments, which recur (the centre of a parameter box, a fixed phase).
+const TrigAnchor& trig_at_anchor(double x0) {
+  thread_local std::vector<TrigAnchor> slots(kSlots);
+  TrigAnchor& a = slots[slot_of(x0)];
+  if (!(a.key == x0)) {
+    a.key = x0;
+    eval_sin_cos(x0, a.s, a.c);
+  }
+  return a;
+}
+
 }  // namespace
 
 IntervalD exp(const IntervalD& x) {
   check_input(x, "exp");
+  if (x.lower() == 0 && x.upper() == 0) return make(1.0, 1.0);  // exact
+  if (double x0; anchor_point(x, 700.0, x0)) {
+    const Bounds& e0 = exp_at_anchor(x0);
+    return make(e0.lo, e0.hi) * exp_small(x - IntervalD(x0));
+  }
+  if (x.lower() == x.upper() && std::fabs(x.lower()) <= 700) {
+    const Bounds& e = exp_at_anchor(x.lower());
+    return make(e.lo, e.hi);
+  }
   Bounds a = eval1(mpfr_exp, x.lower());
   if (x.lower() == x.upper()) return make(a.lo, a.hi);
   if (double d; thin(x, d)) {
@@ -264,13 +336,29 @@ void sincos(const IntervalD& x, IntervalD& s, IntervalD& c) {
     s = c = make(-1.0, 1.0);
     return;
   }
-  Bounds sa, ca;
-  eval_sin_cos(x.lower(), sa, ca);
-  if (x.lower() == x.upper()) {
-    s = make(sa.lo, sa.hi);
-    c = make(ca.lo, ca.hi);
+  if (x.lower() == 0 && x.upper() == 0) {  // exact
+    s = make(0.0, 0.0);
+    c = make(1.0, 1.0);
     return;
   }
+  if (double x0; anchor_point(x, 0x1p40, x0)) {
+    const TrigAnchor& a = trig_at_anchor(x0);
+    IntervalD sd, cd;
+    sincos_small(x - IntervalD(x0), sd, cd);
+    const IntervalD s0 = make(a.s.lo, a.s.hi), c0 = make(a.c.lo, a.c.hi);
+    const IntervalD sw = s0 * cd + c0 * sd, cw = c0 * cd - s0 * sd;
+    s = make(std::max(sw.lower(), -1.0), std::min(sw.upper(), 1.0));
+    c = make(std::max(cw.lower(), -1.0), std::min(cw.upper(), 1.0));
+    return;
+  }
+  if (x.lower() == x.upper()) {
+    const TrigAnchor& a = trig_at_anchor(x.lower());
+    s = make(a.s.lo, a.s.hi);
+    c = make(a.c.lo, a.c.hi);
+    return;
+  }
+  Bounds sa, ca;
+  eval_sin_cos(x.lower(), sa, ca);
   if (double d; thin(x, d)) {
     IntervalD sw = lipschitz_widen(sa, 1.0, d), cw = lipschitz_widen(ca, 1.0, d);
     s = make(std::max(sw.lower(), -1.0), std::min(sw.upper(), 1.0));
@@ -293,6 +381,64 @@ IntervalD cos(const IntervalD& x) {
   IntervalD s, c;
   sincos(x, s, c);
   return c;
+}
+
+namespace {
+/// 1/n! for n = 0..20 as outward-rounded enclosures (interval division, computed once).
+const std::array<IntervalD, 21>& inv_factorials() {
+  static const std::array<IntervalD, 21> f = [] {
+    std::array<IntervalD, 21> a{};
+    a[0] = IntervalD(1.0);
+    for (int n = 1; n <= 20; ++n) a[static_cast<std::size_t>(n)] = a[static_cast<std::size_t>(n - 1)] / IntervalD(static_cast<double>(n));
+    return a;
+  }();
+  return f;
+}
+double mag(const IntervalD& x) { return std::max(std::fabs(x.lower()), std::fabs(x.upper())); }
+/// m^n / n! * scale, rounded up (m >= 0).
+double remainder_bound(double m, int n, double scale) {
+  rounded_arith_rn_eft r;
+  double p = scale;
+  for (int i = 0; i < n; ++i) p = r.mul_up(p, m);
+  return r.mul_up(p, inv_factorials()[static_cast<std::size_t>(n)].upper());
+}
+}  // namespace
+
+// Degrees by the argument bound m: the Lagrange remainder m^(N+1)/(N+1)! (times e^m for exp) is
+// below 2^-62 in each case (m <= 1/16: degree 10; m <= 1/4: 14; m <= 1/2: 17 for exp, and the
+// sin / cos series up to x^9, x^13, x^17 / x^10, x^14, x^18).
+IntervalD exp_small(const IntervalD& x) {
+  check_input(x, "exp_small");
+  const double m = mag(x);
+  if (!(m <= 0.5)) throw DomainError("exp_small: |x| > 1/2");
+  const int N = m <= 0x1p-4 ? 10 : (m <= 0.25 ? 14 : 17);
+  const auto& f = inv_factorials();
+  IntervalD p = f[static_cast<std::size_t>(N)];
+  for (int n = N - 1; n >= 0; --n) p = p * x + f[static_cast<std::size_t>(n)];
+  const double r = remainder_bound(m, N + 1, 1.6487212707001282);  // >= e^{1/2} = 1.6487212707001281468...
+  return p + IntervalD(-r, r);
+}
+
+void sincos_small(const IntervalD& x, IntervalD& s, IntervalD& c) {
+  check_input(x, "sincos_small");
+  const double m = mag(x);
+  if (!(m <= 0.5)) throw DomainError("sincos_small: |x| > 1/2");
+  const int J = m <= 0x1p-4 ? 4 : (m <= 0.25 ? 6 : 8);
+  const auto& f = inv_factorials();
+  const IntervalD x2 = boost::numeric::square(x);
+  // sin x = x S(x^2), S(y) = sum_{j=0..J} (-1)^j y^j / (2j+1)!  (terms up to x^(2J+1));
+  // cos x = C(x^2),   C(y) = sum_{j=0..J+1} (-1)^j y^j / (2j)!  (terms up to x^(2J+2)); Horner in y.
+  auto sg = [](int j, const IntervalD& v) { return (j % 2 == 0) ? v : -v; };
+  IntervalD ps = sg(J, f[static_cast<std::size_t>(2 * J + 1)]);
+  for (int j = J - 1; j >= 0; --j) ps = sg(j, f[static_cast<std::size_t>(2 * j + 1)]) + x2 * ps;
+  IntervalD pc = sg(J + 1, f[static_cast<std::size_t>(2 * J + 2)]);
+  for (int j = J; j >= 0; --j) pc = sg(j, f[static_cast<std::size_t>(2 * j)]) + x2 * pc;
+  ps = ps * x;
+  const double rs = remainder_bound(m, 2 * J + 3, 1.0), rc = remainder_bound(m, 2 * J + 4, 1.0);
+  s = ps + IntervalD(-rs, rs);
+  c = pc + IntervalD(-rc, rc);
+  s = IntervalD(std::max(s.lower(), -1.0), std::min(s.upper(), 1.0));
+  c = IntervalD(std::max(c.lower(), -1.0), std::min(c.upper(), 1.0));
 }
 
 IntervalD sqrt(const IntervalD& x) {

@@ -185,12 +185,16 @@ bool contract_reset(const IPConstants<I>& c, const I& w, const I& T_hull, I& T) 
 
 /// Centred form in T: jet(T*) in jet(T_m) + d jet/dT([T]) ([T] - T_m), d/dT by a dual number.
 template <class I>
-StepJet<I> centred_jet(const JetConstants<I>& jc, const JetConstants<Dual<I>>& jc2, const I& w, const I& T) {
+StepJet<I> centred_jet(const JetConstants<I>& jc, const JetConstants<Dual<I>>& jc2, const I& w, const I& T,
+                       bool need_phi) {
   using V = IV<I>;
   using D = Dual<I>;
+  // a thin T (a point orbit coordinate): the plain evaluation over T is as tight as the centred
+  // form, at a quarter of the cost (no second-order duals)
+  if (V::width(T) <= std::ldexp(std::max(1.0, V::hi_d(T)), -30)) return cascade::step_jet_stable(jc, w, T, need_phi);
   I Tm = V::mid(T);
-  StepJet<I> j0 = cascade::step_jet_stable(jc, w, Tm);
-  StepJet<D> jt = cascade::step_jet_stable(jc2, D(w), D(T, I(1)));
+  StepJet<I> j0 = cascade::step_jet_stable(jc, w, Tm, need_phi);
+  StepJet<D> jt = cascade::step_jet_stable(jc2, D(w), D(T, I(1)), need_phi);
   I dT = T - Tm;
   StepJet<I> j;
   j.T = T;
@@ -209,7 +213,8 @@ StepJet<I> centred_jet(const JetConstants<I>& jc, const JetConstants<Dual<I>>& j
 template <class I>
 BoxJet<I> cached_jet(const IPRaw<I>& base, bool with_phi, const JetConstants<I>& jc, const JetConstants<Dual<I>>& jc2,
                      const I& w, const I& phibox,
-                     std::size_t i, ResetCache<I>* cache, const VerifiedStepOptions& so, long& calls) {
+                     std::size_t i, ResetCache<I>* cache, const VerifiedStepOptions& so, long& calls,
+                     bool need_phi = true) {
   using V = IV<I>;
   if (cache) {
     if (cache->e.size() <= i) cache->e.resize(i + 1);
@@ -239,7 +244,7 @@ BoxJet<I> cached_jet(const IPRaw<I>& base, bool with_phi, const JetConstants<I>&
       I T;
       if (contract_reset(jc.c, w, h.T, T)) {
         BoxJet<I> out;
-        out.jet = centred_jet(jc, jc2, w, T);
+        out.jet = centred_jet(jc, jc2, w, T, need_phi);
         out.status = ProofStatus::verified;
         return out;
       }
@@ -263,8 +268,11 @@ Evaluation<I> evaluate(const IPParams& P, bool with_phi, const std::vector<I>& X
     JetConstants<Dual<I>> jc2(cascade::lift_raw(raw, false));
     std::vector<I> x(X.begin(), X.begin() + static_cast<long>(p));
     std::vector<StepJet<I>> jets(p);
+    // the phase derivatives are needed for the extended system (phi unknown) and for the
+    // mean-value form over a phase box; a fixed exact phase needs none
+    const bool need_phi_x = with_phi || !IV<I>::is_point(raw.phi);
     for (std::size_t i = 0; i < p; ++i) {
-      BoxJet<I> bj = cached_jet(raw, with_phi, jc, jc2, x[i], raw.phi, i, cache, so, calls);
+      BoxJet<I> bj = cached_jet(raw, with_phi, jc, jc2, x[i], raw.phi, i, cache, so, calls, need_phi_x);
       if (bj.status != ProofStatus::verified) {
         ev.status = bj.status;
         ev.reason = "step from orbit point " + std::to_string(i) + " " + IV<I>::str(x[i]) + ": " + bj.reason;
@@ -304,13 +312,13 @@ Evaluation<I> evaluate(const IPParams& P, bool with_phi, const std::vector<I>& X
         I xm = VV::mid(x[i]);
         StepJet<I> jm = jets[i];
         if (xbox) {
-          BoxJet<I> b = cached_jet(raw, with_phi, jc, jc2, xm, raw.phi, i, cache, so, calls);
+          BoxJet<I> b = cached_jet(raw, with_phi, jc, jc2, xm, raw.phi, i, cache, so, calls, need_phi_x);
           if (b.status != ProofStatus::verified) continue;
           jm = b.jet;
         }
         I dm = jm.d, fm = jm.f, tmp;
         if (parbox) {
-          BoxJet<I> b = cached_jet(rawc, with_phi, jcc, jcc2, xm, rawc.phi, i, cache, so, calls);
+          BoxJet<I> b = cached_jet(rawc, with_phi, jcc, jcc2, xm, rawc.phi, i, cache, so, calls, false);
           bool ok = b.status == ProofStatus::verified;
           I mvd = b.jet.d, mvf = b.jet.f;
           if (ok && phibox) {

@@ -16,9 +16,12 @@
 // cell boundaries (the cover of [0, t_b] has no gaps).
 #include "fog/rigorous/verified_step.hpp"
 
+#include "fog/io.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace fog::rigorous {
 
@@ -35,10 +38,218 @@ std::string to_string(VStatus s) {
 namespace {
 
 std::string fmt(const char* f, double x) {
+  if (f[0] == '%' && f[1] == '.' && f[2] == '1' && f[3] == '7' && f[4] == 'g' && f[5] == 0)
+    return fmt_double(x);  // shortest round-trip text (to_chars): exact like %.17g, and cheap
   char buf[128];
   std::snprintf(buf, sizeof buf, f, x);
   return buf;
 }
+
+template <class I>
+double mid_d(const I& x) {
+  return 0.5 * IV<I>::lo_d(x) + 0.5 * IV<I>::hi_d(x);
+}
+
+template <class I>
+constexpr bool kMultiprecision = !std::is_same_v<I, IntervalD>;
+
+/// Cell enclosures of the flow marched across dyadic time cells with incremental recurrences
+/// instead of fresh transcendental calls in every cell. State at the cell start ta: enclosures of
+/// E = e^{k ta}, Ei = e^{-k ta}, (s1, c1) = sin/cos(W1 ta + phi), (s2, c2) = sin/cos(W2 ta), valid
+/// for every parameter of the boxes inside c. For a cell [ta, ta + h] (s in [0, h]):
+///   e^{k(ta+s)} = E e^{ks},  e^{ks} in [1, e^{k_hi h}];   e^{-k(ta+s)} = Ei e^{-ks} in Ei [e^{-k_hi h}, 1];
+///   sin(theta + W s) = sin(theta) cos(W s) + cos(theta) sin(W s), cos(...) = cos cos - sin sin, with
+///   W s in [0, W_hi h] subset [0, 1.5] (checked), where cos(W s) in [cos(W_hi h), 1] and
+///   sin(W s) in [0, sin(W_hi h)] (monotone there);
+/// and at the cell end (s = h) the same identities with the enclosures of e^{kh}, sin/cos(W h):
+/// E(ta + h) = E e^{kh} etc. (a product of enclosures encloses the product, for every parameter).
+/// The per-width constants are computed once per dyadic h (one exp and two sincos). The cell-end
+/// enclosures widen a little per step (wrapping of the rotation, rounding), so the state is
+/// re-evaluated afresh every kSync cells. Where W_hi h > 1.5 the caller evaluates the cell directly.
+template <class I>
+struct PerH {
+  double h;
+  I eh, ehi, E_rng, Ei_rng, s1h, c1h, s2h, c2h, S1, C1, S2, C2;
+};
+
+/// Per-parameter constants of the march: the per-width constants depend only on k, W1, W2, and
+/// the particular solution at t = 0 on (the constants and) sin/cos(phi). They are kept per
+/// thread across calls with the same constants (an orbit proof, a sweep over w) and recomputed
+/// when any end point changes. IntervalD only (the key compares end points exactly).
+template <class I>
+struct SharedConstants {
+  std::vector<PerH<I>>* table = nullptr;  ///< per-width constants, or null: keep them per call
+  bool have_p0 = false;
+  Particular<I> p0;  ///< ip_particular(c, 0)
+};
+template <class I>
+SharedConstants<I> shared_constants(const IPConstants<I>& c) {
+  SharedConstants<I> out;
+  if constexpr (std::is_same_v<I, IntervalD>) {
+    struct Cache {
+      std::vector<double> key;
+      std::vector<PerH<I>> table;
+      Particular<I> p0;
+    };
+    thread_local Cache cache;
+    std::vector<double> key;
+    key.reserve(28);
+    map_constants(c, [&key](const I& x) {
+      key.push_back(x.lower());
+      key.push_back(x.upper());
+      return 0;
+    });
+    if (key != cache.key) {
+      cache.key = key;
+      cache.table.clear();
+      cache.table.reserve(64);
+      cache.p0 = ip_particular(c, Math<I>::from_int(0));
+    }
+    out.table = &cache.table;
+    out.have_p0 = true;
+    out.p0 = cache.p0;
+  } else {
+    (void)c;
+  }
+  return out;
+}
+
+template <class I>
+class Marcher {
+ public:
+  static constexpr int kSync = 16;
+  Marcher(const IPFlow<I>& fl, std::vector<PerH<I>>* shared) : fl_(fl), c_(fl.c), cache_(shared) {
+    if (!cache_) {
+      own_.reserve(64);
+      cache_ = &own_;
+    }
+    // t = 0: e^0 = 1 exactly, sin/cos(phi) from the flow's particular solution at 0, W2 * 0 = 0
+    E_ = Ei_ = Math<I>::from_int(1);
+    s1_ = fl.p0.s1;
+    c1_ = fl.p0.c1;
+    s2_ = Math<I>::from_int(0);
+    c2_ = Math<I>::from_int(1);
+    w_s1_ = IV<I>::width(s1_);
+    w_E_ = w_s2_ = 0;
+  }
+  double t() const { return ta_; }
+  /// The state at ta + delta (delta an interval, |k delta|, |W delta| <= 1/2): the recurrence state
+  /// at ta times e^{+-k delta} and rotated by W delta, those by the small-argument series
+  /// exp_small / sincos_small (IntervalD; no library call). False where it does not apply.
+  bool at_offset(const I& delta, FlowState<I>& out) const {
+    if constexpr (!std::is_same_v<I, IntervalD>) {
+      (void)delta;
+      (void)out;
+      return false;
+    } else {
+      using V = IV<I>;
+      const I kd = c_.k * delta, w1d = c_.W1 * delta, w2d = c_.W2 * delta;
+      auto mag = [](const I& x) { return std::max(std::fabs(V::lo_d(x)), std::fabs(V::hi_d(x))); };
+      if (!(mag(kd) <= 0.5 && mag(w1d) <= 0.5 && mag(w2d) <= 0.5)) return false;
+      const I e = exp_small(kd), ei = exp_small(-kd);
+      I sw1, cw1, sw2, cw2;
+      sincos_small(w1d, sw1, cw1);
+      sincos_small(w2d, sw2, cw2);
+      out = fl_.from_exp(I(0), E_ * e, Ei_ * ei,
+                         ip_particular_sc(fl_.pk, s1_ * cw1 + c1_ * sw1, c1_ * cw1 - s1_ * sw1, s2_ * cw2 + c2_ * sw2,
+                                          c2_ * cw2 - s2_ * sw2));
+      return true;
+    }
+  }
+  /// The state at ta + dt (dyadic dt <= the largest cell), from the recurrences: no fresh calls.
+  bool point_at(double dt, FlowState<I>& out) {
+    const PerH<I>* ph = per_h(dt);
+    if (!ph) return false;
+    out = fl_.from_exp(I(0), E_ * ph->eh, Ei_ * ph->ehi,
+                       ip_particular_sc(fl_.pk, s1_ * ph->c1h + c1_ * ph->s1h, c1_ * ph->c1h - s1_ * ph->s1h,
+                                        s2_ * ph->c2h + c2_ * ph->s2h, c2_ * ph->c2h - s2_ * ph->s2h));
+    return true;
+  }
+  /// Enclosures over [ta, ta + h] and at ta + h; false if the range formulas do not apply.
+  bool cell(double h, FlowState<I>& over, FlowState<I>& end) {
+    const PerH<I>* ph = per_h(h);
+    if (!ph) return false;
+    const I Ec = E_ * ph->E_rng, Eic = Ei_ * ph->Ei_rng;
+    const I s1c = s1_ * ph->C1 + c1_ * ph->S1, c1c = c1_ * ph->C1 - s1_ * ph->S1;
+    const I s2c = s2_ * ph->C2 + c2_ * ph->S2, c2c = c2_ * ph->C2 - s2_ * ph->S2;
+    over = fl_.from_exp(I(0), Ec, Eic, ip_particular_sc(fl_.pk, s1c, c1c, s2c, c2c));
+    nE_ = E_ * ph->eh;
+    nEi_ = Ei_ * ph->ehi;
+    ns1_ = s1_ * ph->c1h + c1_ * ph->s1h;
+    nc1_ = c1_ * ph->c1h - s1_ * ph->s1h;
+    ns2_ = s2_ * ph->c2h + c2_ * ph->s2h;
+    nc2_ = c2_ * ph->c2h - s2_ * ph->s2h;
+    end = fl_.from_exp(I(0), nE_, nEi_, ip_particular_sc(fl_.pk, ns1_, nc1_, ns2_, nc2_));
+    pending_ = ta_ + h;
+    return true;
+  }
+  /// Moves the cell start to tb (the end of the last cell() call, or a fresh evaluation at tb).
+  void advance(double tb) {
+    using V = IV<I>;
+    // re-evaluate afresh once the marched enclosures widened beyond 4x their fresh width plus 2^-40
+    // (relative): a parameter box's wide rotation must not grow by wrapping, a thin one may
+    const bool drifted = tb == pending_ && (V::width(ns1_) > 4 * w_s1_ + 0x1p-40 || V::width(ns2_) > 4 * w_s2_ + 0x1p-40 ||
+                                            V::width(nE_) > 4 * w_E_ + 0x1p-40 * V::hi_d(nE_));
+    if (tb == pending_ && ++since_sync_ < kSync && !drifted) {
+      E_ = nE_, Ei_ = nEi_, s1_ = ns1_, c1_ = nc1_, s2_ = ns2_, c2_ = nc2_;
+      ta_ = tb;
+    } else {
+      sync(tb);
+    }
+    pending_ = -1;
+  }
+
+ private:
+  const PerH<I>* per_h(double h) {
+    for (const PerH<I>& p : *cache_)
+      if (p.h == h) return &p;
+    if (cache_->size() >= 64) return nullptr;  // (dyadic widths: never more than ~45 distinct)
+    using V = IV<I>;
+    using M = Math<I>;
+    const double W1h = V::hi_d(c_.W1) * h, W2h = V::hi_d(c_.W2) * h;  // exact: h dyadic
+    if (!(V::certainly_pos(c_.W1) && V::certainly_pos(c_.W2) && W1h <= 1.5 && W2h <= 1.5)) return nullptr;
+    PerH<I> p;
+    p.h = h;
+    const I hh = V::make_point(h);
+    p.eh = M::exp(c_.k * hh);
+    p.ehi = M::from_int(1) / p.eh;
+    const I one = M::from_int(1), zero = M::from_int(0);
+    p.E_rng = V::hull(one, V::make_point(V::hi_d(M::exp(V::make_point(V::hi_d(c_.k) * h)))));
+    p.Ei_rng = V::hull(one, one / p.E_rng);
+    M::sincos(c_.W1 * hh, p.s1h, p.c1h);
+    M::sincos(c_.W2 * hh, p.s2h, p.c2h);
+    I sw, cw;
+    M::sincos(V::make_point(W1h), sw, cw);
+    p.S1 = V::hull(zero, V::make_point(V::hi_d(sw)));
+    p.C1 = V::hull(one, V::make_point(V::lo_d(cw)));
+    M::sincos(V::make_point(W2h), sw, cw);
+    p.S2 = V::hull(zero, V::make_point(V::hi_d(sw)));
+    p.C2 = V::hull(one, V::make_point(V::lo_d(cw)));
+    cache_->push_back(p);
+    return &cache_->back();
+  }
+  void sync(double t) {
+    using M = Math<I>;
+    const I tt = IV<I>::make_point(t);
+    E_ = M::exp(c_.k * tt);
+    Ei_ = M::from_int(1) / E_;
+    M::sincos(c_.W1 * tt + c_.phi, s1_, c1_);
+    M::sincos(c_.W2 * tt, s2_, c2_);
+    ta_ = t;
+    since_sync_ = 0;
+    w_s1_ = IV<I>::width(s1_);
+    w_s2_ = IV<I>::width(s2_);
+    w_E_ = IV<I>::width(E_);
+  }
+  const IPFlow<I>& fl_;
+  const IPConstants<I>& c_;
+  double ta_ = 0, pending_ = -1;
+  double w_s1_ = 0, w_s2_ = 0, w_E_ = 0;  ///< widths right after the last fresh evaluation
+  int since_sync_ = 0;
+  std::vector<PerH<I>>* cache_;
+  std::vector<PerH<I>> own_;
+  I E_, Ei_, s1_, c1_, s2_, c2_, nE_, nEi_, ns1_, nc1_, ns2_, nc2_;
+};
 
 template <class I>
 VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOptions& opt) {
@@ -67,8 +278,11 @@ VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOpti
   const I zero = Math<I>::from_int(0);
   // The homogeneous part in exponential form (IPFlow::at_exp): far less dependency
   // overestimation over a time cell than a cosh + b sinh.
-  const IPFlow<I> flow(c, -c.theta_reset, w, zero);
+  const SharedConstants<I> shared = shared_constants(c);
+  const IPFlow<I> flow = shared.have_p0 ? IPFlow<I>(c, -c.theta_reset, w, zero, shared.p0)
+                                        : IPFlow<I>(c, -c.theta_reset, w, zero);
   auto fl_at = [&flow](const I& t) { return flow.at_exp(t); };
+  Marcher<I> march(flow, shared.table);
   auto g_of = [&](const FlowState<I>& s) -> I { return s.theta - c.theta_reset; };
 
   // t = 0: omega(0) = w < 0, g(0) = -2 theta_reset > 0 (checked above), so the invariants hold.
@@ -87,20 +301,22 @@ VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOpti
                                              " s (omega < 0 proven on [0, t_max])");
     double tb = ta + h;  // exact: dyadic
     I cell = V::from_bounds(ta, tb);
-    // Cell enclosures: the natural interval extension intersected with the centred (mean value)
-    // form around the midpoint tm: omega(t) = omega(tm) + alpha(xi) (t - tm) and
-    // g(t) = g(tm) + omega(xi) (t - tm), xi in the cell (for each w). The centred form removes
-    // most of the dependency overestimation of a sinh(kt) + b cosh(kt) (cancelling modes).
-    // (The centred form costs one more evaluation: it is computed only when the natural
-    // extension alone does not prove omega < 0 and g > 0 on the cell.)
-    FlowState<I> s = fl_at(cell);
+    // Cell enclosures (Marcher: incremental recurrences; directly where they do not apply),
+    // intersected, when they do not decide the cell, with the centred (mean value) form around
+    // the midpoint tm: omega(t) = omega(tm) + alpha(xi) (t - tm), g(t) = g(tm) + omega(xi) (t - tm),
+    // xi in the cell (for each w). The centred form removes most of the dependency
+    // overestimation of the cancelling modes; it costs one more evaluation, so it is computed
+    // only when the plain cell enclosure does not prove omega < 0 and g > 0 on the cell.
+    FlowState<I> s, s_end;
+    bool have_end = march.cell(h, s, s_end);
+    if (!have_end) s = fl_at(cell);
     ++r.cells;
     I gcell = g_of(s);
     I tm = V::mid(cell);
     FlowState<I> sm;
     bool have_sm = false;
     if (!(V::certainly_neg(s.omega) && V::certainly_pos(gcell))) {
-      sm = fl_at(tm);
+      if (!(have_end && march.point_at(0.5 * h, sm))) sm = fl_at(tm);
       have_sm = true;
       ++r.cells;
       I dt = cell - tm, tmp;
@@ -110,25 +326,60 @@ VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOpti
     if (V::certainly_neg(s.omega)) {
       if (V::certainly_pos(gcell)) {
         ta = tp = tb;
+        march.advance(tb);
         have_om = false;
         h = std::min(2 * h, opt.h_max);
         continue;
       }
       om_hull = have_om ? V::hull(om_hull, s.omega) : s.omega;
       have_om = true;
-      FlowState<I> sb = fl_at(V::make_point(tb));
-      ++r.cells;
+      FlowState<I> sb = have_end ? s_end : fl_at(V::make_point(tb));
+      if (!have_end) ++r.cells;
       I gb = g_of(sb);
-      ta = tb;
-      if (V::certainly_pos(gb)) {
-        tp = tb;
-        have_om = false;
-        continue;
+      if (V::certainly_pos(gb) || !V::certainly_neg(gb)) {
+        ta = tb;
+        march.advance(tb);
+        if (V::certainly_pos(gb)) {
+          tp = tb;
+          have_om = false;
+        }
+        continue;  // (not certainly negative: the root set of the w box extends past tb)
       }
-      if (!V::certainly_neg(gb)) continue;  // the root set of the w box extends past tb
+      ta = tb;
       // ---- bracket [tp, tb]: refine T ----
+      // (1) candidate T* by a safeguarded Newton iteration on the same closed form in double
+      //     (heuristic only: it picks where to look);
+      // (2) proof: one interval Newton step from the point T*: for every w of the box,
+      //     T(w) = T* - g_w(T*) / omega_w(xi) with xi between T(w) and T* inside [tp, tb], where
+      //     omega_w(xi) lies in om_hull (the hull of the proven cell enclosures, < 0), so
+      //     T(w) in (T* - g(T*) / om_hull) cap [tp, tb]: one point evaluation;
+      // (3) further interval Newton steps (multiprecision, or a bracket still wide) contract it.
       I T = V::from_bounds(tp, tb);
-      for (int it = 0; it < opt.max_newton; ++it) {
+      {
+        const IPConstants<double> cd = map_constants(c, [](const I& x) { return mid_d(x); });
+        const IPFlow<double> fd(cd, -cd.theta_reset, mid_d(w), 0.0);
+        double lo = tp, hi = tb, t = 0.5 * (tp + tb);
+        for (int it = 0; it < 64; ++it) {
+          const FlowState<double> sd = fd.at_exp(t);
+          const double g = sd.theta - cd.theta_reset;
+          if (g > 0) lo = t;
+          else hi = t;
+          double tn = t - g / sd.omega;
+          if (!(tn > lo && tn < hi)) tn = 0.5 * (lo + hi);
+          if (tn == t || !(hi > lo)) break;
+          t = tn;
+        }
+        const I ts = V::make_point(t);
+        FlowState<I> st;
+        if (!march.at_offset(ts - V::make_point(march.t()), st)) st = fl_at(ts);
+        const I N = ts - g_of(st) / om_hull;
+        ++r.cells;
+        ++r.newton_iterations;
+        I Tn;
+        if (V::intersect(N, T, Tn)) T = Tn;
+      }
+      for (int it = 0; it < opt.max_newton && (kMultiprecision<I> || V::width(T) > std::ldexp(std::max(1.0, V::hi_d(T)), -40));
+           ++it) {
         I m = V::mid(T);
         I gm = g_of(fl_at(m));
         FlowState<I> sT = fl_at(T);
@@ -153,14 +404,17 @@ VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOpti
       // hull of the cell enclosures over [tp, tb] (proven < 0) and with its centred form.
       MapJet<I> j;
       j.T = T;
-      j.at_T = fl_at(T);
+      if (!march.at_offset(T - V::make_point(march.t()), j.at_T)) j.at_T = fl_at(T);
       {
-        I tm = V::mid(T);
-        FlowState<I> smT = fl_at(tm);
-        r.cells += 2;
+        ++r.cells;
         I om = j.at_T.omega, tmp;
         if (V::intersect(om, om_hull, tmp)) om = tmp;
-        if (V::intersect(om, smT.omega + j.at_T.alpha * (T - tm), tmp)) om = tmp;
+        if (!V::is_point(w)) {  // (for a point w the plain enclosure over the thin T is as tight)
+          I tm = V::mid(T);
+          FlowState<I> smT = fl_at(tm);
+          ++r.cells;
+          if (V::intersect(om, smT.omega + j.at_T.alpha * (T - tm), tmp)) om = tmp;
+        }
         if (!V::certainly_neg(om))
           return fail(VStatus::not_verified, "internal: omega(T) not proven < 0 at T = " + V::str(T));
         j.at_T.omega = om;

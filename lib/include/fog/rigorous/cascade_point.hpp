@@ -112,9 +112,10 @@ StepJet<S> step_jet(const JetConstants<S>& jc, const S& w, const S& T) {
   return j;
 }
 
-/// Same jet from the stable formulas (preferred in interval arithmetic).
+/// Same jet from the stable formulas (preferred in interval arithmetic). With need_phi false the
+/// phase derivatives (fphi, dphi, T_phi) are not computed and left 0 (half the cost).
 template <class S>
-StepJet<S> step_jet_stable(const JetConstants<S>& jc, const S& w, const S& T) {
+StepJet<S> step_jet_stable(const JetConstants<S>& jc, const S& w, const S& T, bool need_phi = true) {
   using D = Dual<S>;
   const S one = Math<S>::from_int(1);
   D f, dT, df, th, om;
@@ -123,13 +124,17 @@ StepJet<S> step_jet_stable(const JetConstants<S>& jc, const S& w, const S& T) {
   // partial derivatives of theta at fixed T, then total derivatives with T = T0 + T_q eps
   stable_map_jet(jc.cw, D(w, one), D(T), f, dT, df, th, om);
   j.T_x = -th.d / om.v;
-  stable_map_jet(jc.cphi, D(w), D(T), f, dT, df, th, om);
-  j.T_phi = -th.d / om.v;
   stable_map_jet(jc.cw, D(w, one), D(T, j.T_x), f, dT, df, th, om);
   j.f = f.v;
   j.fx = f.d;
   j.d = df.v;
   j.dx = df.d;
+  if (!need_phi) {
+    j.T_phi = j.fphi = j.dphi = Math<S>::from_int(0);
+    return j;
+  }
+  stable_map_jet(jc.cphi, D(w), D(T), f, dT, df, th, om);
+  j.T_phi = -th.d / om.v;
   stable_map_jet(jc.cphi, D(w), D(T, j.T_phi), f, dT, df, th, om);
   j.fphi = f.d;
   j.dphi = df.d;

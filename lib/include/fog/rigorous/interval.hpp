@@ -44,6 +44,8 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -71,8 +73,20 @@ class DomainError : public std::domain_error {
 
 namespace detail {
 
-inline double pred(double x) { return std::nextafter(x, -std::numeric_limits<double>::infinity()); }
-inline double succ(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
+/// The next double above x (IEEE binary64 bit pattern; the same results as std::nextafter(x, +inf),
+/// which is a library call on the hot path of every outward rounding): +inf and NaN map to
+/// themselves, +-0 to the smallest subnormal.
+inline double succ(double x) {
+  if (!(x < std::numeric_limits<double>::infinity())) return x;  // +inf, NaN
+  if (x == 0) return std::numeric_limits<double>::denorm_min();
+  std::uint64_t u;
+  std::memcpy(&u, &x, sizeof u);
+  u = x > 0 ? u + 1 : u - 1;
+  std::memcpy(&x, &u, sizeof u);
+  return x;
+}
+/// The next double below x (std::nextafter(x, -inf)).
+inline double pred(double x) { return -succ(-x); }
 /// Below this magnitude an FMA residual may be inexact (underflow): widen instead.
 constexpr double kTiny = 0x1p-960;
 constexpr double kMax = DBL_MAX;
@@ -263,6 +277,14 @@ void sincos(const IntervalD& x, IntervalD& s, IntervalD& c);
 void sinhcosh(const IntervalD& x, IntervalD& s, IntervalD& c);
 /// sqrt; throws DomainError unless x >= 0 is certain.
 IntervalD sqrt(const IntervalD& x);
+/// exp(x) for small arguments, |x| <= 1/2 (else DomainError), by a Taylor polynomial (degree 10,
+/// 14 or 17 by the bound on |x|) evaluated by outward-rounded interval Horner plus the Lagrange
+/// remainder bound e^{1/2} |x|^(N+1) / (N+1)! (< 2^-62): no library call, 20-35 interval operations.
+/// For the incremental march of the verified step (offsets inside a time cell).
+IntervalD exp_small(const IntervalD& x);
+/// sin and cos for |x| <= 1/2 (else DomainError), the same way (polynomials up to x^9 / x^13 / x^17
+/// for sin, one degree more for cos, remainder |x|^(n+1) / (n+1)! beyond the last term).
+void sincos_small(const IntervalD& x, IntervalD& s, IntervalD& c);
 /// Encloses the exact real number of a Value (decimal text / multiple of pi / quotient).
 IntervalD enclose_d(const Value& v);
 /// [pi_lo, pi_hi] at 53 bits (cached).
