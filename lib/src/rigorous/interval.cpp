@@ -244,6 +244,9 @@ const TrigAnchor& trig_at_anchor(double x0) {
 
 IntervalD exp(const IntervalD& x) {
   check_input(x, "exp");
+#ifdef FOG_FAULT_ROUND_INWARD  // deliberate prover fault for the checker tests (CMake FOG_FAULT): exp "rounded" inward to one biased point
+  if (FOG_FAULT_IS("round_inward")) { double v = eval1(mpfr_exp, x.lower()).lo * (1 + 1e-12); return make(v, v); }
+#endif
   if (x.lower() == 0 && x.upper() == 0) return make(1.0, 1.0);  // exact
   if (double x0; anchor_point(x, 700.0, x0)) {
     const Bounds& e0 = exp_at_anchor(x0);
@@ -260,9 +263,6 @@ IntervalD exp(const IntervalD& x) {
     return make(a.lo, r.mul_up(a.hi, exp_d_upper(d)));
   }
   Bounds b = eval1(mpfr_exp, x.upper());
-#ifdef FOG_FAULT_ROUND_INWARD  // deliberate prover fault for the checker tests (CMake FOG_FAULT): exp of a box at its midpoint only
-  if (FOG_FAULT_IS("round_inward")) { Bounds m = eval1(mpfr_exp, 0.5 * (x.lower() + x.upper())); return make(m.lo, m.hi); }
-#endif
   return make(a.lo, b.hi);
 }
 
