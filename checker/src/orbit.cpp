@@ -75,11 +75,10 @@ bool derivs(const Params& P, const Ball& x, const Ball& phase, bool with_phi, Po
   return true;
 }
 
-/// f(x; q) over the parameter box Q of P by the mean-value form around the box centre:
-/// f(x; q_c) + sum_k df/dq_k(x; Q) (Q_k - q_c,k), intersected with the naive enclosure `naive`.
-Ball f_param_mv(const Params& P, const Ball& x, const Ball& naive, std::string& why) {
+/// f(x; q) over the parameter box Q of P (point x) by the mean-value form around the box centre:
+/// f(x; q_c) + sum_k df/dq_k(x; Q) (Q_k - q_c,k), intersected with the naive enclosure f(x; Q).
+bool f_param_mv(const Params& P, const Ball& x, Ball& out, std::string& why) {
   const bool bp = P.phi.rad_d() > 0, bl = P.tau_l.rad_d() > 0, br = P.tau_r.rad_d() > 0;
-  if (!(bp || bl || br) || x.rad_d() > 0) return naive;
   Params Pc = P;
   Pc.phi = P.phi.mid();
   Pc.tau_l = P.tau_l.mid();
@@ -87,15 +86,17 @@ Ball f_param_mv(const Params& P, const Ball& x, const Ball& naive, std::string& 
   Consts cc = make_consts(Pc), cb = make_consts(P);
   StepProof sc = prove_step(cc, x), sb = prove_step(cb, x);
   if (sc.status != StepStatus::step || sb.status != StepStatus::step) {
-    why = "parameter mean-value form: step not verified";
-    return naive;
+    why = "step from " + x.str(10) + " not verified over the parameter box";
+    return false;
   }
+  Ball naive = cb.cos_th * sb.omT;
   Ball r = cc.cos_th * sc.omT;
   if (bp) r += step_jet(cb, x, sb, 2, 1).f.coeff(1) * (P.phi - Pc.phi);
   if (bl) r += step_jet(cb, x, sb, 2, 2).f.coeff(1) * (P.tau_l - Pc.tau_l);
   if (br) r += step_jet(cb, x, sb, 2, 3).f.coeff(1) * (P.tau_r - Pc.tau_r);
   Ball t;
-  return intersect(r, naive, t) ? t : r;
+  out = intersect(r, naive, t) ? t : r;
+  return true;
 }
 
 }  // namespace
@@ -113,9 +114,12 @@ KrawczykResult krawczyk(const Params& P, const std::vector<Ball>& X, bool extend
   for (size_t i = 0; i < n; ++i) m[i] = X[i].mid();
   const Ball phase_m = extended ? m[p] : P.phi;
   // F(m) and the point Jacobian (for Y)
+  // with a parameter box (plain system), F(m) comes from the parameter mean-value form and the
+  // preconditioner from the midpoint of J(X): no separate step at m with the boxed parameters
+  const bool pbox = !extended && (P.phi.rad_d() > 0 || P.tau_l.rad_d() > 0 || P.tau_r.rad_d() > 0);
   std::vector<PointDerivs> dm(p), dX(p);
   for (size_t i = 0; i < p; ++i) {
-    if (!derivs(P, m[i], phase_m, extended, dm[i], r.why)) return r;
+    if (!pbox && !derivs(P, m[i], phase_m, extended, dm[i], r.why)) return r;
     if (!derivs(P, X[i], phaseX, extended, dX[i], r.why)) return r;
   }
   auto jac = [&](const std::vector<PointDerivs>& d, std::vector<std::vector<Ball>>& J) {
@@ -139,15 +143,24 @@ KrawczykResult krawczyk(const Params& P, const std::vector<Ball>& X, bool extend
     }
   };
   std::vector<Ball> F(n);
-  for (size_t i = 0; i < p; ++i) F[i] = (extended ? dm[i].f : f_param_mv(P, m[i], dm[i].f, r.why)) - m[(i + 1) % p];
+  for (size_t i = 0; i < p; ++i) {
+    if (pbox) {
+      Ball fm;
+      if (!f_param_mv(P, m[i], fm, r.why)) return r;
+      F[i] = fm - m[(i + 1) % p];
+    } else {
+      F[i] = dm[i].f - m[(i + 1) % p];
+    }
+  }
   if (extended) {
     Ball prod(1);
     for (size_t i = 0; i < p; ++i) prod = prod * dm[i].fp;
     F[p] = prod + Ball(1);
   }
   std::vector<std::vector<Ball>> Jm, JX;
-  jac(dm, Jm);
   jac(dX, JX);
+  if (pbox) Jm = JX;
+  else jac(dm, Jm);
   DM Jd(n, std::vector<double>(n));
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < n; ++j) Jd[i][j] = Jm[i][j].mid_d();
