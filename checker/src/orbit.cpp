@@ -77,7 +77,7 @@ bool derivs(const Params& P, const Ball& x, const Ball& phase, bool with_phi, Po
 
 /// f(x; q) over the parameter box Q of P (point x) by the mean-value form around the box centre:
 /// f(x; q_c) + sum_k df/dq_k(x; Q) (Q_k - q_c,k), intersected with the naive enclosure f(x; Q).
-bool f_param_mv(const Params& P, const Ball& x, Ball& out, std::string& why) {
+bool f_param_mv(const Params& P, const Ball& x, Ball& out, Ball& fx_out, std::string& why) {
   const bool bp = P.phi.rad_d() > 0, bl = P.tau_l.rad_d() > 0, br = P.tau_r.rad_d() > 0;
   Params Pc = P;
   Pc.phi = P.phi.mid();
@@ -90,6 +90,7 @@ bool f_param_mv(const Params& P, const Ball& x, Ball& out, std::string& why) {
     return false;
   }
   Ball naive = cb.cos_th * sb.omT;
+  fx_out = step_jet(cb, x, sb, 2).fp.coeff(0);  // f'(x) over the parameter box
   Ball r = cc.cos_th * sc.omT;
   if (bp) r += step_jet(cb, x, sb, 2, 1).f.coeff(1) * (P.phi - Pc.phi);
   if (bl) r += step_jet(cb, x, sb, 2, 2).f.coeff(1) * (P.tau_l - Pc.tau_l);
@@ -143,15 +144,23 @@ KrawczykResult krawczyk(const Params& P, const std::vector<Ball>& X, bool extend
     }
   };
   std::vector<Ball> F(n);
+  std::vector<Ball> fx_m(p);
   for (size_t i = 0; i < p; ++i) {
     if (pbox) {
       Ball fm;
-      if (!f_param_mv(P, m[i], fm, r.why)) return r;
+      if (!f_param_mv(P, m[i], fm, fx_m[i], r.why)) return r;
       F[i] = fm - m[(i + 1) % p];
     } else {
       F[i] = dm[i].f - m[(i + 1) % p];
+      fx_m[i] = dm[i].fx;
     }
   }
+  // centred form of the Jacobian's diagonal: f'(X) in f'(m) + f''(X) (X - m)
+  if (!extended)
+    for (size_t i = 0; i < p; ++i) {
+      Ball cf = fx_m[i] + dX[i].fxx * (X[i] - m[i]), t;
+      if (intersect(cf, dX[i].fx, t)) dX[i].fx = dX[i].fp = t;
+    }
   if (extended) {
     Ball prod(1);
     for (size_t i = 0; i < p; ++i) prod = prod * dm[i].fp;
