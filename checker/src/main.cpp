@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -20,11 +21,65 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model.hpp"
 #include "report.hpp"
 
 namespace {
 
 using namespace fogcheck;
+
+/// The checker's own closed-form flow against (a) the ODE itself: theta'' - k^2 theta - Gamma(t)
+/// must contain 0, with theta'' from the power series in t, and (b) a classical RK4 integration
+/// (double, step 1e-4) of theta'' = k^2 theta + Gamma(t) from the same start. Exit 0 = pass.
+int self_test() {
+  json pj = {{"g", "9.8"}, {"l", "0.6"}, {"m", "70"}, {"theta_reset", "-0.1"}, {"f1", "1"}, {"f2", "1"},
+             {"tau_l", "5"}, {"tau_r", "35"}, {"phi", "-pi/2"}, {"hip_rule", "twice_step"}, {"clock", "per_step"}};
+  int bad = 0;
+  for (const char* ph : {"-pi/2", "-1.37", "0.3"}) {
+    pj["phi"] = ph;
+    Params P = params_from_json(pj, true);
+    Consts c = make_consts(P);
+    for (double w : {-0.42, -0.8, -1.5}) {
+      // (a) ODE residual at a few times (series in t: theta_2 = theta''/2)
+      for (double t : {0.0, 0.3, 0.9}) {
+        Ser T(Ball::exact_d(t), 3);
+        T.set_coeff(1, Ball(1));
+        FlowSer F = flow(c, Ser(Ball::exact_d(w), 3), Ser(c.phi, 3), T);
+        Ball s1, c1, s2, c2;
+        sin_cos(c.W1 * Ball::exact_d(t) + c.phi, s1, c1);
+        sin_cos(c.W2 * Ball::exact_d(t), s2, c2);
+        Ball gamma = c.A * (s1 + Ball(1)) - c.B * (s2 + Ball(1));
+        Ball res = Ball(2) * F.theta.coeff(2) - c.k2 * F.theta.coeff(0) - gamma;
+        Ball res2 = F.theta.coeff(1) - F.omega.coeff(0);  // theta' = omega
+        if (!res.has_zero() || !res2.has_zero()) {
+          std::printf("self-test: ODE residual does not contain 0 at phi=%s w=%g t=%g\n", ph, w, t);
+          ++bad;
+        }
+      }
+      // (b) RK4 in double
+      const double k2 = c.k2.mid_d(), A = c.A.mid_d(), B = c.B.mid_d(), W1 = c.W1.mid_d(), W2 = c.W2.mid_d(), phi = c.phi.mid_d();
+      auto acc = [&](double t, double th) { return k2 * th + A * (std::sin(W1 * t + phi) + 1) - B * (std::sin(W2 * t) + 1); };
+      double th = c.theta0.mid_d(), om = w, t = 0, h = 1e-4;
+      for (int i = 0; i < 8000; ++i) {
+        double k1t = om, k1o = acc(t, th);
+        double k2t = om + 0.5 * h * k1o, k2o = acc(t + 0.5 * h, th + 0.5 * h * k1t);
+        double k3t = om + 0.5 * h * k2o, k3o = acc(t + 0.5 * h, th + 0.5 * h * k2t);
+        double k4t = om + h * k3o, k4o = acc(t + h, th + h * k3t);
+        th += h / 6 * (k1t + 2 * k2t + 2 * k3t + k4t);
+        om += h / 6 * (k1o + 2 * k2o + 2 * k3o + k4o);
+        t += h;
+      }
+      FlowAt F = flow_at(c, Ball::exact_d(w), Ball::exact_d(t));
+      double e1 = std::fabs(F.theta.mid_d() - th), e2 = std::fabs(F.omega.mid_d() - om);
+      if (!(e1 < 1e-8 * (1 + std::fabs(th)) && e2 < 1e-8 * (1 + std::fabs(om)))) {
+        std::printf("self-test: closed form vs RK4 at phi=%s w=%g t=%g: |dtheta| %.3g |domega| %.3g\n", ph, w, t, e1, e2);
+        ++bad;
+      }
+    }
+  }
+  std::printf("self-test: %s (closed-form flow: ODE residual in Arb, RK4 comparison; %d failure(s))\n", bad ? "FAILED" : "passed", bad);
+  return bad ? 1 : 0;
+}
 
 int check_file(const std::string& path) {
   std::ifstream in(path);
@@ -80,7 +135,9 @@ int main(int argc, char** argv) {
                "Exit 0: everything confirmed; 1: something not confirmed; 2: malformed input."};
   std::vector<std::string> files;
   long bits = 128;
-  app.add_option("certificates", files, "certificate files (JSON; prove-regions CSV)")->required();
+  bool selftest = false;
+  app.add_option("certificates", files, "certificate files (JSON; prove-regions CSV)");
+  app.add_flag("--self-test", selftest, "check the closed-form flow against the ODE (Arb) and an RK4 integration, then exit");
   app.add_option("--precision", bits, "Arb working precision in bits, 64..1024")->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -95,6 +152,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   prec() = bits;
+  if (selftest) return self_test();
+  if (files.empty()) {
+    std::fprintf(stderr, "fog-check: error: no certificate given (see --help)\n");
+    return 2;
+  }
   int rc = 0;
   for (const auto& f : files) {
     int one;

@@ -7,6 +7,8 @@
 add_test(NAME fogcheck_independence
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/independence.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(fogcheck_independence PROPERTIES LABELS "unit;proof")
+add_test(NAME fogcheck_self_test COMMAND ${CMAKE_BINARY_DIR}/bin/fog-check --self-test)
+set_tests_properties(fogcheck_self_test PROPERTIES LABELS unit)
 add_test(NAME fogcheck_tamper COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tamper.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(fogcheck_tamper PROPERTIES LABELS proof TIMEOUT 300)
 add_test(NAME fogcheck_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fault-build ${CMAKE_BINARY_DIR}/bin)
