@@ -25,8 +25,8 @@ fi
 # 3. symbols
 command -v nm > /dev/null || fail "nm not found"
 syms=$(nm -C "$BIN/fog-check" 2>/dev/null) || fail "nm failed on $BIN/fog-check"
-echo "$syms" | grep -q 'fogcheck::' || fail "no fogcheck:: symbols: is the binary stripped? (test would be vacuous)"
 bad=$(echo "$syms" | grep -E '(^|[^a-z_])fog::' | head -5)
 [ -z "$bad" ] || fail "fog:: symbols in fog-check:
 $bad"
+echo "$syms" | grep -q 'fogcheck::' || fail "no fogcheck:: symbols: is the binary stripped? (test would be vacuous)"
 echo "independent: no fog/ include, no fog_* link, no fog:: symbol ($(echo "$syms" | grep -c 'fogcheck::') fogcheck:: symbols)"
