@@ -100,27 +100,39 @@ void check_step(const json& j, Report& r) {
   }
   for (auto it = enc.begin(); it != enc.end(); ++it)
     if (!claims.count(it.key())) r.fail("enclosures." + it.key(), box, "not a claim of a " + verdict + " step (cannot re-prove it)");
-  // prove over the whole stated domain D, refining until every claim contains the checker's enclosure
-  std::string last_why;
-  for (int N = 1; N <= 256; N *= 4) {
-    std::vector<Ball> P_ = pieces_of(D, N);
-    std::map<std::string, Ball> mine;
-    std::map<std::string, std::vector<Ball>> parts;  // containment is tested per piece (no ball hull rounding)
-    bool all = true, contradiction = false;
-    std::string why;
-    for (const Ball& piece : P_) {
-      StepBox s = step_box(c, piece, true);
-      if (s.status != (want_step ? StepStatus::step : StepStatus::freeze)) {
-        all = false;
-        if (s.status != StepStatus::undecided) {
-          contradiction = true;
-          why = "proven to " + std::string(s.status == StepStatus::step ? "step" : "freeze") + " for w in " + piece.str(17);
-        } else {
-          why = "undecided for w in " + piece.str(17) + ": " + s.why;
-        }
-        break;
+  // prove over the whole stated domain D: pieces (a cover of D) are refined adaptively where the step
+  // is undecided or a claim does not contain the piece's enclosure (an interval contains the hull of
+  // the pieces' enclosures iff it contains every one of them)
+  const StepStatus want = want_step ? StepStatus::step : StepStatus::freeze;
+  std::vector<Ball> stack = pieces_of(D, 4);
+  std::reverse(stack.begin(), stack.end());
+  std::map<std::string, Ball> mine;
+  std::map<std::string, bool> held;
+  for (auto& kv : claims) held[kv.first] = true;
+  const double min_rad = std::max(1e-300, D.ball().rad_d() / 4096);
+  int pieces = 0;
+  std::string unsure;
+  while (!stack.empty()) {
+    Ball piece = stack.back();
+    stack.pop_back();
+    if (++pieces > 20000) {
+      unsure = "piece limit reached";
+      break;
+    }
+    StepBox s = step_box(c, piece, true);
+    bool split = false;
+    if (s.status != want) {
+      if (s.status != StepStatus::undecided) {
+        r.fail("verdict", box, "stated " + verdict + " but proven to " + std::string(s.status == StepStatus::step ? "step" : "freeze") +
+                                   " for w in " + piece.str(17));
+        check_stated_checks(j, {"first_crossing", "freeze"}, {}, r);
+        return;
       }
-      std::map<std::string, Ball> v;
+      split = true;
+      unsure = "undecided for w in " + piece.str(17) + ": " + s.why;
+    }
+    std::map<std::string, Ball> v;
+    if (!split) {
       if (want_step) {
         v["T"] = s.T;
         v["f"] = s.f;
@@ -129,45 +141,54 @@ void check_step(const json& j, Report& r) {
       } else {
         v["t_freeze_window"] = s.t_freeze;
       }
-      for (auto& kv : v) {
-        mine[kv.first] = mine.count(kv.first) ? union_of(mine[kv.first], kv.second) : kv.second;
-        parts[kv.first].push_back(kv.second);
-      }
+      for (auto& kv : claims)
+        for (auto& I : kv.second)
+          if (!I.contains(v[kv.first])) split = true;
     }
-    if (contradiction) {
-      r.fail("verdict", box, "stated " + verdict + " but " + why);
+    if (split && piece.rad_d() > min_rad) {
+      arf_t lo, hi;
+      arf_init(lo);
+      arf_init(hi);
+      arb_get_lbound_arf(lo, piece.get(), prec());
+      arb_get_ubound_arf(hi, piece.get(), prec());
+      Ball m = piece.mid();
+      stack.push_back(union_of(m, Ball::exact(hi)));
+      stack.push_back(union_of(Ball::exact(lo), m));
+      arf_clear(lo);
+      arf_clear(hi);
+      continue;
+    }
+    if (v.empty()) {  // undecided at the finest resolution
+      r.fail("verdict", box, "stated " + verdict + " not re-proven: " + unsure);
       check_stated_checks(j, {"first_crossing", "freeze"}, {}, r);
       return;
     }
-    if (!all) {
-      last_why = why;
-      continue;
-    }
-    auto inside = [&](const Interval& I, const std::string& nm) {
-      for (const Ball& b : parts[nm])
-        if (!I.contains(b)) return false;
-      return true;
-    };
-    bool contained = true;
-    for (auto& kv : claims)
-      for (auto& I : kv.second) contained = contained && inside(I, kv.first);
-    if (contained || N == 256) {
-      std::vector<std::string> conf;
-      if (contained) conf.push_back(want_step ? "first_crossing" : "freeze");
-      check_stated_checks(j, {"first_crossing", "freeze"}, conf, r);
-      r.pass("verdict", std::string(want_step ? "a unique first heel strike with omega < 0 before it" : "a freeze (omega reaches 0 while theta > theta_reset)") +
-                            " for every w in the stated domain (" + std::to_string(N) + " piece(s))");
-      for (auto& kv : claims)
-        for (size_t i = 0; i < kv.second.size(); ++i) {
-          std::string nm = (i == 0 ? "enclosures." : "enclosures_full_precision.") + kv.first;
-          if (inside(kv.second[i], kv.first)) r.pass(nm, kv.second[i].str() + " contains the checker's " + mine[kv.first].str(17));
-          else r.fail(nm, box, "stated " + kv.second[i].str() + " does not contain the checker's enclosure " + mine[kv.first].str(17));
-        }
-      return;
+    for (auto& kv : v) {
+      mine[kv.first] = mine.count(kv.first) ? union_of(mine[kv.first], kv.second) : kv.second;
+      for (auto& I : claims[kv.first])
+        if (!I.contains(kv.second)) held[kv.first] = false;
     }
   }
-  r.fail("verdict", box, "stated " + verdict + " not re-proven: " + last_why);
-  check_stated_checks(j, {"first_crossing", "freeze"}, {}, r);
+  if (!stack.empty()) {
+    r.fail("verdict", box, "stated " + verdict + " not re-proven: " + unsure);
+    check_stated_checks(j, {"first_crossing", "freeze"}, {}, r);
+    return;
+  }
+  bool all_held = true;
+  for (auto& kv : held) all_held = all_held && kv.second;
+  std::vector<std::string> conf;
+  if (all_held) conf.push_back(want_step ? "first_crossing" : "freeze");
+  check_stated_checks(j, {"first_crossing", "freeze"}, conf, r);
+  r.pass("verdict", std::string(want_step ? "a unique first heel strike with omega < 0 before it" : "a freeze (omega reaches 0 while theta > theta_reset)") +
+                        " for every w in the stated domain (" + std::to_string(pieces) + " piece(s))");
+  for (auto& kv : claims)
+    for (size_t i = 0; i < kv.second.size(); ++i) {
+      std::string nm = (i == 0 ? "enclosures." : "enclosures_full_precision.") + kv.first;
+      // per piece (no ball-hull rounding): held[] is per name over all its stated intervals
+      bool ok = held[kv.first] || kv.second[i].contains(mine[kv.first]);
+      if (ok && held[kv.first]) r.pass(nm, kv.second[i].str() + " contains the checker's " + mine[kv.first].str(17));
+      else r.fail(nm, box, "stated " + kv.second[i].str() + " does not contain the checker's enclosure " + mine[kv.first].str(17));
+    }
 }
 
 // ======================================================================== periodic orbit

@@ -387,6 +387,26 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
         Ball th = theta_cell(c, W, sub, omsub), tmp;
         if (intersect(th, fsub.theta, tmp)) th = tmp;
         if (!(th - c.theta_reset).pos()) break;
+        // tighten the window of the first zero of omega: the smallest probe with omega > 0 (bisection on
+        // [tA, ts]), and omega < 0 proven on [tA, t'] for the largest t' found by bisection
+        {
+          double lo = tA, hi = ts;
+          for (int it = 0; it < 40 && hi - lo > 1e-12; ++it) {
+            double mid = 0.5 * (lo + hi);
+            if (flow_at(c, W, Ball::exact_d(mid)).omega.pos()) hi = mid;
+            else lo = mid;
+          }
+          ts = hi;
+          double a = tA, b = ts;
+          for (int it = 0; it < 40 && b - a > 1e-12; ++it) {
+            double mid = 0.5 * (a + b);
+            if (omega_cell(c, W, cell_ball(tA, mid)).neg()) a = mid;  // omega < 0 on [tA, mid]
+            else b = mid;
+          }
+          tA = a;
+          sub = cell_ball(tA, ts);
+          fsub = flow_at(c, W, sub);
+        }
         // the first zero of omega: interval Newton on omega over [tA, ts] when alpha > 0 there
         Ball Z = sub;
         if (fsub.alpha.pos()) {
