@@ -101,7 +101,7 @@ IPConstants<double> centre_constants(const IPParams& P, const Config& cfg, const
 // ---------------------------------------------------------------------------------------------
 // numerical (untrusted) probes at a parameter point
 
-DStep dstep_fast(const IPConstants<double>& c, double w) { return proofs::dstep(c, w, 30.0, 0.005); }
+DStep dstep_fast(const IPConstants<double>& c, double w) { return proofs::dstep(c, w, 30.0, 0.02); }
 
 struct Probe {
   std::string label;  ///< "freeze", "pQ" (periodic, least period Q), "chaos"; plus "+p3" if f^3 roots of period 3

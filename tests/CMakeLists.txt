@@ -11,6 +11,11 @@ foreach(src ${FOG_TESTS})
                                              FOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endforeach()
+# Long random containment (>= 1e5 checks x FOG_TEST_MULTIPLIER; label "long"; a DISABLED_ test in
+# test_verified_step so that the unit run skips it)
+add_test(NAME long_containment COMMAND test_verified_step --gtest_also_run_disabled_tests
+         --gtest_filter=*DISABLED_LongRandomContainment*)
+set_tests_properties(long_containment PROPERTIES LABELS long TIMEOUT 3600)
 # Script-driven tests (CLI exit codes, checkpoint/resume, ...): tests/cli/*.sh
 file(GLOB FOG_SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(sh ${FOG_SCRIPT_TESTS})

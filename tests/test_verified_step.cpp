@@ -214,6 +214,60 @@ TEST_F(VerifiedStepTest, RandomBoxesContainReference) {
   EXPECT_EQ(verified, n);
 }
 
+// LONG (CTest label "long", run by long_containment; DISABLED_ keeps it out of the unit run):
+// >= 10^5 random containment checks x FOG_TEST_MULTIPLIER against the 320-bit reference of this
+// file: (a) 98,000 flow checks, the closed-form flow enclosures (IPFlow::at_exp and IPFlow::at over
+// random w / t / tau_l / phi boxes) must contain the reference theta and omega at random points of
+// the boxes; (b) 2,000 step checks, T, f, f', T' of verified_step at 500 random walking speeds
+// must contain the reference values.
+TEST_F(VerifiedStepTest, DISABLED_LongRandomContainment) {
+  std::mt19937_64 rng(99991);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double phi0 = fog::Value("-pi/2").approx();
+  const int m = multiplier();
+  long checks = 0;
+  for (int i = 0; i < 24500 * m; ++i) {
+    const double wc = -1.3 + 1.0 * u(rng), tc = 1.0 * u(rng);
+    const double rw = std::pow(10.0, -12 + 8 * u(rng)), rt = std::pow(10.0, -12 + 9 * u(rng));
+    const double rtl = (i % 3 == 0) ? std::pow(10.0, -10 + 6 * u(rng)) : 0.0;
+    const double rp = (i % 3 == 1) ? std::pow(10.0, -10 + 6 * u(rng)) : 0.0;
+    fog::IPRaw<IntervalD> raw = fog::ip_raw<IntervalD>(fog::IPParams{});
+    if (rtl > 0) raw.tau_l = VD::from_bounds(5 - rtl, 5 + rtl);
+    if (rp > 0) raw.phi = VD::from_bounds(phi0 - rp, phi0 + rp);
+    const auto c = fog::ip_constants(raw);
+    const IntervalD W = VD::from_bounds(wc - rw, wc + rw), T = VD::from_bounds(std::max(0.0, tc - rt), tc + rt);
+    const fog::IPFlow<IntervalD> fl(c, -c.theta_reset, W, IntervalD(0));
+    const fog::FlowState<IntervalD> se = fl.at_exp(T), sc = fl.at(T);
+    for (int k = 0; k < 2; ++k) {
+      R w = R(W.lower()) + (R(W.upper()) - R(W.lower())) * u(rng);
+      R t = R(T.lower()) + (R(T.upper()) - R(T.lower())) * u(rng);
+      R tau = rtl > 0 ? R(5 - rtl) + R(2 * rtl) * u(rng) : R(5);
+      R phi = rp > 0 ? R(phi0 - rp) + R(2 * rp) * u(rng) : R(-mp_pi() / 2);
+      Ref ref(tau, phi);
+      Ref::Flow rf(ref, w);
+      const R th = rf.theta(t), om = rf.omega(t);
+      ASSERT_TRUE(in(th, se.theta) && in(th, sc.theta)) << "theta, box " << i << ": " << VD::str(se.theta);
+      ASSERT_TRUE(in(om, se.omega) && in(om, sc.omega)) << "omega, box " << i << ": " << VD::str(se.omega);
+      checks += 2;
+    }
+  }
+  for (int i = 0; i < 500 * m; ++i) {
+    const double w = -1.2 + 0.75 * u(rng);
+    auto r = fr::verified_step<IntervalD>(fog::ip_constants<IntervalD>(fog::IPParams{}), IntervalD(w));
+    if (r.status != VStatus::verified) continue;  // (near the freezing boundary)
+    Ref ref(R(5), R(-mp_pi() / 2));
+    RefJet j = ref_jet(ref, R(w));
+    ASSERT_EQ(j.s.kind, RefStep::step) << fr::hex(w);
+    ASSERT_TRUE(in(j.s.T, r.T)) << "T at w = " << fr::hex(w) << ": " << VD::str(r.T);
+    ASSERT_TRUE(in(j.s.f, r.f)) << "f at w = " << fr::hex(w) << ": " << VD::str(r.f);
+    ASSERT_TRUE(in(j.df, r.df_dw)) << "f' at w = " << fr::hex(w) << ": " << VD::str(r.df_dw);
+    ASSERT_TRUE(in(j.dT, r.dT_dw)) << "T' at w = " << fr::hex(w) << ": " << VD::str(r.dT_dw);
+    checks += 4;
+  }
+  EXPECT_GE(checks, 100000L * m - 2000L * m);  // (a few steps may be undecided near the freezing boundary)
+  std::printf("long containment: %ld checks\n", checks);
+}
+
 TEST_F(VerifiedStepTest, PointEnclosuresAreTightInDouble) {
   auto c = fog::ip_constants<IntervalD>(fog::IPParams{});
   for (double w : {-0.42, -0.433, -1.0}) {

@@ -1,5 +1,5 @@
 // proofs/common/guess_search.hpp -- NON-RIGOROUS double-precision helpers of the proof programs:
-// a first-crossing step map written here (the proofs do not link fog_explore), orbit iteration,
+// the model's double step map (fog::step, in fog_model: the proofs do not link fog_explore), orbit iteration,
 // a periodic-orbit guess and the critical points of f. Their output is only ever used as a
 // guess that the interval code then proves or rejects; nothing here is trusted.
 #pragma once
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fog/ip_model.hpp"
+#include "fog/step_map.hpp"
 
 namespace fog::proofs {
 
@@ -19,30 +20,20 @@ struct DStep {
   double T = 0, f = 0, df = 0;
 };
 
-/// First t > 0 with theta = theta_reset while omega < 0 (grid h, then bisection); untrusted.
-inline DStep dstep(const IPConstants<double>& c, double w, double t_max = 30.0, double h = 0.002) {
+/// One double step of the model's map (fog::step, fog_model: first crossing by the grid march with
+/// cells split at the maxima of omega); untrusted. h: the march's cell width.
+inline DStep dstep(const IPConstants<double>& c, double w, double t_max = 30.0, double h = 0.02) {
   DStep r;
   if (!(std::isfinite(w) && w < 0)) return r;
-  IPFlow<double> fl(c, -c.theta_reset, w, 0.0);
-  double t = 0;
-  while (t < t_max) {
-    FlowState<double> s = fl.at(t + h);
-    if (s.omega >= 0 && s.theta > c.theta_reset) return r;  // freeze (omega reached 0 first)
-    if (s.theta <= c.theta_reset) {
-      double a = t, b = t + h;
-      for (int k = 0; k < 80 && b - a > 1e-17; ++k) {
-        double m = 0.5 * (a + b);
-        if (fl.at(m).theta > c.theta_reset) a = m; else b = m;
-      }
-      MapJet<double> j = ip_map_jet(c, w, 0.5 * (a + b));
-      r.ok = true;
-      r.T = j.T;
-      r.f = j.f;
-      r.df = j.df_dw;
-      return r;
-    }
-    t += h;
-  }
+  StepOptions o;
+  o.t_max = t_max;
+  o.h = h;
+  const StepResult s = step(c, w, o);
+  if (s.status != StepStatus::step) return r;
+  r.ok = true;
+  r.T = s.T;
+  r.f = s.w_next;
+  r.df = s.df_dw;
   return r;
 }
 

@@ -45,18 +45,34 @@ BipedConstants<S> biped_constants(const BipedParams& p) {
   return c;
 }
 
+static_assert(sizeof(BipedConstants<double>) == sizeof(IPConstants<double>) + 3 * sizeof(double) + 2 * sizeof(int),
+              "BipedConstants gained a field: extend map_biped_constants");
+
+/// BipedConstants<T> with every scalar field fn(field) (the one place listing the fields).
+template <class S, class Fn>
+auto map_biped_constants(const BipedConstants<S>& c, Fn fn) -> BipedConstants<decltype(fn(c.g))> {
+  BipedConstants<decltype(fn(c.g))> d;
+  d.ip = map_constants(c.ip, fn);
+  d.g = fn(c.g);
+  d.l = fn(c.l);
+  d.omega2_0 = fn(c.omega2_0);
+  d.swing = c.swing;
+  d.hip_rule = c.hip_rule;
+  return d;
+}
+
 /// Swing-leg angle w.r.t. the vertical.
 template <class S>
 S biped_swing_inertial(const BipedConstants<S>& c, const BipedState<S>& x) {
   return c.swing == SwingAngle::inertial ? x[1] : S(x[0] + x[1]);
 }
 
-/// Vector field at clock time t (t measured on the forcing clock).
+/// Vector field with the forcing value Gamma = Gamma(t) given (callers that march the forcing).
 template <class S>
-BipedState<S> biped_field(const BipedConstants<S>& c, const S& t, const BipedState<S>& x) {
+BipedState<S> biped_field_forced(const BipedConstants<S>& c, const S& Gamma, const BipedState<S>& x) {
   S psi = biped_swing_inertial(c, x);
   S psi_dd = -(c.g - c.l * x[2] * x[2]) * psi / c.l;
-  S om1_d = c.ip.k2 * x[0] + ip_forcing(c.ip, t);
+  S om1_d = c.ip.k2 * x[0] + Gamma;
   BipedState<S> d;
   d[0] = x[2];
   d[1] = x[3];
@@ -64,6 +80,12 @@ BipedState<S> biped_field(const BipedConstants<S>& c, const S& t, const BipedSta
   // inertial: theta2'' = psi''; relative: theta2 = psi - theta1, so theta2'' = psi'' - theta1''
   d[3] = c.swing == SwingAngle::inertial ? psi_dd : S(psi_dd - om1_d);
   return d;
+}
+
+/// Vector field at clock time t (t measured on the forcing clock).
+template <class S>
+BipedState<S> biped_field(const BipedConstants<S>& c, const S& t, const BipedState<S>& x) {
+  return biped_field_forced(c, ip_forcing(c.ip, t), x);
 }
 
 /// Heel-strike function g_reset: a heel strike is a crossing from > 0 to <= 0 with theta1 < 0.

@@ -116,27 +116,7 @@ struct IPBvpSpec {
   double T = 0.5;         ///< second boundary time, s (the forcing clock is 0 at t = 0)
 };
 
-/// Closed-form solution, generic in S (double, intervals): omega0, omega(T), |omega0| - |omega(T)|.
-template <class S>
-struct IPBvpClosed {
-  S omega0, omegaT, speed_diff, sinh_kT;
-};
-
-template <class S>
-IPBvpClosed<S> ip_bvp_closed_form(const IPConstants<S>& c, const S& theta0, const S& theta_T, const S& T) {
-  using M = Math<S>;
-  S zero = M::from_int(0);
-  IPFlow<S> free_flow(c, theta0, zero, zero);  // omega0 = 0
-  FlowState<S> s = free_flow.at(T);
-  S dth, dom;
-  IPFlow<S>::d_omega0(c, s, dth, dom);  // (sinh(kT)/k, cosh(kT)): the flow is affine in omega0
-  IPBvpClosed<S> r;
-  r.sinh_kT = s.sh;
-  r.omega0 = (theta_T - s.theta) / dth;
-  r.omegaT = s.omega + r.omega0 * dom;
-  r.speed_diff = M::abs(r.omega0) - M::abs(r.omegaT);
-  return r;
-}
+// (the closed form ip_bvp_closed_form, generic in S, is model code: fog/ip_model.hpp)
 
 struct IPBvpResult {
   BvpStatus status = BvpStatus::no_solution;

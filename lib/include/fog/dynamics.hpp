@@ -31,7 +31,7 @@
 namespace fog::dyn {
 
 /// The step map with per-parameter tables: the first-crossing search of fog::step (one
-/// implementation, lib/src/explore/first_crossing.hpp: march cells of width h, split a cell at
+/// implementation, lib/src/model/first_crossing.hpp: march cells of width h, split a cell at
 /// an interior maximum of omega, bracketed Newton polish), with the w-independent parts of the
 /// closed-form flow at the cell ends (cosh, sinh of k t_i and the particular solution p, p',
 /// p'', p''' at t_i) computed once per parameter set, each directly with libm (no

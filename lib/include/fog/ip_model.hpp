@@ -114,11 +114,16 @@ IPConstants<T> lift_constants(const IPConstants<S>& c) {
 }
 
 /// Value of the forcing Gamma(t) = A (sin(W1 t + phi) + 1) - B (sin(W2 t) + 1) at clock time t.
+/// The same from s1 = sin(W1 t + phi), s2 = sin(W2 t) (for callers that march the rotations).
+template <class S>
+S ip_forcing_from(const IPConstants<S>& c, const S& s1, const S& s2) {
+  const S one = Math<S>::from_int(1);
+  return c.A * (s1 + one) - c.B * (s2 + one);
+}
 template <class S>
 S ip_forcing(const IPConstants<S>& c, const S& t) {
   using M = Math<S>;
-  S one = M::from_int(1);
-  return c.A * (M::sin(c.W1 * t + c.phi) + one) - c.B * (M::sin(c.W2 * t) + one);
+  return ip_forcing_from(c, M::sin(c.W1 * t + c.phi), M::sin(c.W2 * t));
 }
 
 /// Particular solution p and its derivatives at clock time tau = t0 + t.
@@ -305,6 +310,31 @@ MapJet<S> ip_map_jet(const IPConstants<S>& c, const S& w, const S& T) {
   j.dT_dw = -j.at_T.sh / (c.k * j.at_T.omega);
   j.df_dw = c.cos_th * (j.at_T.ch + j.at_T.alpha * j.dT_dw);
   return j;
+}
+
+/// The IP boundary value problem theta(0) = theta0, theta(T) = theta_T in closed form (the flow is
+/// affine in omega0 with slope dtheta/domega0 = sinh(kT)/k):
+///   omega0 = (theta_T - theta(T; omega0 = 0)) k / sinh(kT).
+/// Closed-form solution, generic in S (double, intervals): omega0, omega(T), |omega0| - |omega(T)|.
+template <class S>
+struct IPBvpClosed {
+  S omega0, omegaT, speed_diff, sinh_kT;
+};
+
+template <class S>
+IPBvpClosed<S> ip_bvp_closed_form(const IPConstants<S>& c, const S& theta0, const S& theta_T, const S& T) {
+  using M = Math<S>;
+  S zero = M::from_int(0);
+  IPFlow<S> free_flow(c, theta0, zero, zero);  // omega0 = 0
+  FlowState<S> s = free_flow.at(T);
+  S dth, dom;
+  IPFlow<S>::d_omega0(c, s, dth, dom);  // (sinh(kT)/k, cosh(kT)): the flow is affine in omega0
+  IPBvpClosed<S> r;
+  r.sinh_kT = s.sh;
+  r.omega0 = (theta_T - s.theta) / dth;
+  r.omegaT = s.omega + r.omega0 * dom;
+  r.speed_diff = M::abs(r.omega0) - M::abs(r.omegaT);
+  return r;
 }
 
 }  // namespace fog

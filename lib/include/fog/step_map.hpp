@@ -1,4 +1,5 @@
-// fog/step_map.hpp -- the IP step map in double precision (exploration code, not rigorous).
+// fog/step_map.hpp -- the IP step map in double precision (model code in fog_model, NOT rigorous:
+// the exploration code and the proofs' untrusted candidate searches use it; verified_step proves).
 //
 // A step starts at theta0 = -theta_reset with omega0 = w < 0 at clock time 0. The reset time
 // T(w) is the FIRST t > 0 with theta(t) = theta_reset while omega < 0 on [0, T]; the step
@@ -10,7 +11,7 @@
 // (maximum of omega, freeze time, reset time from a cubic Hermite guess) with a bracketed
 // (safeguarded) Newton iteration. The split is skipped when omega stays clearly negative:
 // max(omega at the ends) + 2 h (max|alpha| + h max|jerk| at the ends) < 0. One implementation
-// serves both steppers (lib/src/explore/first_crossing.hpp). The paper's bare Newton (Eq. 39)
+// serves both steppers (lib/src/model/first_crossing.hpp). The paper's bare Newton (Eq. 39)
 // can converge to a later root; this cannot, up to the assumptions that omega' changes sign at
 // most once per cell and that alpha and jerk inside a cell are no larger than that bound allows
 // (h = 0.02 s by default, 50x shorter than the forcing period). The rigorous counterpart, which

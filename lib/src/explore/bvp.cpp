@@ -282,16 +282,6 @@ BipedState<S> rk4(const BipedConstants<S>& c, const S& clk, const BipedState<S>&
   return y;
 }
 
-/// The biped vector field with the forcing value Gamma given (same equations as biped_field in
-/// biped.hpp, which evaluates Gamma(t) itself; the tests check that the two agree).
-template <class S>
-BipedState<S> field_with_forcing(const BipedConstants<S>& c, const S& Gamma, const BipedState<S>& x) {
-  S psi = biped_swing_inertial(c, x);
-  S psi_dd = -(c.g - c.l * x[2] * x[2]) * psi / c.l;
-  S om1_d = c.ip.k2 * x[0] + Gamma;
-  return {x[2], x[3], om1_d, c.swing == SwingAngle::inertial ? psi_dd : S(psi_dd - om1_d)};
-}
-
 /// Forcing Gamma on the half-step grid tau_m = base + m h/2 of one segment, by rotation recurrences
 /// (sin/cos of W tau advanced by the angle W h/2; re-synchronised with direct sin/cos every
 /// `resync` half-steps to bound the drift at ~resync ulps). Works on duals (h, base may be duals).
@@ -313,7 +303,7 @@ struct ForcingGrid {
     Math<S>::sincos(c.W1 * tau + c.phi, s1, c1);
     Math<S>::sincos(c.W2 * tau, s2, c2);
   }
-  S value() const { return c.A * (s1 + S(1.0)) - c.B * (s2 + S(1.0)); }
+  S value() const { return ip_forcing_from(c, s1, s2); }
   void advance() {
     ++m;
     if (m % resync == 0) {
@@ -335,10 +325,10 @@ template <class S>
 BipedState<S> rk4_forced(const BipedConstants<S>& c, const S& G0, const S& Gm, const S& G1,
                          const BipedState<S>& x, const S& h) {
   S half = h * S(0.5);
-  BipedState<S> k1 = field_with_forcing(c, G0, x);
-  BipedState<S> k2 = field_with_forcing(c, Gm, axpy(x, half, k1));
-  BipedState<S> k3 = field_with_forcing(c, Gm, axpy(x, half, k2));
-  BipedState<S> k4 = field_with_forcing(c, G1, axpy(x, h, k3));
+  BipedState<S> k1 = biped_field_forced(c, G0, x);
+  BipedState<S> k2 = biped_field_forced(c, Gm, axpy(x, half, k1));
+  BipedState<S> k3 = biped_field_forced(c, Gm, axpy(x, half, k2));
+  BipedState<S> k4 = biped_field_forced(c, G1, axpy(x, h, k3));
   S sixth = h / S(6.0);
   BipedState<S> y;
   for (int i = 0; i < 4; ++i) y[i] = x[i] + sixth * (k1[i] + S(2.0) * (k2[i] + k3[i]) + k4[i]);
@@ -347,14 +337,7 @@ BipedState<S> rk4_forced(const BipedConstants<S>& c, const S& G0, const S& Gm, c
 
 BipedConstants<double> values_of(const BipedConstants<double>& c) { return c; }
 BipedConstants<double> values_of(const BipedConstants<Dual<double>>& c) {
-  BipedConstants<double> d;
-  auto& i = c.ip;
-  auto& o = d.ip;
-  o.k = i.k.v; o.k2 = i.k2.v; o.A = i.A.v; o.B = i.B.v; o.c = i.c.v; o.W1 = i.W1.v; o.W2 = i.W2.v;
-  o.phi = i.phi.v; o.D1 = i.D1.v; o.D2 = i.D2.v; o.theta_reset = i.theta_reset.v; o.theta_h = i.theta_h.v;
-  o.cos_th = i.cos_th.v; o.sin_th = i.sin_th.v;
-  d.g = c.g.v; d.l = c.l.v; d.omega2_0 = c.omega2_0.v; d.swing = c.swing; d.hip_rule = c.hip_rule;
-  return d;
+  return map_biped_constants(c, [](const Dual<double>& d) { return d.v; });
 }
 BipedState<double> values_of(const BipedState<double>& x) { return x; }
 BipedState<double> values_of(const BipedState<Dual<double>>& x) { return {x[0].v, x[1].v, x[2].v, x[3].v}; }
@@ -407,12 +390,8 @@ HybridResult<S> hybrid_flow(const BipedConstants<S>& c, ForcingClock clock, cons
           Dual<double> sd(s, 1.0);
           BipedState<Dual<double>> xd{Dual<double>(xv[0]), Dual<double>(xv[1]), Dual<double>(xv[2]),
                                       Dual<double>(xv[3])};
-          BipedConstants<Dual<double>> cdd;  // constants as duals with zero derivative
-          cdd.ip.k = cd.ip.k; cdd.ip.k2 = cd.ip.k2; cdd.ip.A = cd.ip.A; cdd.ip.B = cd.ip.B; cdd.ip.c = cd.ip.c;
-          cdd.ip.W1 = cd.ip.W1; cdd.ip.W2 = cd.ip.W2; cdd.ip.phi = cd.ip.phi; cdd.ip.D1 = cd.ip.D1;
-          cdd.ip.D2 = cd.ip.D2; cdd.ip.theta_reset = cd.ip.theta_reset; cdd.ip.theta_h = cd.ip.theta_h;
-          cdd.ip.cos_th = cd.ip.cos_th; cdd.ip.sin_th = cd.ip.sin_th;
-          cdd.g = cd.g; cdd.l = cd.l; cdd.omega2_0 = cd.omega2_0; cdd.swing = cd.swing; cdd.hip_rule = cd.hip_rule;
+          // constants as duals with zero derivative
+          const BipedConstants<Dual<double>> cdd = map_biped_constants(cd, [](double v) { return Dual<double>(v); });
           Dual<double> g = biped_reset_function(cdd, rk4(cdd, Dual<double>(clkv), xd, sd));
           dG = g.d;
           return g.v;

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "fog/io.hpp"
-#include "first_crossing.hpp"
+#include "../model/first_crossing.hpp"
 
 namespace fog::dyn {
 

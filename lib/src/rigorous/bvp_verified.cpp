@@ -1,5 +1,5 @@
 // Verified IP boundary value problem; see fog/rigorous/bvp_verified.hpp.
-// Uses only the scalar-generic templates of fog/bvp.hpp (ip_bvp_closed_form) and fog/ip_model.hpp;
+// Uses only the scalar-generic model templates of fog/ip_model.hpp (ip_bvp_closed_form);
 // no exploration code is linked.
 #include "fog/rigorous/bvp_verified.hpp"
 
@@ -7,7 +7,6 @@
 #include <utility>
 #include <vector>
 
-#include "fog/bvp.hpp"
 #include "fog/io.hpp"
 #include "fog/ip_model.hpp"
 
