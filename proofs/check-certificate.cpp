@@ -365,7 +365,7 @@ void check_step(const json& j) {
   } catch (const std::exception& e) {
     reject("inputs", std::string("w box: ") + e.what());
   }
-  IPConstants<MP> c = ip_constants(proofs::ip_raw_box<MP>(p, box, [](const MP& a, const MP& b) { return V::hull(a, b); }));
+  IPConstants<MP> c = ip_constants(boxed_raw<MP>(p, proofs::param_box(p, box)));
   VerifiedStepOptions vo;
   if (in.contains("max_subdivisions")) vo.max_subdivisions = in["max_subdivisions"].get<int>();
   if (in.contains("t_max")) vo.t_max = in["t_max"].get<double>();

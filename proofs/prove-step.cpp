@@ -56,7 +56,7 @@ std::string full_hex(const fr::IntervalMP& x, bool upper) {
 template <class I>
 int prove(const Opts& o, const std::string& arithmetic) {
   using V = fr::IV<I>;
-  fog::IPRaw<I> raw = fog::proofs::ip_raw_box<I>(o.p, o.box, V::hull);
+  fog::IPRaw<I> raw = fr::boxed_raw<I>(o.p, fog::proofs::param_box(o.p, o.box));
   fog::IPConstants<I> c = fog::ip_constants(raw);
   I w = fog::Math<I>::from_value(o.w);
   if (o.w_hi) w = V::hull(w, fog::Math<I>::from_value(*o.w_hi));

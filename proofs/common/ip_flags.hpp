@@ -100,30 +100,6 @@ inline void add_ip_box_flags(CLI::App& app, IPBox& b) {
   add_optional_value_flag(app, "--phi-hi", b.phi_hi, "upper end of a phi box");
 }
 
-/// IPRaw<I> with every boxed parameter replaced by the hull of the enclosures of both ends.
-/// `hull(a, b)` must return an I containing a and b (pass fog::rigorous::IV<I>::hull).
-template <class I, class Hull>
-IPRaw<I> ip_raw_box(const IPParams& p, const IPBox& b, Hull hull) {
-  using M = Math<I>;
-  IPRaw<I> r = ip_raw<I>(p);
-  auto widen = [&](I& x, const std::optional<Value>& hi) {
-    if (hi) x = hull(x, M::from_value(*hi));
-  };
-  widen(r.g, b.g_hi);
-  widen(r.l, b.l_hi);
-  widen(r.m, b.m_hi);
-  widen(r.f1, b.f1_hi);
-  widen(r.f2, b.f2_hi);
-  widen(r.tau_l, b.tau_l_hi);
-  widen(r.tau_r, b.tau_r_hi);
-  widen(r.phi, b.phi_hi);
-  if (b.theta_reset_hi) {
-    widen(r.theta_reset, b.theta_reset_hi);
-    if (p.hip_rule != HipAngleRule::fixed) r.theta_h = I(-(r.theta_reset + r.theta_reset));
-  }
-  return r;
-}
-
 /// The boxes of b as the orbit engine's ParamBox: each boxed parameter ranges over
 /// [lower end of the enclosure of its value, upper end of the enclosure of its -hi value] (outward:
 /// the exact decimal box lies inside).
