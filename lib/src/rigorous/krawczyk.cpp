@@ -169,13 +169,35 @@ bool contract_reset(const IPConstants<I>& c, const I& w, const I& T_hull, I& T) 
   FlowState<I> sT = cascade::stable_state(c, w, T);
   if (!V::certainly_neg(sT.omega)) return false;
   I dg = sT.omega;
-  for (int it = 0; it < 40; ++it) {
-    I m = V::mid(T);
-    I gm = cascade::stable_state(c, w, m).theta - c.theta_reset;
-    I N = m - gm / dg, Tn;
-    if (!V::intersect(N, T, Tn)) return false;  // cannot happen for a valid hull
-    bool stalled = !(V::width(Tn) < 0.5 * V::width(T));
+  auto newton = [&](const I& m) {  // T <- (m - g(m) / dg) cap T; false if empty (invalid hull)
+    I N = m - (cascade::stable_state(c, w, m).theta - c.theta_reset) / dg, Tn;
+    if (!V::intersect(N, T, Tn)) return false;
     T = Tn;
+    return true;
+  };
+  if constexpr (std::is_same_v<I, IntervalD>) {
+    // binary64: the Newton point is a double candidate (Newton on the same closed form in double,
+    // heuristic only), so two interval steps reach the rounding level
+    const IPConstants<double> cd = map_constants(c, [](const I& x) { return mid_d(x); });
+    const IPFlow<double> fd(cd, -cd.theta_reset, mid_d(w), 0.0);
+    const double lo = V::lo_d(T), hi = V::hi_d(T);
+    double t = 0.5 * (lo + hi);
+    for (int it = 0; it < 8; ++it) {
+      const FlowState<double> s = fd.at_exp(t);
+      const double tn = t - (s.theta - cd.theta_reset) / s.omega;
+      if (!(tn >= lo && tn <= hi) || tn == t) break;
+      t = tn;
+    }
+    if (!newton(V::make_point(t))) return false;
+    FlowState<I> s2 = cascade::stable_state(c, w, T);
+    I tmp;
+    if (V::certainly_neg(s2.omega) && V::intersect(s2.omega, dg, tmp)) dg = tmp;
+    return newton(V::mid(T));
+  }
+  for (int it = 0; it < 40; ++it) {
+    const double wprev = V::width(T);
+    if (!newton(V::mid(T))) return false;
+    bool stalled = !(V::width(T) < 0.5 * wprev);
     if (stalled && it > 1) break;
     FlowState<I> s2 = cascade::stable_state(c, w, T);
     if (V::certainly_neg(s2.omega)) dg = s2.omega;
@@ -190,8 +212,12 @@ StepJet<I> centred_jet(const JetConstants<I>& jc, const JetConstants<Dual<I>>& j
   using V = IV<I>;
   using D = Dual<I>;
   // a thin T (a point orbit coordinate): the plain evaluation over T is as tight as the centred
-  // form, at a quarter of the cost (no second-order duals)
-  if (V::width(T) <= std::ldexp(std::max(1.0, V::hi_d(T)), -30)) return cascade::step_jet_stable(jc, w, T, need_phi);
+  // form, at a quarter of the cost (no second-order duals). At a fixed exact phase (no phase
+  // derivatives needed) the box jets enter the Krawczyk operator only through f' and f'' times
+  // (X - m) after the mean-value form of evaluate(), so the plain evaluation is used for any T
+  // narrower than 2^-16 (relative) there as well.
+  const int thin_exp = need_phi ? -30 : -16;
+  if (V::width(T) <= std::ldexp(std::max(1.0, V::hi_d(T)), thin_exp)) return cascade::step_jet_stable(jc, w, T, need_phi);
   I Tm = V::mid(T);
   StepJet<I> j0 = cascade::step_jet_stable(jc, w, Tm, need_phi);
   StepJet<D> jt = cascade::step_jet_stable(jc2, D(w), D(T, I(1)), need_phi);
@@ -257,12 +283,12 @@ BoxJet<I> cached_jet(const IPRaw<I>& base, bool with_phi, const JetConstants<I>&
 /// Evaluates G and the Jacobian over the box X (x boxes, and phi box if with_phi), for every
 /// parameter in the box pbox (if given; with_phi: X's phase replaces pbox->phi).
 template <class I>
-Evaluation<I> evaluate(const IPParams& P, bool with_phi, const std::vector<I>& X, const VerifiedStepOptions& so,
-                       long& calls, ResetCache<I>* cache = nullptr, const ParamBox* pbox = nullptr) {
+Evaluation<I> evaluate(const IPRaw<I>& base, bool with_phi, const std::vector<I>& X, const VerifiedStepOptions& so,
+                       long& calls, ResetCache<I>* cache = nullptr) {
   Evaluation<I> ev;
   const std::size_t p = X.size() - (with_phi ? 1 : 0);
   try {
-    IPRaw<I> raw = pbox ? boxed_raw<I>(P, *pbox) : ip_raw<I>(P);
+    IPRaw<I> raw = base;
     if (with_phi) raw.phi = X[p];
     JetConstants<I> jc(raw);
     JetConstants<Dual<I>> jc2(cascade::lift_raw(raw, false));
@@ -451,16 +477,17 @@ KrawczykOutcome krawczyk(const IPParams& P, bool with_phi, std::vector<I>& m, st
   const double ulp = std::ldexp(1.0, -static_cast<int>(precision_of<I>()));
   ParamBox pbox = opt.params;
   if (with_phi) pbox.phi.reset();  // phi is an unknown
-  const ParamBox* pf = pbox.any() ? &pbox : nullptr;
   if (std::string bad = pbox.invalid(); !bad.empty()) {
     out.reason = bad;
     return out;
   }
+  // the exact parameters enclosed once per proof (boxes applied), not in every evaluation
+  const IPRaw<I> base = pbox.any() ? boxed_raw<I>(P, pbox) : ip_raw<I>(P);
   Evaluation<I> em;
   // ---- centre refinement (non-rigorous: any centre is fine for the proof) ----
   double prev_rel = 1e300;
   for (int it = 0;; ++it) {
-    em = evaluate(P, with_phi, m, opt.step, calls, &cache, pf);
+    em = evaluate(base, with_phi, m, opt.step, calls, &cache);
     if (!em.ok) {
       out.reason = "at the centre: " + em.reason;
       return out;
@@ -482,7 +509,7 @@ KrawczykOutcome krawczyk(const IPParams& P, bool with_phi, std::vector<I>& m, st
     bool stalled = it >= 2 && rel > 0.25 * prev_rel;
     prev_rel = rel;
     if (rel < 16 * ulp || stalled) {
-      em = evaluate(P, with_phi, m, opt.step, calls, &cache, pf);
+      em = evaluate(base, with_phi, m, opt.step, calls, &cache);
       if (!em.ok || !preconditioner(em.J, C)) {
         out.reason = "at the refined centre: " + em.reason;
         return out;
@@ -505,7 +532,7 @@ KrawczykOutcome krawczyk(const IPParams& P, bool with_phi, std::vector<I>& m, st
       X[i] = m[i] + symmetric<I>(r[i]);
       D[i] = X[i] - m[i];  // encloses x - m for every x in X (X may be rounded outward)
     }
-    Evaluation<I> ex = evaluate(P, with_phi, X, opt.step, calls, &cache, pf);
+    Evaluation<I> ex = evaluate(base, with_phi, X, opt.step, calls, &cache);
     if (!ex.ok) {
       out.reason = "over the box (radius " + std::to_string(*std::max_element(r.begin(), r.end())) + "): " + ex.reason;
       return out;
@@ -660,7 +687,8 @@ PeriodicOrbitProof<I> prove_periodic_orbit(const IPParams& P, const std::vector<
   // of the cache still apply); the verification box's multiplier is the fallback
   pr.multiplier = B.multiplier;
   ParamBox pbox = opt.params;
-  Evaluation<I> ee = evaluate(P, false, pr.x, opt.step, pr.step_calls, &cache, pbox.any() ? &pbox : nullptr);
+  const IPRaw<I> base = pbox.any() ? boxed_raw<I>(P, pbox) : ip_raw<I>(P);
+  Evaluation<I> ee = evaluate(base, false, pr.x, opt.step, pr.step_calls, &cache);
   I tight;
   if (ee.ok && V::intersect(ee.multiplier, B.multiplier, tight)) pr.multiplier = tight;
   pr.stability = classify_multiplier(pr.multiplier);
@@ -689,15 +717,15 @@ KrawczykCheck<I> krawczyk_check(const IPParams& P, bool with_phi, const std::vec
     out.reason = bad;
     return out;
   }
-  const ParamBox* pf = pbox.any() ? &pbox : nullptr;
   try {
+    const IPRaw<I> base = pbox.any() ? boxed_raw<I>(P, pbox) : ip_raw<I>(P);
     std::vector<I> m(n), D(n);
     for (std::size_t i = 0; i < n; ++i) {
       m[i] = V::mid(X[i]);
       D[i] = X[i] - m[i];
     }
     ResetCache<I> cache;
-    Evaluation<I> em = evaluate(P, with_phi, m, so, out.step_calls, &cache, pf);
+    Evaluation<I> em = evaluate(base, with_phi, m, so, out.step_calls, &cache);
     if (!em.ok) {
       out.status = em.status;
       out.reason = "at the centre: " + em.reason;
@@ -708,7 +736,7 @@ KrawczykCheck<I> krawczyk_check(const IPParams& P, bool with_phi, const std::vec
       out.reason = "singular midpoint Jacobian";
       return out;
     }
-    Evaluation<I> ex = evaluate(P, with_phi, X, so, out.step_calls, &cache, pf);
+    Evaluation<I> ex = evaluate(base, with_phi, X, so, out.step_calls, &cache);
     if (!ex.ok) {
       out.status = ex.status;
       out.reason = "over the box: " + ex.reason;
