@@ -1,8 +1,12 @@
 // fig13_curves -- Figs. 13A-D: curves of f(x) = x in (parameter, x) planes, coloured by
 // stability |f'(x)| < 1, traced by pseudo-arclength continuation with fold and flip detection.
-// [reading] The paper's panels: A (tau_l, w), B (tau_r, w), C low speed, D high speed; here C and
-// D are the (tau_l, w) plane restricted to the low-speed (-0.6..-0.3) and high-speed
-// (-1.6..-0.6) windows. Plus the period-3 curves f^3(x) = x in (tau_l, w) (companion of Fig. 14).
+// [reading] The paper's panels: A (tau_l, w), B (tau_r, w), C low speed, D high speed, where C and
+// D show "the effect of tau_l and tau_r" at low and high speed (Sec. 4.4): here C and D are
+// separate continuations in tau_l in the low-speed (-0.6..-0.3) and high-speed (-1.6..-0.6)
+// windows, each for tau_r = 30, 35 and 40 N (files fig13c_tr30_*, fig13c_*, fig13c_tr40_*, ...).
+// A and D run to tau_l = 16 N m and B from tau_r = 0, so that the folds where the walking fixed
+// points vanish (paper: "for high values of tau_l", "at a sufficiently low value of tau_r") lie
+// inside the panels. Plus the period-3 curves f^3(x) = x in (tau_l, w) (companion of Fig. 14).
 // Also the freezing region of each panel: the w (= x) intervals, per parameter value, from which
 // one of the n steps of f^n freezes (f^n undefined there), edges bisected to 1e-7 rad/s by the
 // double step map (exploration, not proven; the rigorous boundary is prove-step's).
@@ -88,10 +92,17 @@ int main(int argc, char** argv) {
   };
   IPParams p14 = base;
   p14.phi = "-pi/2";
-  std::vector<Panel> panels = {{"fig13a", 1, dyn::Param::tau_l, 0, 8, -1.6, -0.05, base},
-                               {"fig13b", 1, dyn::Param::tau_r, 20, 60, -1.6, -0.05, base},
+  IPParams tr30 = base, tr40 = base;
+  tr30.tau_r = "30";
+  tr40.tau_r = "40";
+  std::vector<Panel> panels = {{"fig13a", 1, dyn::Param::tau_l, 0, 16, -1.6, -0.05, base},
+                               {"fig13b", 1, dyn::Param::tau_r, 0, 60, -1.6, -0.05, base},
                                {"fig13c", 1, dyn::Param::tau_l, 0, 8, -0.6, -0.3, base},
-                               {"fig13d", 1, dyn::Param::tau_l, 0, 8, -1.6, -0.6, base},
+                               {"fig13c_tr30", 1, dyn::Param::tau_l, 0, 8, -0.6, -0.3, tr30},
+                               {"fig13c_tr40", 1, dyn::Param::tau_l, 0, 8, -0.6, -0.3, tr40},
+                               {"fig13d", 1, dyn::Param::tau_l, 0, 16, -1.6, -0.6, base},
+                               {"fig13d_tr30", 1, dyn::Param::tau_l, 0, 16, -1.6, -0.6, tr30},
+                               {"fig13d_tr40", 1, dyn::Param::tau_l, 0, 16, -1.6, -0.6, tr40},
                                {"fig13p3", 3, dyn::Param::tau_l, 0, 8, -0.6, -0.3, p14}};
   try {
     for (const Panel& pn : panels) {
