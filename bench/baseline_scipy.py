@@ -2,7 +2,7 @@
 """Baseline for bench_dynamics: the Fig. 9 orbit diagram written the way a typical user would,
 with scipy.integrate.solve_ivp and terminal events (Debian python3-scipy; run with /usr/bin/python3).
 
-Same model and parameters as the C++ code (MODEL.md): theta' = omega,
+Same model and parameters as the C++ code (docs/MODEL.md): theta' = omega,
 omega' = (g/l) theta + A (sin(2 pi t + phi) + 1) - B (sin(2 pi t) + 1), clock restarting at each
 heel strike; a step from theta = 0.1 with omega = w ends at theta = -0.1 (heel strike:
 w <- omega cos(theta_h)) or at omega = 0 (freeze). 500 iterations from w0 = -0.433, last 50 kept.

@@ -1,4 +1,4 @@
-// prove-default -- the default theorem: at tau_l = 5, tau_r = 35, phi = -pi/2 (MODEL.md defaults)
+// prove-default -- the default theorem: at tau_l = 5, tau_r = 35, phi = -pi/2 (docs/MODEL.md defaults)
 // the step map has a period-3 orbit (existence, uniqueness in a box, minimal period 3, stability)
 // and is chaotic on a compact invariant set (covering relations, topological entropy >= log of the
 // golden ratio). Writes both certificates into --out (default out/certificates).

@@ -1,9 +1,9 @@
 // Tests of the period-doubling cascade proofs (fog/rigorous/cascade.hpp, prove-cascade).
 //
 // Reference values come from an independent computation written here: the closed-form flow of
-// MODEL.md coded again in boost::multiprecision::mpfr_float at 256 bits, the reset time by a grid
+// docs/MODEL.md coded again in boost::multiprecision::mpfr_float at 256 bits, the reset time by a grid
 // scan + pure bisection (no Newton, no interval code, no fog headers for the flow), f' from the
-// MODEL.md formula, and Newton on the extended system with a finite-difference Jacobian.
+// docs/MODEL.md formula, and Newton on the extended system with a finite-difference Jacobian.
 #include <gtest/gtest.h>
 
 #include <boost/math/constants/constants.hpp>
@@ -28,7 +28,7 @@ namespace {
 
 using mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<0>, boost::multiprecision::et_off>;
 
-// ---- independent reference (MODEL.md formulas, mpfr_float) ----
+// ---- independent reference (docs/MODEL.md formulas, mpfr_float) ----
 struct RefModel {
   mp k, k2, A, B, c, W1, W2, D1, D2, cth, thr, phi;
   RefModel() {

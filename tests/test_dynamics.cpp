@@ -2,7 +2,7 @@
 // exponent, map iterates and derivatives, diagonal crossings, continuation, determinism).
 //
 // Independent references used here (not the library's code paths):
-//  * MpStep: the closed-form flow of MODEL.md evaluated in 25-digit MPFR (boost::multiprecision),
+//  * MpStep: the closed-form flow of docs/MODEL.md evaluated in 25-digit MPFR (boost::multiprecision),
 //    the first heel strike found by marching a plain time grid (dt = 0.02 s) and bisecting;
 //    written in this file, sharing nothing with fog::step or fog::dyn::TabulatedStepper.
 //  * fog::step (lib/src/explore/step_map.cpp) as a second implementation of the step map,
@@ -26,7 +26,7 @@ namespace {
 
 using mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<25>>;
 
-// The IP model of MODEL.md in 25-digit arithmetic, defaults of Fig. 9 except phi (given as the
+// The IP model of docs/MODEL.md in 25-digit arithmetic, defaults of Fig. 9 except phi (given as the
 // exact double the library uses: set_param stores Value::from_double(phi)).
 struct MpStep {
   mp k, k2, A, B, c, W, phi, D1, D2, th_r, cos_th;

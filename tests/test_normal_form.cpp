@@ -5,7 +5,7 @@
 //  (a) Taylor series: closed-form coefficients (e^a/k!, derivatives of sin/cos/sinh/cosh/sqrt,
 //      the geometric series, e^{sin t} = 1 + t + t^2/2 - t^4/8 - t^5/15 - t^6/240 + ...), in double
 //      and in a 256-bit mpfr_float; interval results must contain the mpfr values.
-//  (b) g'' and g''' of g = f^p at the flip points k = 1..4: the MODEL.md closed-form flow coded
+//  (b) g'' and g''' of g = f^p at the flip points k = 1..4: the docs/MODEL.md closed-form flow coded
 //      again here in 256-bit mpfr_float (no fog flow headers), the reset time by a grid scan,
 //      bisection and Newton, the flip point by Newton on the extended system (finite-difference
 //      Jacobian), then g'' and g''' by central differences of f^p with Richardson extrapolation:
@@ -191,7 +191,7 @@ TEST(Taylor, MultiprecisionAndIntervalContainment) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// independent reference model (MODEL.md closed form, mpfr 256 bits)
+// independent reference model (docs/MODEL.md closed form, mpfr 256 bits)
 // ---------------------------------------------------------------------------------------------
 
 struct RefModel {

@@ -35,7 +35,7 @@ bool overlap(const IntervalD& a, const IntervalD& b) {
 }
 
 TEST(RigorousHeaders, TwoKrawczykDriversAgreeOnThePeriod3Orbit) {
-  IPParams P;  // MODEL.md defaults: tau_l = 5, tau_r = 35, phi = -pi/2
+  IPParams P;  // docs/MODEL.md defaults: tau_l = 5, tau_r = 35, phi = -pi/2
   // double exploration guess (fog orbit --w0 -0.433 --steps 500), the same for both drivers
   const std::vector<double> guess{-0.426799484328856, -0.405770700695017, -0.384417931016629};
   PeriodicOrbitProof<IntervalD> a = prove_periodic_orbit(ip_constants<IntervalD>(P), guess);

@@ -1,5 +1,5 @@
 // Tests of fog::rigorous::verified_step. The expected values come from an independent reference
-// written in this file: the closed-form flow of MODEL.md evaluated at 320-bit MPFR point
+// written in this file: the closed-form flow of docs/MODEL.md evaluated at 320-bit MPFR point
 // precision (boost::multiprecision mpfr_float), the first crossing found by scanning a 1/128 s
 // grid (with a search for interior maxima of omega through the sign of omega' = k^2 theta +
 // Gamma(t), so that a short excursion of omega above 0 is not missed) and plain bisection, and
@@ -63,7 +63,7 @@ struct RefStep {
 
 struct Ref {
   R k, k2, A, B, W1, W2, phi, tr, cth, a1, b2, pc;
-  // parameters: defaults of MODEL.md (exact text), tau_l and phi given exactly
+  // parameters: defaults of docs/MODEL.md (exact text), tau_l and phi given exactly
   Ref(const R& tau_l, const R& phi_) {
     fog::IPParams p;
     R g = exact(p.g), l = exact(p.l), m = exact(p.m), tau_r = exact(p.tau_r);

@@ -52,7 +52,7 @@ std::string json_number(double x) {
 int main(int argc, char** argv) {
   using namespace fog::cli;
   CLI::App app{"fog: freezing-of-gait model toolkit (forced inverted pendulum and biped).\n"
-               "Parameters default to ../shared/MODEL.md; every subcommand has --help."};
+               "Parameters default to docs/MODEL.md; every subcommand has --help."};
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, Runner>> subs;
   for (auto& spec : registry()) {

@@ -3,7 +3,7 @@
 // fog/cli_flags.hpp, shared with `fog`).
 //
 //   CLI::App app{"prove-xyz: ..."};
-//   fog::IPParams p;                       // defaults of MODEL.md
+//   fog::IPParams p;                       // defaults of docs/MODEL.md
 //   fog::proofs::add_ip_flags(app, p);     // --g --l --m --theta-reset --f1 --f2 --tau-l --tau-r
 //                                          // --phi --hip-rule --theta-h --clock (same as `fog`)
 //   fog::proofs::IPBox box;                // optional parameter boxes: --tau-l-hi etc.

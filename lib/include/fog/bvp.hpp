@@ -2,7 +2,7 @@
 // and the (tau_l, tau_r) landscape grids of Figs. 6 and 8. Exploration code (double precision);
 // the verified IP enclosure is fog::rigorous::verified_ip_bvp (fog/rigorous/bvp_verified.hpp).
 //
-// Problem (MODEL.md, "Boundary value problem"): angles given at t = 0 and t = T, initial velocities
+// Problem (docs/MODEL.md, "Boundary value problem"): angles given at t = 0 and t = T, initial velocities
 // unknown. IP: theta(0) = theta0, theta(T) = theta_T, unknown omega(0). Biped: theta1(0) = theta1_0,
 // theta2(0) = theta2_0, theta1(T) = theta1_T, unknown omega1(0); omega2(0) given, or (optionally)
 // omega2(0) unknown too with a second condition theta2(T) = theta2_T.
@@ -259,7 +259,7 @@ LandscapeModel parse_landscape_model(const std::string& s);
 /// [reading] The paper does not state the tau ranges of Figs. 6 and 8. Defaults: tau_l in [0, 30] N m,
 /// tau_r in [0, 80] N. They contain the paper's own parameter points (Fig. 5: 2.3, 15.74; Fig. 7: 2, 11;
 /// Figs. 10-12: tau_l 0..5, tau_r 30..55), the freezing boundary of the walking-time panels, and, under
-/// MODEL.md's m = 70 kg reading, the zero contour of the speed difference (about tau_l = 20.7 + 0.19 tau_r),
+/// docs/MODEL.md's m = 70 kg reading, the zero contour of the speed difference (about tau_l = 20.7 + 0.19 tau_r),
 /// so that both the gain and the loss regions the paper describes appear.
 struct LandscapeGrid {
   double tau_l_min = 0, tau_l_max = 30;

@@ -8,7 +8,7 @@
 //   omega'  = k^2 theta + A (sin(W1 t + phi) + 1) - B (sin(W2 t) + 1)
 //   k^2 = g/l,  A = tau_l/(m l^2),  B = tau_r sin(theta_h)/(m l),  W_i = 2 pi f_i.
 //
-// Closed form (MODEL.md), with the forcing clock offset t0 (0 for the step map's clock):
+// Closed form (docs/MODEL.md), with the forcing clock offset t0 (0 for the step map's clock):
 //   p(t)     = -c/k^2 - A/(k^2+W1^2) sin(W1 (t0+t) + phi) + B/(k^2+W2^2) sin(W2 (t0+t)),  c = A - B
 //   theta(t) = a cosh(k t) + b sinh(k t) + p(t),  a = theta0 - p(0),  b = (omega0 - p'(0))/k
 //   omega(t) = k (a sinh(k t) + b cosh(k t)) + p'(t)

@@ -1,6 +1,6 @@
 // fog/params.hpp -- validated parameter sets of the inverted pendulum (IP) and biped models.
 //
-// Defaults and readings follow ../shared/MODEL.md. Every reading where the paper is ambiguous
+// Defaults and readings follow docs/MODEL.md. Every reading where the paper is ambiguous
 // is a named enum, never a buried constant.
 #pragma once
 
@@ -10,7 +10,7 @@
 
 namespace fog {
 
-/// How the forcing clock behaves across heel strikes (MODEL.md, "Time-domain simulation").
+/// How the forcing clock behaves across heel strikes (docs/MODEL.md, "Time-domain simulation").
 enum class ForcingClock {
   per_step,  ///< restarts at t = 0 at every heel strike (the step map's clock; default)
   global,    ///< t runs on across steps
@@ -24,7 +24,7 @@ enum class HipAngleRule {
                      ///< push-off geometry still uses 2 |theta_reset|
 };
 
-/// Biped swing-leg angle convention (MODEL.md, "Biped model").
+/// Biped swing-leg angle convention (docs/MODEL.md, "Biped model").
 enum class SwingAngle {
   inertial,  ///< theta2 w.r.t. the vertical, Eqs. (15)-(16) as printed; heel strike theta1 + theta2 = 0 (default)
   relative,  ///< theta2 relative to the stance leg: inertial swing angle = theta1 + theta2;

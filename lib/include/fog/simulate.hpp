@@ -40,7 +40,7 @@
 namespace fog {
 
 /// [reading] Which angle enters the velocity reset omega -> omega cos(.) at heel strike.
-/// MODEL.md takes theta_h (Eqs. 31, 34); Eq. (38) prints cos(theta_n), the stance angle at the strike.
+/// docs/MODEL.md takes theta_h (Eqs. 31, 34); Eq. (38) prints cos(theta_n), the stance angle at the strike.
 enum class ResetFactor {
   hip_angle,     ///< cos(theta_h) as given by the parameters' hip rule (default)
   strike_angle,  ///< cos(theta (IP) / theta1 (biped) just before the strike), Eq. (38) as printed

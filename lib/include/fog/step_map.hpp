@@ -2,7 +2,7 @@
 //
 // A step starts at theta0 = -theta_reset with omega0 = w < 0 at clock time 0. The reset time
 // T(w) is the FIRST t > 0 with theta(t) = theta_reset while omega < 0 on [0, T]; the step
-// freezes if omega reaches 0 first (MODEL.md, "Freezing"). The first crossing is found by
+// freezes if omega reaches 0 first (docs/MODEL.md, "Freezing"). The first crossing is found by
 // marching a fine time grid (cell width h) with the closed-form flow at the cell ends (here from
 // incremental recurrences for exp and sin/cos; fog::dyn::TabulatedStepper reads the same values
 // from a per-parameter table), splitting a cell at the maximum of omega (root of omega' = alpha,

@@ -24,7 +24,7 @@ struct FlowPoint {
   double theta, omega, alpha, jerk;
 };
 
-/// The closed-form flow (MODEL.md) from theta(0) = -theta_reset, omega(0) = w:
+/// The closed-form flow (docs/MODEL.md) from theta(0) = -theta_reset, omega(0) = w:
 ///   theta(t) = a cosh(k t) + b sinh(k t) + p(t),  p(t) = pconst - a1 sin(W1 t + phi) + b2 sin(W2 t),
 /// where a = -theta_reset - p(0) does not depend on w and b = (w - p'(0)) / k does.
 struct ClosedFormFlow {
