@@ -42,6 +42,12 @@ int main(int argc, char** argv) {
     if (!edges.empty() && intervals.empty()) throw ParamError("edges", "only together with --intervals", edges);
     if (!intervals.empty()) {
       run.intervals = proofs::parse_intervals(intervals);
+      // the covering argument needs intervals with disjoint interiors, in increasing order
+      // (neighbours may share an end point): anything else is bad input, not a failed proof
+      for (size_t i = 1; i < run.intervals.size(); ++i)
+        if (run.intervals[i].first < run.intervals[i - 1].second)
+          throw ParamError("intervals", "sorted intervals with disjoint interiors (lo_{i+1} >= hi_i; shared end points allowed)",
+                           intervals);
       if (!edges.empty()) run.claimed = proofs::parse_edges(edges, run.intervals.size());
     }
     return proofs::run_horseshoe(p, run);

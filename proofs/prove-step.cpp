@@ -65,11 +65,14 @@ int prove(const Opts& o, const std::string& arithmetic) {
   fr::VerifiedStep<I> r = fr::verified_step<I>(c, w, vo);
 
   std::string wtxt = o.w_hi ? "[" + o.w.text() + ", " + o.w_hi->text() + "]" : o.w.text();
-  std::printf("claim: for every w in %s (enclosure %s)%s, the IP step from theta0 = -theta_reset,\n"
+  // the box the enclosures are proven on, exactly (at --precision its ends need more than 53 bits:
+  // rounding them outward to doubles would claim the enclosures on a wider box than was proven)
+  const std::string wbox = "[" + full_hex(w, false) + ", " + full_hex(w, true) + "]";
+  std::printf("claim: for every w in %s (proven box %s)%s, the IP step from theta0 = -theta_reset,\n"
               "       omega0 = w either reaches theta_reset first at a unique time T(w) with omega < 0 on\n"
               "       [0, T(w)] (then T, f = omega(T) cos(theta_h), f', T' lie in the enclosures below),\n"
               "       or freezes (omega reaches 0 while theta > theta_reset).\n",
-              wtxt.c_str(), V::str(w).c_str(), o.box.any() ? " and every parameter in the boxes" : "");
+              wtxt.c_str(), wbox.c_str(), o.box.any() ? " and every parameter in the boxes" : "");
   std::printf("parameters: g=%s l=%s m=%s theta_reset=%s f1=%s f2=%s tau_l=%s tau_r=%s phi=%s hip_rule=%s\n",
               o.p.g.text().c_str(), o.p.l.text().c_str(), o.p.m.text().c_str(), o.p.theta_reset.text().c_str(),
               o.p.f1.text().c_str(), o.p.f2.text().c_str(), o.p.tau_l.text().c_str(), o.p.tau_r.text().c_str(),
@@ -90,7 +93,7 @@ int prove(const Opts& o, const std::string& arithmetic) {
                     {"precision_bits", o.precision ? o.precision : 53},
                     {"max_subdivisions", o.max_subdivisions},
                     {"t_max", o.t_max}};
-  cert["w_enclosure"] = {fr::hex(V::lo_d(w)), fr::hex(V::hi_d(w))};
+  cert["w_enclosure"] = {full_hex(w, false), full_hex(w, true)};  // exactly the box proven (hex at the working precision)
   cert["verdict"] = fr::to_string(r.status);
   cert["reason"] = r.reason;
   cert["cells"] = r.cells;
@@ -148,9 +151,9 @@ int main(int argc, char** argv) {
   return fog::proofs::run(app, argc, argv, [&]() -> int {
     o.p.validate();
     o.box.validate(o.p);
-    if (!(o.w.approx() < 0)) throw fog::ParamError("w", "< 0 rad/s (walking forward)", o.w.text());
+    if (!(o.w.compare(0) < 0)) throw fog::ParamError("w", "< 0 rad/s (walking forward)", o.w.text());
     if (o.w_hi) {
-      if (!(o.w_hi->approx() < 0)) throw fog::ParamError("w-hi", "< 0 rad/s (walking forward)", o.w_hi->text());
+      if (!(o.w_hi->compare(0) < 0)) throw fog::ParamError("w-hi", "< 0 rad/s (walking forward)", o.w_hi->text());
       if (o.w_hi->approx() < o.w.approx()) throw fog::ParamError("w-hi", ">= --w (" + o.w.text() + ")", o.w_hi->text());
     }
     if (o.p.clock != fog::ForcingClock::per_step)
@@ -158,6 +161,8 @@ int main(int argc, char** argv) {
                             fog::to_string(o.p.clock));
     if (o.p.hip_rule == fog::HipAngleRule::actual_at_strike)
       throw fog::ParamError("hip-rule", "twice_step or fixed (actual_at_strike is a biped rule)", "actual_at_strike");
+    // before the proof: an unwritable certificate is bad input, not an error after "proven"
+    if (!o.certificate.empty()) fog::require_writable(o.certificate, "certificate (--certificate)");
     if (o.precision == 0)
       return prove<fr::IntervalD>(o, "IntervalD: binary64 intervals, outward rounding by error-free transformations, "
                                      "MPFR (53-bit, directed) transcendentals");

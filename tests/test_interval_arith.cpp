@@ -79,6 +79,30 @@ TEST(IntervalConstants, TenthEnclosedExactly) {
   EXPECT_GT(mpfr_cmp_ui(b, 1), 0);
 }
 
+// Value::compare decides on the exact number of the text. Expected signs, by hand: -1e-400 is
+// negative; 1000.00000000000000000001 - 1000 = 1e-20 > 0; the double nearest 0.1 is
+// 0.1000000000000000055511151231257827... > 0.1; the double nearest pi/2 is
+// 1.5707963267948965579989817342720925... < pi/2 = 1.5707963267948966192313216916397514...
+// Each of the first four rounds to the bound it is compared with, so approx() cannot decide.
+TEST(ValueCompare, ExactAgainstRoundedBounds) {
+  EXPECT_EQ(Value("-1e-400").approx(), 0.0);
+  EXPECT_EQ(Value("-1e-400").compare(0), -1);
+  EXPECT_EQ(Value("1e-400").compare(0), 1);
+  EXPECT_EQ(Value("1000.00000000000000000001").approx(), 1000.0);
+  EXPECT_EQ(Value("1000.00000000000000000001").compare(1000), 1);
+  EXPECT_EQ(Value("-1000.00000000000000000001").compare(-1000), -1);
+  EXPECT_EQ(Value("0.1").compare(0.1), -1);
+  EXPECT_EQ(Value("pi/2").compare(1.5707963267948966), 1);
+  EXPECT_EQ(Value("-pi/2").compare(-1.5707963267948966), -1);
+  EXPECT_EQ(Value("1000").compare(1000), 0);
+  EXPECT_EQ(Value("1000.000").compare(1000), 0);
+  EXPECT_EQ(Value("0").compare(0), 0);
+  EXPECT_EQ(Value("-0").compare(0), 0);
+  EXPECT_EQ(Value("0x1.8p+0").compare(1.5), 0);
+  EXPECT_EQ(Value("3/2").compare(1.5), 0);
+  EXPECT_EQ(Value("2").compare(1e6), -1);
+}
+
 TEST(IntervalConstants, DecimalsQuotientsAndPiMultiples) {
   // each case: Value text, and the same real number computed independently with raw MPFR
   struct Case {

@@ -123,14 +123,14 @@ TEST(Sweep, ShardFilesMergeToWholeRun) {
   EXPECT_EQ(slurp(merged), slurp(whole));
   EXPECT_EQ(slurp(whole), expected(100, 0, 100, s.comments + s.columns));
   // missing / repeated shard, different header
-  EXPECT_THROW(merge_shards({parts[0], parts[1], parts[2]}, merged + "x"), std::runtime_error);
-  EXPECT_THROW(merge_shards({parts[0], parts[0], parts[1], parts[2], parts[3]}, merged + "x"), std::runtime_error);
+  EXPECT_THROW(merge_shards({parts[0], parts[1], parts[2]}, merged + "x"), std::invalid_argument);
+  EXPECT_THROW(merge_shards({parts[0], parts[0], parts[1], parts[2], parts[3]}, merged + "x"), std::invalid_argument);
   SweepSpec other = spec(100);
   other.comments = "# another run\n";
   other.shard = {0, 4};
   other.output = tmp("other0.csv");
   run_sweep(other);
-  EXPECT_THROW(merge_shards({other.output, parts[0], parts[1], parts[2]}, merged + "x"), std::runtime_error);
+  EXPECT_THROW(merge_shards({other.output, parts[0], parts[1], parts[2]}, merged + "x"), std::invalid_argument);
   for (auto& p : parts) std::remove(p.c_str());
   std::remove(whole.c_str());
   std::remove(merged.c_str());
@@ -190,7 +190,7 @@ TEST(Sweep, ForeignCheckpointRefused) {
   try {
     run_sweep(t);
     FAIL() << "a checkpoint of another run was accepted";
-  } catch (const std::runtime_error& e) {
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("different run"), std::string::npos) << e.what();
   }
   std::remove((out + ".ckpt").c_str());

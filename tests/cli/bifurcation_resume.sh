@@ -3,7 +3,8 @@
 #  1. an uninterrupted reference run;
 #  2. the same run killed with SIGKILL once its first checkpoint exists, then resumed with a
 #     different thread count: the output must equal the reference byte for byte, the resumed
-#     run must report having loaded points from the checkpoint, and the checkpoint is removed;
+#     run must report having loaded points from the checkpoint, and the checkpoint is removed
+#     (the kill waits for a checkpoint that holds a row: on a busy machine the first is empty);
 #  3. shards 0/2 and 1/2, merged (given in reverse order), equal the reference byte for byte;
 #  4. a checkpoint from different parameters is refused (exit != 0, no output).
 # Usage: bash bifurcation_resume.sh <bin-dir>
@@ -25,8 +26,8 @@ grep -q '^index,phi,k,w,period,regime,freeze_step,lyapunov,residual$' "$T/ref.cs
 # --- kill -9 midway, then resume ---
 "$FOG" "${ARGS[@]}" --threads 1 -q --checkpoint-every 0.2 -o "$T/run.csv" &
 PID=$!
-for i in $(seq 1 600); do
-  [ -s "$T/run.csv.ckpt" ] && break
+for i in $(seq 1 1200); do
+  grep -qs '^[0-9]* [0-9]* [0-9a-f]*$' "$T/run.csv.ckpt" && break
   kill -0 $PID 2>/dev/null || break
   sleep 0.05
 done
@@ -52,8 +53,8 @@ cmp "$T/ref.csv" "$T/merged.csv" || fail "merged shards differ from the whole ru
 # --- a foreign checkpoint is refused ---
 "$FOG" "${ARGS[@]}" --threads 1 -q --checkpoint-every 0.2 -o "$T/other.csv" &
 PID=$!
-for i in $(seq 1 600); do
-  [ -s "$T/other.csv.ckpt" ] && break
+for i in $(seq 1 1200); do
+  grep -qs '^[0-9]* [0-9]* [0-9a-f]*$' "$T/other.csv.ckpt" && break
   kill -0 $PID 2>/dev/null || break
   sleep 0.05
 done

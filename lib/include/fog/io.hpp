@@ -1,6 +1,8 @@
 // fog/io.hpp -- output helpers shared by the CLI, experiments and proofs.
 //   AtomicFile: write to "<path>.tmp.<pid>" and rename over <path> on commit (nothing half-written
-//               is ever seen under the final name; an uncommitted file is removed).
+//               is ever seen under the final name; an uncommitted file is removed). A path that
+//               cannot be written throws OutputError (bad input, exit 2).
+//   require_writable: the same check up front, before a long computation.
 //   csv_param_header: "# key = value" comment lines recording every parameter of a run.
 //   Progress: a rate-limited "done/total, elapsed, ETA" line on stderr.
 #pragma once
@@ -9,12 +11,25 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "fog/params.hpp"
 
 namespace fog {
+
+/// An output that cannot be written: bad input (every program maps std::invalid_argument to exit 2),
+/// reported with the path and the system's reason, not as an internal error.
+class OutputError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Throws OutputError ("cannot write <what> <path>: <reason>") unless a file can be created at
+/// `path` (an existing directory, a missing parent or a read-only place all fail). Call it before
+/// a long computation so that it does not run for nothing.
+void require_writable(const std::string& path, const std::string& what);
 
 class AtomicFile {
  public:

@@ -43,6 +43,10 @@ class Value {
   bool has_pi() const { return has_pi_; }
   /// True when the number is a decimal that is exactly a double (so a point interval is exact).
   bool exactly_double() const;
+  /// Sign of (represented real number - b), decided on the exact number (not on approx()):
+  /// -1, 0 or +1. Range checks use it, so "-1e-400" is negative and "1000.00000000000000000001"
+  /// exceeds 1000 even though both round to a double on the boundary.
+  int compare(double b) const;
 
  private:
   void parse(const std::string& text);

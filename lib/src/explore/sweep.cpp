@@ -84,16 +84,37 @@ std::string fingerprint(const SweepSpec& spec) {
   return o.str();
 }
 
-const char* kMagic = "fog-sweep-checkpoint 1";
+const char* kMagic = "fog-sweep-checkpoint 2";
+
+/// A checkpoint that is not this run's or is damaged: bad input (exit 2), never propagated.
+class CheckpointError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+std::string hex64(std::uint64_t h) {
+  std::ostringstream o;
+  o << std::hex << h;
+  return o.str();
+}
+
+// The checksum of one record: FNV-1a over the fingerprint, the index and the row bytes (so a
+// row cannot be edited, or moved to another index or another run, without detection).
+std::string record_sum(const std::string& fp, long idx, const std::string& row) {
+  return hex64(fnv1a(row, fnv1a(fp + " " + std::to_string(idx) + "\n")));
+}
 
 // Checkpoint: magic line, "fingerprint <hex>", "range <begin> <end>", then records
-// "<index> <nbytes>\n<bytes>".
+// "<index> <nbytes> <checksum>\n<bytes>".
 void write_checkpoint(const std::string& path, const std::string& fp, long begin, long end,
                       const std::vector<std::string>& rows, const std::vector<char>& have) {
   std::string s = std::string(kMagic) + "\nfingerprint " + fp + "\nrange " + std::to_string(begin) + " " +
                   std::to_string(end) + "\n";
   for (size_t k = 0; k < rows.size(); ++k)
-    if (have[k]) s += std::to_string(begin + static_cast<long>(k)) + " " + std::to_string(rows[k].size()) + "\n" + rows[k];
+    if (have[k]) {
+      long idx = begin + static_cast<long>(k);
+      s += std::to_string(idx) + " " + std::to_string(rows[k].size()) + " " + record_sum(fp, idx, rows[k]) + "\n" + rows[k];
+    }
   write_file_atomic(path, s);
 }
 
@@ -107,25 +128,38 @@ long load_checkpoint(const std::string& path, const std::string& fp, long begin,
   std::istringstream is(s);
   std::string line;
   auto bad = [&](const std::string& why) {
-    return std::runtime_error("checkpoint " + path + " " + why + "; delete it to start afresh");
+    return CheckpointError("checkpoint " + path + " " + why + "; delete it to start afresh (or pass --checkpoint none)");
   };
-  if (!std::getline(is, line) || line != kMagic) throw bad("is not a fog sweep checkpoint");
+  if (!std::getline(is, line)) throw bad("is empty");
+  if (line == "fog-sweep-checkpoint 1") throw bad("has the old format without row checksums");
+  if (line != kMagic) throw bad("is not a fog sweep checkpoint");
   std::string key, val;
   if (!(is >> key >> val) || key != "fingerprint") throw bad("is damaged (no fingerprint)");
   if (val != fp) throw bad("belongs to a different run (parameters, grid or shard differ)");
   long b = 0, e = 0;
   if (!(is >> key >> b >> e) || key != "range" || b != begin || e != end) throw bad("has a different grid range");
   is.get();  // newline
-  long loaded = 0;
+  // every record is verified before any is used: a damaged file contributes nothing
+  std::vector<std::pair<long, std::string>> recs;
   while (true) {
     long idx;
     size_t n;
-    if (!(is >> idx)) break;
-    if (!(is >> n)) throw bad("is damaged (record header)");
-    is.get();
+    std::string sum;
+    if (!(is >> idx)) {
+      if (!is.eof()) throw bad("is damaged (record header)");
+      break;
+    }
+    if (!(is >> n >> sum)) throw bad("is damaged (record header)");
+    if (is.get() != '\n') throw bad("is damaged (record header)");
     if (idx < begin || idx >= end) throw bad("has an index outside the range");
     std::string r(n, '\0');
     if (n && !is.read(&r[0], static_cast<std::streamsize>(n))) throw bad("is damaged (truncated record)");
+    if (sum != record_sum(fp, idx, r))
+      throw bad("is corrupted: the row of point " + std::to_string(idx) + " does not match its checksum");
+    recs.emplace_back(idx, std::move(r));
+  }
+  long loaded = 0;
+  for (auto& [idx, r] : recs) {
     size_t k = static_cast<size_t>(idx - begin);
     if (!done[k].load()) {
       rows[k] = std::move(r);
@@ -255,6 +289,9 @@ SweepReport run_sweep(const SweepSpec& spec) {
   Runner r(spec, b, e);
   SweepReport rep;
   std::string ckpt = checkpoint_path(spec);
+  // before any computation: an unwritable output or checkpoint is bad input, not a failure at the end
+  if (!(spec.output == "-" || spec.output.empty())) require_writable(spec.output, "output (-o)");
+  if (!ckpt.empty()) require_writable(ckpt, "checkpoint");
   compute(r, ckpt, resolve_threads(spec.threads), rep);
   std::string header = shard_header(spec);
   if (spec.output == "-" || spec.output.empty()) {
@@ -283,7 +320,7 @@ std::string run_sweep_to_string(const SweepSpec& spec) {
 }
 
 void merge_shards(const std::vector<std::string>& inputs, const std::string& output) {
-  if (inputs.empty()) throw std::runtime_error("merge: no input files");
+  if (inputs.empty()) throw std::invalid_argument("merge: no input files");
   struct Part {
     std::string comments, columns, rows, file;
     long index = -1, count = -1;
@@ -291,7 +328,7 @@ void merge_shards(const std::vector<std::string>& inputs, const std::string& out
   std::vector<Part> parts;
   for (const auto& file : inputs) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw std::runtime_error("merge: cannot read " + file);
+    if (!in) throw std::invalid_argument("merge: cannot read " + file);
     Part p;
     p.file = file;
     std::string line;
@@ -307,7 +344,7 @@ void merge_shards(const std::vector<std::string>& inputs, const std::string& out
               p.index = s.index;
               p.count = s.count;
             } catch (const std::exception&) {
-              throw std::runtime_error("merge: bad shard line in " + file + ": " + line);
+              throw std::invalid_argument("merge: bad shard line in " + file + ": " + line);
             }
           } else {
             p.comments += l;
@@ -320,29 +357,27 @@ void merge_shards(const std::vector<std::string>& inputs, const std::string& out
         p.rows += l;
       }
     }
-    if (p.columns.empty()) throw std::runtime_error("merge: " + file + " has no column line");
-    if (p.count < 0) {  // an unsharded file counts as shard 0/1
-      p.index = 0;
-      p.count = 1;
-    }
+    if (p.columns.empty()) throw std::invalid_argument("merge: " + file + " has no column line");
+    if (p.count < 0)
+      throw std::invalid_argument("merge: " + file + " is not a shard (no '# shard = i/N' line; write shards with --shard i/N)");
     parts.push_back(std::move(p));
   }
   const Part& first = parts[0];
   std::map<long, const Part*> by_index;
   for (const auto& p : parts) {
     if (p.comments != first.comments || p.columns != first.columns)
-      throw std::runtime_error("merge: header of " + p.file + " differs from that of " + first.file +
+      throw std::invalid_argument("merge: header of " + p.file + " differs from that of " + first.file +
                                " (different parameters or columns)");
     if (p.count != first.count)
-      throw std::runtime_error("merge: " + p.file + " is shard of " + std::to_string(p.count) + ", " + first.file +
+      throw std::invalid_argument("merge: " + p.file + " is shard of " + std::to_string(p.count) + ", " + first.file +
                                " of " + std::to_string(first.count));
     if (!by_index.emplace(p.index, &p).second)
-      throw std::runtime_error("merge: shard " + std::to_string(p.index) + "/" + std::to_string(p.count) +
+      throw std::invalid_argument("merge: shard " + std::to_string(p.index) + "/" + std::to_string(p.count) +
                                " given twice (" + p.file + ")");
   }
   for (long i = 0; i < first.count; ++i)
     if (!by_index.count(i))
-      throw std::runtime_error("merge: shard " + std::to_string(i) + "/" + std::to_string(first.count) + " is missing");
+      throw std::invalid_argument("merge: shard " + std::to_string(i) + "/" + std::to_string(first.count) + " is missing");
   std::string out = first.comments + first.columns;
   for (auto& kv : by_index) out += kv.second->rows;
   if (output == "-" || output.empty()) {

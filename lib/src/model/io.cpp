@@ -5,15 +5,28 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <stdexcept>
 #include <unistd.h>
 
 namespace fog {
 
+void require_writable(const std::string& path, const std::string& what) {
+  if (path.empty()) throw OutputError("cannot write " + what + ": empty path");
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw OutputError("cannot write " + what + " " + path + ": is a directory");
+  std::string probe = path + ".tmp." + std::to_string(::getpid()) + ".probe";
+  int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+  if (fd < 0) throw OutputError("cannot write " + what + " " + path + ": " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   tmp_ = path_ + ".tmp." + std::to_string(::getpid());
   out_.open(tmp_, std::ios::out | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot open " + tmp_ + " for writing: " + std::strerror(errno));
+  if (!out_) throw OutputError("cannot write " + path_ + ": " + std::strerror(errno));
 }
 
 AtomicFile::~AtomicFile() {
@@ -25,7 +38,7 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::commit() {
   out_.flush();
-  if (!out_) throw std::runtime_error("write failed: " + tmp_);
+  if (!out_) throw OutputError("write failed: " + tmp_ + " (disk full?)");
   out_.close();
   int fd = ::open(tmp_.c_str(), O_RDONLY);
   if (fd >= 0) {
@@ -33,7 +46,7 @@ void AtomicFile::commit() {
     ::close(fd);
   }
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + tmp_ + " to " + path_ + ": " + std::strerror(errno));
+    throw OutputError("cannot rename " + tmp_ + " to " + path_ + ": " + std::strerror(errno));
   committed_ = true;
 }
 

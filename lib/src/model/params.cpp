@@ -36,8 +36,10 @@ SwingAngle parse_swing_angle(const std::string& s) {
 namespace {
 void check(const char* name, const Value& v, double lo, bool lo_open, double hi, bool hi_open,
            const std::string& allowed) {
+  // decided on the exact number the text denotes (Value::compare), not on its rounded double
   double x = v.approx();
-  bool ok = std::isfinite(x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+  int cl = v.compare(lo), ch = v.compare(hi);
+  bool ok = std::isfinite(x) && (lo_open ? cl > 0 : cl >= 0) && (hi_open ? ch < 0 : ch <= 0);
   if (!ok) throw ParamError(name, allowed, v.text());
 }
 constexpr double inf = std::numeric_limits<double>::infinity();

@@ -108,4 +108,38 @@ bool Value::exactly_double() const {
   return exact;
 }
 
+int Value::compare(double b) const {
+  // Enclose sign * num * (pi) / den with directed rounding at growing precision until the
+  // enclosure excludes b or is the point b itself (then the number equals b exactly).
+  for (mpfr_prec_t prec = 128; prec <= (mpfr_prec_t(1) << 20); prec *= 8) {
+    mpfr_t nl, nh, dl, dh, pl, ph, lo, hi;
+    mpfr_inits2(prec, nl, nh, dl, dh, pl, ph, lo, hi, static_cast<mpfr_ptr>(nullptr));
+    mpfr_set_str(nl, num_.c_str(), 0, MPFR_RNDD);
+    mpfr_set_str(nh, num_.c_str(), 0, MPFR_RNDU);
+    mpfr_set_str(dl, den_.c_str(), 0, MPFR_RNDD);
+    mpfr_set_str(dh, den_.c_str(), 0, MPFR_RNDU);
+    // num, den >= 0 (the sign is separate); magnitude in [nl * pl / dh, nh * ph / dl]
+    if (has_pi_) {
+      mpfr_const_pi(pl, MPFR_RNDD);
+      mpfr_const_pi(ph, MPFR_RNDU);
+      mpfr_mul(nl, nl, pl, MPFR_RNDD);
+      mpfr_mul(nh, nh, ph, MPFR_RNDU);
+    }
+    mpfr_div(lo, nl, dh, MPFR_RNDD);
+    mpfr_div(hi, nh, dl, MPFR_RNDU);
+    if (negative_) {
+      mpfr_neg(nl, hi, MPFR_RNDN);  // exact
+      mpfr_neg(hi, lo, MPFR_RNDN);
+      mpfr_set(lo, nl, MPFR_RNDN);
+    }
+    int c_lo = mpfr_cmp_d(lo, b), c_hi = mpfr_cmp_d(hi, b);
+    bool point = mpfr_equal_p(lo, hi) != 0;
+    mpfr_clears(nl, nh, dl, dh, pl, ph, lo, hi, static_cast<mpfr_ptr>(nullptr));
+    if (c_lo > 0) return 1;
+    if (c_hi < 0) return -1;
+    if (point) return 0;
+  }
+  return 0;  // indistinguishable from b at 2^20 bits: only an exact decimal equal to b gets here
+}
+
 }  // namespace fog
