@@ -4,8 +4,8 @@
 // scalar type S and calls transcendental functions and constants only through `Math<S>`. This
 // header gives the double specialisation (exploration, libm: fast, not rigorous) and a forward-mode
 // dual number. The rigorous specialisations (Boost.Interval over double with MPFR-rounded
-// transcendentals; MPFI multiprecision intervals) live in fog/rigorous/interval.hpp, and the
-// multiprecision point type (mpfr_float) in fog/rigorous/multiprecision.hpp.
+// transcendentals; MPFI multiprecision intervals `IntervalMP`) and the multiprecision point type
+// `MpPoint` (mpfr_float) all live in fog/rigorous/interval.hpp.
 #pragma once
 
 #include <cmath>
