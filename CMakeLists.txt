@@ -8,6 +8,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 option(FOG_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(FOG_COVERAGE "Build with gcov coverage instrumentation" OFF)
@@ -50,3 +52,14 @@ add_subdirectory(tests)
 if(FOG_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# ---- CMake package: cmake --install <build> --prefix P installs headers, libraries, executables
+#      and P/lib/cmake/fog/fogConfig.cmake (targets fog::model, fog::explore, fog::rigorous)
+set(FOG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fog)
+install(EXPORT fogTargets NAMESPACE fog:: FILE fogTargets.cmake DESTINATION ${FOG_CMAKE_DIR})
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/fogConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/fogConfig.cmake INSTALL_DESTINATION ${FOG_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fogConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fogConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fogConfigVersion.cmake
+              ${CMAKE_CURRENT_SOURCE_DIR}/cmake/FindMPFR.cmake ${CMAKE_CURRENT_SOURCE_DIR}/cmake/FindMPFI.cmake
+        DESTINATION ${FOG_CMAKE_DIR})

@@ -9,8 +9,10 @@ file(GLOB FOG_EXPLORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 file(GLOB FOG_RIGOROUS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/rigorous/*.cpp)
 
 add_library(fog_model STATIC ${FOG_MODEL_SOURCES})
-target_include_directories(fog_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(fog_model PUBLIC fog_warnings Boost::boost Eigen3::Eigen MPFR::MPFR
+target_include_directories(fog_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# the warning flags are for this build only, not for a project that installs and links the package
+target_link_libraries(fog_model PUBLIC $<BUILD_INTERFACE:fog_warnings> Boost::boost Eigen3::Eigen MPFR::MPFR
                       nlohmann_json::nlohmann_json Threads::Threads)
 
 add_library(fog_explore STATIC ${FOG_EXPLORE_SOURCES})
@@ -26,3 +28,12 @@ if(FOG_RIGOROUS_SOURCES)
 else()
   target_link_libraries(fog_rigorous INTERFACE fog_model MPFI::MPFI MPFR::MPFR)
 endif()
+
+# ---- installation: headers, the three libraries and fogConfig.cmake with the targets
+#      fog::model, fog::explore, fog::rigorous (find_package(fog) in another project)
+set_target_properties(fog_model PROPERTIES EXPORT_NAME model)
+set_target_properties(fog_explore PROPERTIES EXPORT_NAME explore)
+set_target_properties(fog_rigorous PROPERTIES EXPORT_NAME rigorous)
+install(TARGETS fog_model fog_explore fog_rigorous EXPORT fogTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
