@@ -91,6 +91,26 @@ def bif(path):
     out["p3_mid"] = (best[0] + best[1]) / 2 if best else None
     wk = uq[reg != "freezing"]
     out["walk_from"], out["walk_to"] = (float(wk.min()), float(wk.max())) if wk.size else (None, None)
+    inside = (uq > out["walk_from"]) & (uq < out["walk_to"]) if wk.size else np.zeros(uq.size, bool)
+    out["freeze_inside_walk"] = int(np.sum(inside & (reg == "freezing")))
+    # low-speed band: contiguous walking phi values from the right whose kept w all satisfy w >= -0.6
+    allw = fl(c["w"])
+    wmin = {}
+    wmax = {}
+    for q, x in zip(phi, allw):
+        if not np.isnan(x):
+            wmin[q] = min(wmin.get(q, x), x)
+            wmax[q] = max(wmax.get(q, x), x)
+    low = None
+    k = len(uq) - 1
+    while k >= 0 and reg[k] == "freezing" and low is None:
+        k -= 1
+    while k >= 0 and reg[k] != "freezing" and uq[k] in wmin and wmin[uq[k]] >= WLO:
+        low = float(uq[k])
+        k -= 1
+    out["low_band_from"] = low
+    out["low_band_next"] = float(uq[k]) if low is not None and k >= 0 else None
+    out["low_band_next_wmax"] = float(-wmax[uq[k]]) if low is not None and k >= 0 and uq[k] in wmax else None
     del order
     return out, dict(zip(uq.tolist(), fl(c["lyapunov"])[idx].tolist()))
 
@@ -178,7 +198,8 @@ def expected(D):
     E["fig07.global_hip.t_final"] = float(c["t_final"][idx[("global", "hip_angle")]])
     # Fig 9
     b9, ly = bif(os.path.join(D, "fig09_bifurcation.csv"))
-    for key in ("n_phi", "grid_step", "pd2", "pd4", "pd8", "phi_chaos", "chaos_fraction", "freeze_fraction", "walk_from", "walk_to", "p3_from", "p3_to"):
+    for key in ("n_phi", "grid_step", "pd2", "pd4", "pd8", "phi_chaos", "chaos_fraction", "freeze_fraction", "walk_from", "walk_to", "p3_from", "p3_to",
+                "freeze_inside_walk", "low_band_from", "low_band_next", "low_band_next_wmax"):
         E["fig09." + key] = b9[key]
     lyv = {q: v for q, v in ly.items() if not math.isnan(v)}
     E["lyap.max"] = max(lyv.values()) if lyv else None
@@ -208,11 +229,93 @@ def expected(D):
         E["cascade.chaos_phases"] = len(ch)
         E["cascade.chaos_phi_max"] = max(float(x["phi"]) for x in ch) if ch else None
         E["cascade.chaos_phi_min"] = min(float(x["phi"]) for x in ch) if ch else None
+    # all proven levels (levels-only certificate) and the phi_inf extrapolation, recomputed here
+    lp = os.path.join(D, "certificates", "cascade_levels.json")
+    cl = json.load(open(lp)) if os.path.exists(lp) else (json.load(open(cp)) if os.path.exists(cp) else None)
+    if os.path.exists(lp):
+        lv = [x for x in cl["levels"] if x.get("proven")]
+        E["levels.count"] = len(lv)
+        E["levels.phi_prev_lo"], E["levels.phi_prev_hi"] = h2f(lv[-2]["phi"][0]), h2f(lv[-2]["phi"][1])
+        E["levels.phi_last_lo"], E["levels.phi_last_hi"] = h2f(lv[-1]["phi"][0]), h2f(lv[-1]["phi"][1])
+        for x in cl.get("deltas", []):
+            E["levels.delta_%d_lo" % x["k"]], E["levels.delta_%d_hi" % x["k"]] = h2f(x["delta"][0]), h2f(x["delta"][1])
+        E["thm.cascade_levels.supercritical"] = sum(1 for L in lv if L.get("normal_form", {}).get("supercritical") is True and h2f(L["normal_form"]["c"][0]) > 0)
+    if cl:
+        lv = [x for x in cl["levels"] if x.get("proven")]
+        ds = cl.get("deltas", [])
+        if len(lv) >= 3 and len(ds) >= 2:
+            m1 = np.mean([h2f(v) for v in lv[-1]["phi"]])
+            m0 = np.mean([h2f(v) for v in lv[-2]["phi"]])
+            dl = np.array([[h2f(v) for v in x["delta"]] for x in ds[-2:]])
+            E["levels.delta_band_lo"], E["levels.delta_band_hi"] = float(dl[:, 0].min()), float(dl[:, 1].max())
+            E["levels.phi_inf"] = float(m1 + (m1 - m0) / (dl[-1].mean() - 1))
+            ends = sorted(float(m1 + (m1 - m0) / (d - 1)) for d in (dl[:, 0].min(), dl[:, 1].max()))
+            E["levels.phi_inf_lo"], E["levels.phi_inf_hi"] = ends
+            E["levels.phi_inf_beyond"] = h2f(lv[-1]["phi"][0]) - ends[1]
+        # the map's turning points at every proven phi_k (cascade_maps/level_k.csv, fog maps)
+        mech = []
+        for L in lv:
+            mp = os.path.join(D, "cascade_maps", "level_%d.csv" % L["k"])
+            if not os.path.exists(mp):
+                continue
+            _, c = cols(mp)
+            sel = np.array(c["n"], dtype=str) == "1"
+            ww, ff = fl(c["w"])[sel], fl(c["fn"])[sel]
+            o = np.argsort(ww)
+            ww, ff = ww[o], ff[o]
+            a, b, cc = ff[:-2], ff[1:-1], ff[2:]
+            ok = ~(np.isnan(a) | np.isnan(b) | np.isnan(cc))
+            mins = np.where(ok & (b < a) & (b <= cc))[0] + 1
+            maxs = np.where(ok & (b > a) & (b >= cc))[0] + 1
+            if mins.size == 0:
+                continue
+            im = mins[np.argmin(ff[mins])]
+            lm = maxs[ww[maxs] < ww[im]]
+            if lm.size == 0:
+                continue
+            iM = lm[np.argmax(ww[lm])]
+            box = np.array([[h2f(v) for v in b2] for b2 in L["box"][:-1]])
+            k = L["k"]
+            fr = -ww[np.isnan(ff)]
+            rec = {"phi": float(np.mean([h2f(v) for v in L["phi"]])), "cmax": float(ww[iM]), "fcmax": float(ff[iM]), "cmin": float(ww[im]),
+                   "fcmin": float(ff[im]), "orbit_lo": float(box.min()), "orbit_hi": float(box.max()), "freeze": float(fr.max()) if fr.size else None}
+            rec["gap"] = rec["fcmax"] - rec["cmin"]
+            for key, v in rec.items():
+                E["mech.%d.%s" % (k, key)] = v
+            E["mech.grid_step"] = float((ww[-1] - ww[0]) / (ww.size - 1))
+            mech.append(rec)
+        if mech:
+            E["mech.levels"] = len(mech)
+            E["mech.span_both"] = sum(1 for r in mech if r["orbit_lo"] <= r["cmax"] and r["cmin"] <= r["orbit_hi"])
+            E["mech.gap_min"] = min(r["gap"] for r in mech)
+            E["mech.gap_max"] = max(r["gap"] for r in mech)
+            E["mech.turning_distance"] = mech[-1]["cmin"] - mech[-1]["cmax"]
+            E["mech.orbit_freeze_margin"] = -mech[-1]["orbit_hi"] - mech[-1]["freeze"]
+            close = None
+            for x in reversed(ds):
+                if abs(np.mean([h2f(v) for v in x["delta"]]) - 4.6692016) < 0.1:
+                    close = x["k"]
+                else:
+                    break
+            E["mech.delta_close_from"] = close
+    # Sec. 4 torque peaks (closed form from the run parameters)
+    h, _ = cols(os.path.join(D, "fig10_maps.csv"))
+    lg, th = float(h["l"]), float(h["theta_h"])
+    E["torque.l"], E["torque.theta_h"] = lg, th
+    E["torque.coef_r"] = 2 * lg * math.sin(th)
+    E["torque.ratio"] = 1 / (lg * math.sin(th))
+    E["torque.paper_ratio"] = 2 / 0.23
+    E["torque.theta_h_for_023"] = math.asin(0.115 / lg)
+    E["torque.coef_r_l07"] = 1.4 * math.sin(th)
+    E["torque.ratio_l07"] = 1 / (0.7 * math.sin(th))
+    E["torque.ratio_diff_pct"] = 100 * (1 - E["torque.ratio"] / E["torque.paper_ratio"])
     # Figs 10-12
     for f, fam in (("fig10", "tau_l"), ("fig11", "phi"), ("fig12a", "tau_r"), ("fig12b", "theta_reset")):
         _, mp = cols(os.path.join(D, f + "_maps.csv"))
         _, cr = cols(os.path.join(D, f + "_crossings.csv"))
         mv, mw, mn, mf = fl(mp[fam]), fl(mp["w"]), np.array(mp["n"], dtype=str), np.array(mp["fn"], dtype=str)
+        hm, _ = cols(os.path.join(D, f + "_maps.csv"))
+        E["%s.w_step" % f] = (float(hm["w_to"]) - float(hm["w_from"])) / (int(hm["w_steps"]) - 1)
         cv, cw, cn, cm = fl(cr[fam]), fl(cr["w"]), np.array(cr["n"], dtype=str), np.array(cr["min_period"], dtype=str)
         for i, v in enumerate(np.unique(mv)):
             E["%s.value_%d" % (f, i)] = float(v)
@@ -225,10 +328,24 @@ def expected(D):
     h, c = cols(os.path.join(D, "fig13a_events.csv"))
     E["fig13a.q_max"] = float(h["q_max"])
     E["fig13a.high_speed_folds"] = int(np.sum((np.array(c["event"], dtype=str) == "fold") & (fl(c["x"]) < WLO)))
-    for f in ("fig13a", "fig13b", "fig13c", "fig13d", "fig13p3"):
+    panels = ["fig13a", "fig13b", "fig13c", "fig13d", "fig13p3"]
+    panels += sorted(os.path.basename(x)[:-11] for x in glob.glob(os.path.join(D, "fig13?_tr*_events.csv")))
+    for f in panels:
         h, c = cols(os.path.join(D, f + "_events.csv"))
         q = h.get("param", "tau_l")
         ev = np.array(c["event"], dtype=str)
+        fast = np.sort(fl(c[q])[(ev == "fold") & (fl(c["x"]) < WLO)])
+        if f in ("fig13a", "fig13b") or f.startswith("fig13d"):
+            if fast.size:
+                E[f + ".fast_fold"] = float(fast[0])
+            else:
+                _, cc = cols(os.path.join(D, f + "_curves.csv"))
+                st = (np.array(cc["stable"], dtype=str) == "1") & (fl(cc["x"]) < WLO)
+                E[f + ".fast_mult_max"] = float(fl(cc["multiplier"])[st].max()) if st.any() else None
+        _, cc = cols(os.path.join(D, f + "_curves.csv"))
+        qq, cu, sb = fl(cc[q]), np.array(cc["curve"], dtype=str), np.array(cc["stable"], dtype=str) == "1"
+        same_curve = cu[1:] == cu[:-1]
+        E[f + ".stable_extent"] = float(np.sum(np.abs(np.diff(qq))[same_curve & sb[1:] & sb[:-1]]))
         fo = np.sort(fl(c[q])[ev == "fold"])
         fp = np.sort(fl(c[q])[ev == "flip"])
         E[f + ".folds"], E[f + ".flips"] = int(fo.size), int(fp.size)
@@ -307,6 +424,8 @@ def expected(D):
         elif j.get("kind") == "covering" and j.get("verdict") == "proven":
             n += 1
             E["thm.%s.entropy" % rel] = h2f(j["claims"]["log_entropy_lower"])
+        elif j.get("kind") == "fog.cascade_certificate" and rel.endswith("cascade_levels.json"):
+            n += 1
         elif j.get("kind") == "fog.cascade_certificate":
             n += 1
             E["thm.cascade.supercritical"] = sum(1 for L in j.get("levels", []) if L.get("proven") and "normal_form" in L
@@ -352,28 +471,30 @@ def expected(D):
             E[k + key] = b[key]
         E[k + "freeze_speed"] = freeze_speed(os.path.join(vd, "freeze_maps.csv"))
         E[k + "fold_tau_l"] = fold_min(os.path.join(vd, "fold_events.csv"))
-        if not name.startswith("eq38"):
-            dm.append((m, b["phi_chaos"], E[k + "fold_tau_l"]))
-    dm = sorted(x for x in dm if x[1] is not None)
+        if name.startswith("m"):
+            dm.append((m, b["phi_chaos"], E[k + "fold_tau_l"], b["p3_from"], b["p3_to"], E[k + "freeze_speed"], b["pd2"]))
+        if name.startswith("l07"):
+            E["sens.l07.phi_chaos"], E["sens.l07.freeze"], E["sens.l07.fold"] = b["phi_chaos"], E[k + "freeze_speed"], E[k + "fold_tau_l"]
+    dm_all = sorted(dm, key=lambda x: x[0])
+    dm = [x for x in dm_all if x[1] is not None]
     if len(dm) >= 2:
-        E["sens.phi_chaos_per_kg"] = (dm[-1][1] - dm[0][1]) / (dm[-1][0] - dm[0][0])
-        E["sens.m_lo"], E["sens.m_hi"] = dm[0][0], dm[-1][0]
-        fl_ = [x for x in dm if x[2] is not None]
-        if len(fl_) >= 2:
-            E["sens.fold_per_kg"] = (fl_[-1][2] - fl_[0][2]) / (fl_[-1][0] - fl_[0][0])
-            sl = E["sens.fold_per_kg"]
-            E["sens.m_for_fold_3"] = fl_[0][0] + (3.0 - fl_[0][2]) / sl if sl != 0 else None
-    inw = sorted(E["sens.m%g.m" % x[0]] for x in dm
-                 if E["sens.m%g.p3_from" % x[0]] is not None and E["sens.m%g.p3_from" % x[0]] <= -math.pi / 2 <= E["sens.m%g.p3_to" % x[0]])
-    if len(dm) >= 2:
+        E["sens.jump_first"], E["sens.m_first_lo"], E["sens.m_first_hi"] = dm[1][1] - dm[0][1], dm[0][0], dm[1][0]
+        if len(dm) > 2:
+            E["sens.jump_second"], E["sens.m_second_lo"], E["sens.m_second_hi"] = dm[2][1] - dm[1][1], dm[1][0], dm[2][0]
+        E["sens.m_lo"], E["sens.m_hi"], E["sens.masses"] = dm_all[0][0], dm_all[-1][0], len(dm_all)
+        fo_ = [x for x in dm_all if x[2] is not None]
+        if fo_:
+            E["sens.fold_at_m_lo"], E["sens.fold_m_lo"] = fo_[0][2], fo_[0][0]
+            E["sens.fold_at_m_hi"], E["sens.fold_m_hi"] = fo_[-1][2], fo_[-1][0]
+            le3 = [x for x in fo_ if x[2] <= 3.0]
+            if le3:
+                E["sens.m_fold_3"], E["sens.phi_chaos_at_fold_3"], E["sens.pd2_at_fold_3"] = le3[0][0], le3[0][1], le3[0][6]
+        inw = [x[0] for x in dm_all if x[3] is not None and x[3] <= -math.pi / 2 <= x[4]]
         E["sens.p3_contains_count"] = len(inw)
         for i, x in enumerate(inw):
             E["sens.p3_contains_%d" % i] = x
-    dd = [n for n in glob.glob(os.path.join(D, "sens", "m*")) if os.path.exists(os.path.join(n, "bifurcation.csv"))]
-    if len(dm) >= 2:
-        for key, col in (("phi_chaos", "phi_chaos"), ("pd2", "pd2"), ("freeze", "freeze_speed"), ("fold", "fold_tau_l")):
-            xs = [E["sens.%s.%s" % (os.path.basename(n), col)] for n in dd]
-            xs = [x for x in xs if x is not None]
+        for key, idx in (("phi_chaos", 1), ("pd2", 6), ("freeze", 5), ("fold", 2)):
+            xs = [x[idx] for x in dm_all if x[idx] is not None]
             E["sens.spread_" + key] = (max(xs) - min(xs)) if xs else None
     if "sens.eq38_m70.phi_chaos" in E and E["sens.eq38_m70.phi_chaos"] is not None and dm:
         E["sens.eq38.phi_chaos"] = E["sens.eq38_m70.phi_chaos"]
@@ -390,6 +511,118 @@ def expected(D):
             if c["method"][k] == "closed-form":
                 E["sens.fig07.m%g.%s_%s" % (m, c["clock"][k], c["reset_factor"][k])] = float(c["t_final"][k]) if c["end"][k] == "freeze" else None
     return E
+
+
+def section(text, title_start):
+    """The text of the REPORT.md section whose '## ' title starts with title_start."""
+    parts = re.split(r"\n(?=## )", text)
+    for p in parts:
+        if p.startswith("## " + title_start):
+            return p
+    return ""
+
+
+def spectral_radius(adj):
+    a = np.array(adj, dtype=float)
+    return float(max(abs(np.linalg.eigvals(a)))) if a.size else 0.0
+
+
+STATEMENT_CHECKS = 10  # groups in text_checks(): coverings, phi_inf, Fig. 9 freezing, overclaims, IP swing leg, freezing-boundary sources (2), fig09 inset, map limits, region colours
+
+
+def text_checks(D, text, E):
+    """Checks of the report's statements (not only its numbers) against the data. Each one was added
+    because the report once said something the data contradict."""
+    fails = []
+    # covering relations: printed from the adjacency matrix (A[i][j] = 1: f(I_i+1) covers I_j+1), and
+    # consistent with the stated entropy bound (log spectral radius of the matrix)
+    for p in sorted(glob.glob(os.path.join(D, "certificates", "*.json"))):
+        j = json.load(open(p))
+        if j.get("kind") != "covering" or j.get("verdict") != "proven":
+            continue
+        adj = j["claims"]["edges"]
+        want = ["I%d->I%d" % (i + 1, k + 1) for i, row in enumerate(adj) for k, v in enumerate(row) if v]
+        rel = "certificates/" + os.path.basename(p)
+        row = [ln for ln in text.split("\n") if "`%s`" % rel in ln and ln.startswith("|")]
+        if not row:
+            fails.append("theorem table has no row for %s" % rel)
+            continue
+        m = re.search(r"covering relations (.*?) on intervals", row[0])
+        got = [x.strip() for x in m.group(1).split(",")] if m else []
+        if sorted(got) != sorted(want):
+            fails.append("covering relations of %s printed as %s, the adjacency matrix %s gives %s" % (rel, got, adj, want))
+        h = h2f(j["claims"]["log_entropy_lower"])
+        if h > math.log(spectral_radius(adj)) + 1e-12:
+            fails.append("%s: entropy bound %.6f exceeds log(spectral radius) %.6f of the printed relations" % (rel, h, math.log(spectral_radius(adj))))
+    # the phi_inf estimate lies beyond every proven phi_k (of every cascade certificate)
+    if E.get("levels.phi_inf_hi") is not None:
+        for p in glob.glob(os.path.join(D, "certificates", "cascade*.json")):
+            for L in json.load(open(p)).get("levels", []):
+                if L.get("proven") and not E["levels.phi_inf_hi"] < h2f(L["phi"][0]):
+                    fails.append("phi_inf band end %.12f does not lie beyond phi_%d = %s (%s)" % (E["levels.phi_inf_hi"], L["k"], L["phi"][0], os.path.basename(p)))
+    if "phi_inf ~" in text and E.get("levels.phi_inf") is None:
+        fails.append("REPORT.md quotes a phi_inf estimate but no proven levels give one")
+    # Fig. 9: freezing inside the walking range only if the data have it
+    s9 = section(text, "Fig. 9")
+    if E.get("fig09.freeze_inside_walk") == 0 and re.search(r"freezing\s+alternate|and freezing alternate|freezing .{0,20}alternate", s9):
+        fails.append("Fig. 9 text says freezing alternates with chaos, but no phi in the walking range freezes")
+    # overclaims that the data never supported
+    for pat, why in ((r"now a theorem", "a theorem only of the model with m = 70 kg"),
+                     (r"(?<!not an )independent check(?!er is)", "check-certificate is a same-code re-run, not an independent check"),
+                     (r"rad per kg", "a linear slope over a nonlinear curve"),
+                     (r"folds and a freezing set close to the attractor", "unsupported mechanism for delta_k")):
+        if re.search(pat, text):
+            fails.append("REPORT.md says '%s' (%s)" % (pat, why))
+    # IP sections: no swing leg
+    for t in ("Fig. 7", "Fig. 8"):
+        if re.search(r"swing leg diverged", section(text, t)):
+            fails.append("%s section mentions a diverging swing leg: the IP has none" % t)
+    # one source per freezing boundary: every number quoted right after 'freezing boundary' is a
+    # re-derived freezing value (maps grid, sensitivity, certified boxes, cascade maps)
+    fz = [v for k, v in E.items() if isinstance(v, float) and (".freeze_speed" in k or k.startswith("certified.") or k.endswith(".freeze")
+                                                                or k.startswith("sens.spread_freeze") or k == "sens.l07.freeze")]
+    for m in re.finditer(r"freezing boundary[^0-9\n|:;]{0,80}?(\d+\.\d+)", text):
+        x = float(m.group(1))
+        dig = len(m.group(1).split(".")[1])
+        if not any(abs(x - v) <= 0.5 * 10 ** -dig + 1e-12 for v in fz):
+            fails.append("freezing boundary %s quoted in REPORT.md is none of the re-derived freezing values" % m.group(1))
+    if E.get("fig10.freeze_speed_5") is not None and E.get("fig12a.freeze_speed_1") is not None and E["fig10.freeze_speed_5"] != E["fig12a.freeze_speed_1"]:
+        fails.append("freezing boundary at (tau_l, tau_r) = (5, 35) differs between Fig. 10 and Fig. 12A")
+    # fig09: the inset hides no walking phi
+    ip = os.path.join(D, "figures", "fig09_bifurcation.png.inset.json")
+    if os.path.exists(ip):
+        box = json.load(open(ip))
+        _, c = cols(os.path.join(D, "fig09_bifurcation.csv"))
+        ph, rg = fl(c["phi"]), np.array(c["regime"], dtype=str)
+        hid = (ph >= box["phi_from"]) & (ph <= box["phi_to"]) & (rg != "freezing")
+        if hid.any():
+            fails.append("fig09 inset covers %d walking points (phi %.3f..%.3f)" % (int(hid.sum()), box["phi_from"], box["phi_to"]))
+    elif os.path.exists(os.path.join(D, "figures", "fig09_bifurcation.png")):
+        fails.append("fig09 inset position not recorded (figures/fig09_bifurcation.png.inset.json)")
+    # maps: nothing runs off the plot
+    for f in ("fig10", "fig11", "fig12a", "fig12b"):
+        ap = os.path.join(D, "figures", f + "_maps.png.axes.json")
+        if not os.path.exists(ap):
+            fails.append("%s axis limits not recorded" % f)
+            continue
+        ax = json.load(open(ap))
+        h, c = cols(os.path.join(D, f + "_maps.csv"))
+        fam = h.get("family", ax["family"])
+        vals, fn = np.array(c[fam], dtype=str), fl(c["fn"])
+        for v, (lo, hi) in ax["ylim"].items():
+            y = fn[(vals == v) & ~np.isnan(fn)]
+            if y.size and (y.min() < lo or y.max() > hi):
+                fails.append("%s panel %s = %s: values in [%.3f, %.3f] outside the plotted [%.3f, %.3f]" % (f, fam, v, y.min(), y.max(), lo, hi))
+    # regions: freezing is red there as in every other figure
+    src = open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot_regions.py")).read()
+    m = re.search(r'"freezes":\s*"#([0-9a-fA-F]{6})"', src)
+    if not m:
+        fails.append("plot_regions.py: no colour for 'freezes'")
+    else:
+        r_, g_, b_ = (int(m.group(1)[i:i + 2], 16) for i in (0, 2, 4))
+        if not (r_ > 1.5 * g_ and r_ > 1.5 * b_):
+            fails.append("plot_regions.py draws freezing in #%s, not red as in the other figures" % m.group(1))
+    return fails
 
 
 def same(a, b):
@@ -438,9 +671,11 @@ def main():
         if not same(v, E[k]):
             fails.append("number %s: report says %r, data give %r" % (k, v, E[k]))
         checked += 1
+    tf = text_checks(D, text, E)
+    fails += tf
     for f in fails:
         print("FAIL:", f)
-    print("check_report: %d numbers re-derived, %d figures present, %d failures" % (checked, len(figs), len(fails)))
+    print("check_report: %d numbers re-derived, %d statements checked against the data (%d failed), %d figures present, %d failures" % (checked, STATEMENT_CHECKS, len(tf), len(figs), len(fails)))
     return 1 if fails else 0
 
 

@@ -10,7 +10,7 @@
 #               "not proven" in DIR/status.csv and in the report)
 #   --publish   also copy the report and its PNGs into paper/report/ (make_report.py --publish)
 #
-# Every experiment runs at the paper's parameters (MODEL.md defaults, m = 70 kg); sensitivity runs
+# Every experiment runs at the paper's parameters (docs/MODEL.md defaults, m = 70 kg); sensitivity runs
 # vary m and the readings. Deterministic: no random numbers, outputs do not depend on --threads.
 # Progress goes to stdout; each step's output to DIR/logs/<step>.log. A failing experiment or plot
 # stops the script with the step name and the end of its log. Ends with paper/make_report.py.
@@ -119,17 +119,18 @@ proof() {
 
 # ------------------------------------------------------------------ grids
 if [ $QUICK -eq 1 ]; then
-  N_TL=31; N_TR=41; F9_STEPS=600; F10_W=301; F14=41; T1=9
+  N_TL=31; N_TR=41; F9_STEPS=600; F10_W=401; F14=41; T1=9
   SENS_BIF=321; SENS_W=251; HS_PHIS=$(seq -2.2 0.1 -0.6); CASCADE=(--levels 3 --no-chaos)
   CERT_H=0.025; CERT_PHIS="-pi/2"; REGIONS=(--quick)
-  SENS_M="60 70 80"
+  SENS_M="60 70 80"; SENS_M_WIDE="175"; CASCADE_LEVELS=6
 else
-  N_TL=121; N_TR=161; F9_STEPS=2000; F10_W=901; F14=81; T1=21
+  N_TL=121; N_TR=161; F9_STEPS=2000; F10_W=1201; F14=81; T1=21
   SENS_BIF=1601; SENS_W=1001; HS_PHIS=$(seq -2.2 0.02 -0.6); CASCADE=()
   CERT_H=0.01; CERT_PHIS="-2 -pi/2 -1.37 -1"; REGIONS=()
-  SENS_M="60 65 70 75 80"
+  SENS_M="60 65 70 75 80"; SENS_M_WIDE="100 125 150 175 200"; CASCADE_LEVELS=12
 fi
 echo "sens_m = $SENS_M" >> "$OUT/run_info.txt"
+echo "sens_m_wide = $SENS_M_WIDE" >> "$OUT/run_info.txt"
 
 # ------------------------------------------------------------------ experiments (paper parameters)
 run exp fig05_biped "$BIN/fig05_biped" --out "$OUT"
@@ -137,7 +138,9 @@ run exp fig06_biped_landscapes "$BIN/fig06_biped_landscapes" --out "$OUT" --n-ta
 run exp fig07_ip "$BIN/fig07_ip" --out "$OUT"
 run exp fig08_ip_landscapes "$BIN/fig08_ip_landscapes" --out "$OUT" --n-tau-l $N_TL --n-tau-r $N_TR -q
 run exp fig09_bifurcation "$BIN/fig09_bifurcation" --out-dir "$OUT" --steps $F9_STEPS --checkpoint none -q
-run exp fig10_12_maps "$BIN/fig10_12_maps" --out-dir "$OUT" --w-steps $F10_W
+# w from -0.7 to -0.1 rad/s (step 0.0005 in full mode, the sensitivity grid's step): the freezing
+# boundary of every Figs. 10-12 panel, including |theta_reset| = 0.05 (about 0.17 rad/s), lies on it
+run exp fig10_12_maps "$BIN/fig10_12_maps" --out-dir "$OUT" --w-steps $F10_W --w-from -0.7 --w-to -0.1
 run exp fig13_curves "$BIN/fig13_curves" --out-dir "$OUT"
 run exp fig14_period3 "$BIN/fig14_period3" --out-dir "$OUT" --tl-steps $F14 --tr-steps $F14 --checkpoint none -q
 run exp table1_effects "$BIN/table1_effects" --out-dir "$OUT" --samples $T1
@@ -151,9 +154,27 @@ proof prove-periodic-orbit-p1-window0 prove-periodic-orbit --period 1 --phi -0.7
 proof prove-periodic-orbit-p2-window1 prove-periodic-orbit --period 2 --phi -1.035 --certificate "$C/periodic-orbit-p2-phi-1.035.json"
 if [ -f "$ROOT/proofs/data/cascade_guess.json" ]; then
   proof prove-cascade prove-cascade --guess "$ROOT/proofs/data/cascade_guess.json" "${CASCADE[@]}" --out "$C/cascade.json" --quiet
+  # every level of the guess file (levels only: no windows, no horseshoes), so that the phi_inf
+  # estimate of the report uses all levels that can be proven, not only the first six
+  proof prove-cascade-levels prove-cascade --guess "$ROOT/proofs/data/cascade_guess.json" --levels $CASCADE_LEVELS --no-windows --no-chaos \
+    --out "$C/cascade_levels.json" --quiet
 else
   echo "[make_all] proof    prove-cascade                      not available (proofs/data/cascade_guess.json missing)"
   echo "prove-cascade,proof,not_available,,0" >> "$STATUS"
+fi
+# the map f at every proven period-doubling point (midpoint of the phi_k enclosure) on a fine w
+# grid of the low-speed window: the report locates the two turning points of f there and where
+# the maximum value f(c_max) lands relative to the minimum point c_min (the delta_k mechanism)
+if [ -f "$C/cascade_levels.json" ]; then
+  mkdir -p "$OUT/cascade_maps"
+  while read -r k phi; do
+    run exp "cascade_map_k$k" "$BIN/fog" maps --phi "$phi" --max-n 1 --w-from -0.6 --w-to -0.3 --w-steps 30001 \
+      -o "$OUT/cascade_maps/level_$k.csv"
+  done < <("$PY" -c 'import json,sys
+for L in json.load(open(sys.argv[1]))["levels"]:
+    if L.get("proven"):
+        a, b = (float.fromhex(x) for x in L["phi"])
+        print(L["k"], repr((a + b) / 2))' "$C/cascade_levels.json")
 fi
 # certified parameter regions: every box of the (tau_l, tau_r) plane of Fig. 14 and of the phi axis
 # of Fig. 9 classified by what is proven for every parameter in it (prove-regions; CSV, not JSON)
@@ -215,8 +236,9 @@ else
   echo "[make_all] proof    prove-step partition of w          not available"
   echo "prove-step-partition,proof,not_available,,0" >> "$STATUS"
 fi
-# independent re-verification of every certificate by check-certificate in MPFI (periodic orbits,
-# coverings, steps and the cascade certificate: levels, normal forms, windows, deltas, horseshoes)
+# re-verification of every certificate by check-certificate in MPFI at 128 bits (periodic orbits,
+# coverings, steps and the cascade certificates: levels, normal forms, windows, deltas, horseshoes);
+# a re-run of the same code base in another precision, not an independent implementation
 echo "certificate,kind,checker,exit_code" > "$C/checks.csv"
 for f in "$C"/*.json "$C"/horseshoe_phi/*.json "$C"/steps/*.json; do
   [ -f "$f" ] || continue
@@ -236,7 +258,8 @@ done
 printf '[make_all] %-8s %-34s %s\n' check "re-verify certificates" "$(tail -n +2 "$C/checks.csv" | awk -F, '$4=="0"{a++} {n++} END{printf "%d of %d accepted", a, n}')"
 
 # ------------------------------------------------------------------ sensitivity (m and readings)
-# Variants: m in SENS_M with MODEL.md's readings; "eq38": m = 70 with the reset factor cos(theta_n)
+# Variants: m in SENS_M (and, for the map quantities only, SENS_M_WIDE) with the default readings
+# of docs/MODEL.md; "eq38": m = 70 with the reset factor cos(theta_n)
 # = cos 0.1 of Eq. (38): --hip-rule fixed --theta-h 0.1 and tau_r scaled by sin(0.2)/sin(0.1) so
 # that the push-off B = tau_r sin(theta_h)/(m l) is unchanged (B is the only other use of theta_h).
 TR_EQ38=$("$PY" -c 'import math; print(repr(35 * math.sin(0.2) / math.sin(0.1)))')
@@ -253,10 +276,13 @@ sens_variant() {  # name m extra-args...
   run sens "sens_${v}_fold" "$BIN/fog" fixed-points --m "$m" "$@" --param tau_l --q-min 0 --q-max 10 --x-min -0.7 --x-max -0.25 \
     --phi -1.57 -o "$D/fold_curves.csv" --events "$D/fold_events.csv"
 }
-for m in $SENS_M; do
+for m in $SENS_M $SENS_M_WIDE; do
   sens_variant "m$m" "$m"
 done
 sens_variant eq38_m70 70 --hip-rule fixed --theta-h 0.1 --tau-r "$TR_EQ38"
+# l = 0.7 m: the leg length of the paper's Sec. 2.2 estimate l omega1^2 = 0.7 x 0.8^2 (the model
+# sections use l = 0.6 m)
+sens_variant l07_m70 70 --l 0.7
 for m in $SENS_M; do
   mkdir -p "$OUT/sens/fig07_m$m"
   run sens "sens_fig07_m$m" "$BIN/fig07_ip" --m "$m" --out "$OUT/sens/fig07_m$m"

@@ -18,6 +18,8 @@ import math
 import os
 import shutil
 
+from _cascade_est import phi_inf_estimate
+
 LOW = (-0.6, -0.3)  # low-speed window of w (rad/s), as in `fog table1`
 
 
@@ -100,6 +102,25 @@ def bif_summary(path):
     out["p3_mid"] = 0.5 * (best[0] + best[1]) if best else None
     walking = [q for q in qs if per[q][0] != "freezing"]
     out["walk_from"], out["walk_to"] = (min(walking), max(walking)) if walking else (None, None)
+    out["freeze_inside_walk"] = len([q for q in qs if walking and out["walk_from"] < q < out["walk_to"] and per[q][0] == "freezing"])
+    # low-speed band: the run of walking phi values, ending at walk_to, whose kept iterates all lie
+    # at |w| <= 0.6 (the low-speed window's upper speed); below its end the attractor is faster
+    ws = {}
+    for r in rows:
+        if r["w"] not in ("", "nan"):
+            ws.setdefault(float(r["phi"]), []).append(float(r["w"]))
+    low = None
+    for q in reversed(qs):
+        if per[q][0] == "freezing" and low is None:
+            continue
+        if per[q][0] != "freezing" and ws.get(q) and min(ws[q]) >= LOW[0]:
+            low = q
+        else:
+            break
+    out["low_band_from"] = low
+    below = [q for q in qs if low is not None and q < low]
+    out["low_band_next"] = max(below) if below else None
+    out["low_band_next_wmax"] = -max(ws[max(below)]) if below and ws.get(max(below)) else None
     return out, per
 
 
@@ -127,7 +148,7 @@ def sensitivity(out_dir):
                 k, v = line.split(" = ", 1) if " = " in line else (line.strip(), "")
                 info[k.strip()] = v.strip()
         b, _ = bif_summary(d)
-        v = {"name": name, "m": float(info["m"]), "reading": "eq38" if name.startswith("eq38") else "default"}
+        v = {"name": name, "m": float(info["m"]), "reading": "eq38" if name.startswith("eq38") else ("l07" if name.startswith("l07") else "default")}
         for k in ("phi_chaos", "pd2", "pd4", "pd8", "p3_from", "p3_to", "p3_mid"):
             v[k] = b[k]
         v["freeze_speed"] = freeze_speed(os.path.join(vd, "freeze_maps.csv"))
@@ -149,6 +170,66 @@ def fig07_sensitivity(out_dir):
                        "heel_strikes": int(r["heel_strikes"])})
         res[float(P["m"])] = rr
     return res
+
+
+def read_map_level(path):
+    """(w, f) of the n = 1 rows of a `fog maps` CSV, sorted by w; f None where the step freezes."""
+    _, rows = read_csv(path)
+    pts = sorted((float(r["w"]), float(r["fn"]) if r["fn"] != "" else None) for r in rows if r["n"] == "1")
+    return pts
+
+
+def covering_text(adj):
+    """The covering relations of a certificate's adjacency matrix: A[i][j] = 1 means f(I_{i+1}) covers I_{j+1}."""
+    return ", ".join("I%d->I%d" % (i + 1, j + 1) for i, row in enumerate(adj) for j, v in enumerate(row) if v)
+
+
+def cascade_mechanism(D, cert):
+    """Per proven level: the minimum point c_min of f in the low-speed window (the smallest local
+    minimum), the local maximum c_max left of it, their values, the orbit hull from the certificate
+    box and the freezing boundary (largest |w| whose first step freezes) on the same grid."""
+    if not cert:
+        return None
+    res = []
+    for L in cert.get("levels", []):
+        p = os.path.join(D, "cascade_maps", "level_%d.csv" % L["k"])
+        if not L.get("proven") or not os.path.exists(p):
+            continue
+        pts = read_map_level(p)
+        ext_min, ext_max = [], []
+        for (w0, f0), (w1, f1), (w2, f2) in zip(pts, pts[1:], pts[2:]):
+            if None in (f0, f1, f2):
+                continue
+            if f1 < f0 and f1 <= f2:
+                ext_min.append((f1, w1))
+            if f1 > f0 and f1 >= f2:
+                ext_max.append((f1, w1))
+        if not ext_min:
+            continue
+        fcmin, cmin = min(ext_min)
+        left = [(w1, f1) for f1, w1 in ext_max if w1 < cmin]
+        if not left:
+            continue
+        cmax, fcmax = max(left)
+        xs = [hexf(b[0]) for b in L["box"][:-1]] + [hexf(b[1]) for b in L["box"][:-1]]
+        fr = [-w0 for w0, f0 in pts if f0 is None]
+        res.append({"k": L["k"], "phi": 0.5 * (hexf(L["phi"][0]) + hexf(L["phi"][1])), "cmax": cmax, "fcmax": fcmax, "cmin": cmin, "fcmin": fcmin,
+                    "orbit": (min(xs), max(xs)), "freeze": max(fr) if fr else None, "step": (pts[-1][0] - pts[0][0]) / (len(pts) - 1)})
+    return res
+
+
+def mech_close_from(cert):
+    """Smallest k such that the midpoint of every proven delta_j, j >= k, lies within 0.1 of Feigenbaum's 4.6692."""
+    if not cert or not cert.get("deltas"):
+        return None
+    ds = cert["deltas"]
+    best = None
+    for i in range(len(ds) - 1, -1, -1):
+        if abs(0.5 * (hexf(ds[i]["delta"][0]) + hexf(ds[i]["delta"][1])) - 4.6692016) < 0.1:
+            best = ds[i]["k"]
+        else:
+            break
+    return best
 
 
 # ------------------------------------------------------------------ number registry
@@ -212,7 +293,7 @@ def main():
     w("Generated by `paper/make_report.py` from the files of one run of `paper/make_all.sh` "
       "(mode **%s**, %s s of computing, started %s). Every number below that the toolkit computed or "
       "proved is read from those files (also in `report_numbers.json`); the paper's claims are quoted or "
-      "paraphrased. Model and readings: `MODEL.md`, `docs/READINGS.md`. Body mass m = 70 kg is a reading "
+      "paraphrased. Model and readings: `docs/MODEL.md`, `docs/READINGS.md`. Body mass m = 70 kg is a reading "
       "(the paper does not state it); Section *Sensitivity* shows what moves with it.\n"
       % (info.get("mode", "?"), N("run.seconds", int(info.get("seconds", "0"))), info.get("started_utc", "?")))
     w("Regenerate: `bash paper/make_all.sh --out out` (add `--quick` for the CI grids). Figures are in "
@@ -248,7 +329,7 @@ def main():
             "reading: global forcing clock + reset factor cos(theta_n) (Eq. 38). Time series 10-20 s, phase plane 16-20 s; freezing marked.")
         w("- **Paper:** \"a freezing episode after 18 s\"; the last steps take longer; the phase plane over 16-20 s shows the last three steps (Sec. 4.2).\n")
         w("- **Toolkit:** with the global clock and the Eq. (38) reset, %s heel strikes, the last at %s s, freeze at %s s, last step %s s long. "
-          "With MODEL.md's default reading (per-step clock, cos theta_h reset) the walk does not freeze in %s s (%s heel strikes); global clock + cos theta_h freezes at %s s.\n"
+          "With docs/MODEL.md's default reading (per-step clock, cos theta_h reset) the walk does not freeze in %s s (%s heel strikes); global clock + cos theta_h freezes at %s s.\n"
           % (N("fig07.global_eq38.heel_strikes", int(g["heel_strikes"])), N("fig07.global_eq38.walking_time", float(g["walking_time"]), "%.3f"),
              N("fig07.global_eq38.t_final", float(g["t_final"]), "%.3f"), N("fig07.global_eq38.last_step", float(g["last_step_duration"]), "%.3f"),
              N("fig07.t_end", float(P7["t_end"]), "%g"), N("fig07.per_step_hip.heel_strikes", int(cf[("per_step", "hip_angle")]["heel_strikes"])),
@@ -264,9 +345,10 @@ def main():
         w("\n## Fig. %s: %s walking time and BVP speed difference over (tau_l, tau_r)\n" % (fno, model))
         fig("figures/%s_%s_landscapes.png" % (name, "biped" if fno == "6" else "ip"), "Fig. %s" % fno,
             "Panels A: walking time before freezing (time of the last heel strike, s) in a 10 s window, per-step and global forcing clock; hatched //: "
-            "froze within the window (the freezing region), xx: the swing leg diverged (fell over); %s. Panel B: BVP speed difference "
+            "froze within the window (the freezing region)%s; %s. Panel B: BVP speed difference "
             "|omega(0)| - |omega(0.5)| (rad/s), theta(0) = 0, theta(0.5) = -0.1 rad, phi = -pi/2 rad; m = 70 kg. tau_l in N m, tau_r in N."
-            % ("theta1(0) = 0.1 rad, theta2(0) = -0.1 rad, omega1(0) = -0.6 rad/s, omega2(0) = 1 rad/s" if fno == "6" else "theta(0) = 0.1 rad, omega(0) = -1 rad/s, theta_reset = -0.1 rad"))
+            % (", xx: the swing leg diverged (fell over)" if fno == "6" else " (the IP has no swing leg; a walk either freezes or walks the whole window)",
+               "theta1(0) = 0.1 rad, theta2(0) = -0.1 rad, omega1(0) = -0.6 rad/s, omega2(0) = 1 rad/s" if fno == "6" else "theta(0) = 0.1 rad, omega(0) = -1 rad/s, theta_reset = -0.1 rad"))
         parts = []
         for clock in ("per_step", "global"):
             p = os.path.join(D, "%sA_walking_time_%s.csv" % (name, clock))
@@ -314,6 +396,23 @@ def main():
         w("- **Difference:** the trends agree. The paper states no tau ranges or colour scale, so only the trends are compared; the ranges "
           "(tau_l 0..30 N m, tau_r 0..80 N) are a reading and the absolute positions of the contours scale with the unstated m (A = tau_l/(m l^2), B ~ tau_r/m).\n")
 
+    # ---------------------------------------------------------- Sec. 4 torque peaks
+    w("\n## Sec. 4: peak torques and the \"8.7 times\"\n")
+    PT, _ = read_csv(os.path.join(D, "fig10_maps.csv"))
+    l_, th_ = float(PT["l"]), float(PT["theta_h"])
+    cr = 2 * l_ * math.sin(th_)
+    w("- **Paper:** for l = 0.6 m and theta_reset = -0.1 rad the maximum torque is \"approximately 0.23 |tau_r| N m and 2 |tau_l| N m\" forward and backward, "
+      "\"hence ... 8.7 times\" (Sec. 4).\n")
+    w("- **Toolkit** (closed form, from the parameters of the runs: l = %s m, theta_h = %s rad): the forcing terms of the IP equation, times m l^2, peak at "
+      "m l^2 * 2A = 2 tau_l (leading leg) and m l^2 * 2B = 2 l sin(theta_h) tau_r = %s tau_r (push-off). Cancelling at matched phase needs "
+      "tau_r / tau_l = 2 / (2 l sin theta_h) = %s. The paper's 8.7 is 2 / 0.23 = %s, i.e. the ratio with the coefficient rounded to 0.23; "
+      "0.23 itself corresponds to theta_h = %s rad. With l = 0.7 m the coefficient would be %s and the ratio %s.\n"
+      % (N("torque.l", l_, "%g"), N("torque.theta_h", th_, "%g"), N("torque.coef_r", cr, "%.4f"), N("torque.ratio", 2 / cr, "%.3f"),
+         N("torque.paper_ratio", 2 / 0.23, "%.3f"), N("torque.theta_h_for_023", math.asin(0.23 / (2 * l_)), "%.4f"),
+         N("torque.coef_r_l07", 2 * 0.7 * math.sin(th_), "%.4f"), N("torque.ratio_l07", 2 / (2 * 0.7 * math.sin(th_)), "%.3f")))
+    w("- **Difference:** 0.23 and 2 agree with the model (0.2384 is 0.23 truncated to two decimals; rounded it is 0.24); the \"8.7 times\" is the ratio of the truncated numbers, the model's "
+      "own ratio is %s (%s%% smaller).\n" % (N("torque.ratio", 2 / cr, "%.2f"), N("torque.ratio_diff_pct", 100 * (2 / 0.23 - 2 / cr) / (2 / 0.23), "%.1f")))
+
     # ---------------------------------------------------------- Fig 9
     w("\n## Fig. 9: bifurcation diagram over phi\n")
     b9, per9 = bif_summary(os.path.join(D, "fig09_bifurcation.csv"))
@@ -334,7 +433,6 @@ def main():
         lv = [x for x in cas.get("levels", []) if x.get("proven")]
         phis = ["phi_%d in [%s, %s]" % (x["k"], N("cascade.phi_%d_lo" % x["k"], hexf(x["phi"][0]), "%.13f"), N("cascade.phi_%d_hi" % x["k"], hexf(x["phi"][1]), "%.13f")) for x in lv]
         dl = ["delta_%d in [%s, %s]" % (x["k"], N("cascade.delta_%d_lo" % x["k"], hexf(x["delta"][0]), "%.9f"), N("cascade.delta_%d_hi" % x["k"], hexf(x["delta"][1]), "%.9f")) for x in cas.get("deltas", [])]
-        est = cas.get("phi_inf_estimate", {})
         nfs = [x for x in lv if x.get("normal_form", {}).get("nondegenerate")]
         nft = ["c_%d in [%s, %s]" % (x["k"], N("cascade.c_%d_lo" % x["k"], hexf(x["normal_form"]["c"][0]), "%.6g"),
                                      N("cascade.c_%d_hi" % x["k"], hexf(x["normal_form"]["c"][1]), "%.6g")) for x in nfs]
@@ -344,19 +442,77 @@ def main():
           "an attracting period-2p orbit is born on the unstable side): %s.\n"
           % (N("cascade.nondegenerate", len(nfs)), len(lv), "positive" if nfs and nsup == len(nfs) else "see the signs", nsup, "; ".join(nft) if nft else "none"))
         w("- **Toolkit (proven, `prove-cascade`):** %s transversal period doublings: %s. Feigenbaum ratios %s (Feigenbaum's constant 4.6692). "
-          "Accumulation point phi_inf ~ %s rad (estimate by geometric extrapolation, *not* proven). %s attracting period-2^k orbits proven in the windows between them.\n"
+          "%s attracting period-2^k orbits proven in the windows between them.\n"
           % (N("cascade.levels_proven", len(lv)), "; ".join(phis), "; ".join(dl) if dl else "none",
-             N("cascade.phi_inf_estimate", float(est["with_feigenbaum_delta"]) if est.get("with_feigenbaum_delta") else None, "%.5f"),
              N("cascade.windows_proven", sum(1 for x in cas.get("windows", []) if x.get("proven")))))
     else:
         w("- **Toolkit (proven):** cascade certificate not available in this run.\n")
-    acc = float(cas["phi_inf_estimate"]["with_feigenbaum_delta"]) if cas and cas.get("phi_inf_estimate", {}).get("with_feigenbaum_delta") else b9["phi_chaos"]
-    w("- **Difference:** the cascade exists and accumulates %s the paper's -1.37 rad with m = 70 kg (that is how m was chosen, MODEL.md). "
+    # all proven levels (the levels-only certificate reaches further than the one with windows)
+    cl = None
+    for rel in ("certificates/cascade_levels.json", "certificates/cascade.json"):
+        if have(rel):
+            cl = (rel, load_json(os.path.join(D, rel)))
+            break
+    acc = None
+    if cl:
+        rel, cj = cl
+        lvs = [x for x in cj.get("levels", []) if x.get("proven")]
+        dls = cj.get("deltas", [])
+        if rel.endswith("cascade_levels.json"):
+            w("- **Toolkit (proven, all levels of the guess file, `%s`):** %s transversal period doublings, the last ones phi_%s in [%s, %s] and phi_%s in [%s, %s]; "
+              "ratios %s.\n" % (rel, N("levels.count", len(lvs)),
+                                lvs[-2]["k"], N("levels.phi_prev_lo", hexf(lvs[-2]["phi"][0]), "%.11f"), N("levels.phi_prev_hi", hexf(lvs[-2]["phi"][1]), "%.11f"),
+                                lvs[-1]["k"], N("levels.phi_last_lo", hexf(lvs[-1]["phi"][0]), "%.11f"), N("levels.phi_last_hi", hexf(lvs[-1]["phi"][1]), "%.11f"),
+                                "; ".join("delta_%d in [%s, %s]" % (x["k"], N("levels.delta_%d_lo" % x["k"], hexf(x["delta"][0]), "%.4f"),
+                                                                     N("levels.delta_%d_hi" % x["k"], hexf(x["delta"][1]), "%.4f")) for x in dls)))
+        if len(lvs) >= 3 and len(dls) >= 2:
+            est, b0, b1, dlo, dhi = phi_inf_estimate(cj)
+            band = [b0, b1]
+            acc = est
+            w("- **Accumulation point (estimate, not proven):** phi_inf ~ %s rad, in [%s, %s] if the ratios of the levels beyond phi_%s stay within "
+              "[%s, %s] (the range of the last two proven ratios): geometric tail phi_%s + (phi_%s - phi_%s)/(delta - 1). The estimate lies beyond "
+              "every proven phi_k (%s rad past phi_%s).\n"
+              % (N("levels.phi_inf", est, "%.10f"), N("levels.phi_inf_lo", band[0], "%.10f"), N("levels.phi_inf_hi", band[1], "%.10f"), lvs[-1]["k"],
+                 N("levels.delta_band_lo", dlo, "%.4f"), N("levels.delta_band_hi", dhi, "%.4f"), lvs[-1]["k"], lvs[-1]["k"], lvs[-2]["k"],
+                 N("levels.phi_inf_beyond", hexf(lvs[-1]["phi"][0]) - band[1], "%.2g"), lvs[-1]["k"]))
+    # the delta_k mechanism: the two turning points of f at every proven phi_k
+    mech = cascade_mechanism(D, cl[1] if cl else None)
+    if mech:
+        w("- **Why the first ratios are far from 4.669 (measured, not proven):** at every proven phi_k the map f has, in the low-speed window, a maximum at c_max "
+          "and a minimum at c_min (from `fog maps` on a grid of step %s rad/s, `cascade_maps/`), and the maximum value f(c_max) lands next to the minimum point:\n\n"
+          "| k | phi_k | c_max | f(c_max) | c_min | f(c_min) | f(c_max) - c_min | period-2^(k-1) orbit | freezing boundary |\n|---|---|---|---|---|---|---|---|---|\n"
+          % N("mech.grid_step", mech[0]["step"], "%.0e"))
+        for m in mech:
+            k = m["k"]
+            w("| %d | %s | %s | %s | %s | %s | %s | [%s, %s] | %s |\n" % (
+                k, N("mech.%d.phi" % k, m["phi"], "%.8f"), N("mech.%d.cmax" % k, m["cmax"], "%.5f"), N("mech.%d.fcmax" % k, m["fcmax"], "%.5f"),
+                N("mech.%d.cmin" % k, m["cmin"], "%.5f"), N("mech.%d.fcmin" % k, m["fcmin"], "%.5f"), N("mech.%d.gap" % k, m["fcmax"] - m["cmin"], "%.2e"),
+                N("mech.%d.orbit_lo" % k, m["orbit"][0], "%.5f"), N("mech.%d.orbit_hi" % k, m["orbit"][1], "%.5f"), N("mech.%d.freeze" % k, m["freeze"], "%.4f")))
+        gaps = [m["fcmax"] - m["cmin"] for m in mech]
+        span = sum(1 for m in mech if m["orbit"][0] <= m["cmax"] and m["cmin"] <= m["orbit"][1])
+        w("\n  At %s of the %s levels the orbit spans both turning points, and f(c_max) - c_min stays in [%s, %s] rad/s, a small fraction of the "
+          "distance c_min - c_max (%s rad/s at the last level): the orbit of the maximum falls next to the other turning point, so f^2 near c_max is "
+          "a composition of two turning points, nearly of degree 4 while the gap is small. Our reading of the table (a heuristic, not a proof): "
+          "unimodal (Feigenbaum) scaling, with ratios -> 4.6692, sets in only once the cascade's orbit points near c_min are closer to it than that gap; "
+          "the midpoints of the proven ratios stay within 0.1 of 4.6692 from delta_%s on. "
+          "The orbit's slowest point stays %s rad/s above the freezing boundary at the last level.\n"
+          % (N("mech.span_both", span), N("mech.levels", len(mech)), N("mech.gap_min", min(gaps), "%.2e"), N("mech.gap_max", max(gaps), "%.2e"),
+             N("mech.turning_distance", mech[-1]["cmin"] - mech[-1]["cmax"], "%.4f"), N("mech.delta_close_from", mech_close_from(cl[1] if cl else None)),
+             N("mech.orbit_freeze_margin", -mech[-1]["orbit"][1] - mech[-1]["freeze"], "%.4f")))
+    if acc is None:
+        acc = b9["phi_chaos"]
+    w("- **Difference:** the cascade exists and accumulates %s the paper's -1.37 rad with m = 70 kg (that is how m was chosen, docs/MODEL.md); it starts at the "
       % ("close to" if acc is not None and abs(acc + 1.37) < 0.02 else "away from")
-      + "It starts at the first period doubling (last period-2 phi %s rad; the paper: -pi/4 = -0.785) and below the accumulation point chaos, periodic windows "
-      "(period 3 in [%s, %s] rad, around -pi/2) and freezing alternate down to -5 pi/8 = -1.963, which the paper's figure shows as one cascade region. "
-      "The ratios delta_k of the first levels are not close to 4.669 (the map has folds and a freezing set close to the attractor); the accumulation point is "
-      "very sensitive to m (Sensitivity).\n" % (N("fig09.pd2", b9["pd2"], "%.4f"), N("fig09.p3_from", b9["p3_from"], "%.4f"), N("fig09.p3_to", b9["p3_to"], "%.4f")))
+      + "first period doubling (last period-2 phi %s rad; the paper: -pi/4 = -0.785). No phi of the grid in [%s, %s] rad freezes (%s freezing values inside): "
+      "from w0 the walk freezes only for phi < %s or phi > %s rad. Below the accumulation point chaos and periodic windows (longest period-3 window [%s, %s] rad, "
+      "around -pi/2) alternate while the attractor stays in the low-speed band |w| <= 0.6 rad/s, for phi down to %s rad; at the next grid value (%s rad) and below, "
+      "the attractor is a fast walk (|w| >= %s rad/s). The paper's -5 pi/8 = -1.963 is therefore not the end of the low-speed band on this grid "
+      "(step %s rad), and in phi the chaotic region borders walking on both sides, not freezing. The accumulation point is sensitive to m (Sensitivity).\n"
+      % (N("fig09.pd2", b9["pd2"], "%.4f"), N("fig09.walk_from", b9["walk_from"], "%.3f"), N("fig09.walk_to", b9["walk_to"], "%.3f"),
+         N("fig09.freeze_inside_walk", b9["freeze_inside_walk"]), N("fig09.walk_from", b9["walk_from"], "%.3f"), N("fig09.walk_to", b9["walk_to"], "%.3f"),
+         N("fig09.p3_from", b9["p3_from"], "%.4f"), N("fig09.p3_to", b9["p3_to"], "%.4f"),
+         N("fig09.low_band_from", b9["low_band_from"], "%.4f"), N("fig09.low_band_next", b9["low_band_next"], "%.4f"),
+         N("fig09.low_band_next_wmax", b9["low_band_next_wmax"], "%.3f"), N("fig09.grid_step", b9["grid_step"], "%.4f")))
 
     # ---------------------------------------------------------- Fig 10-12
     w("\n## Figs. 10-12: maps f, f^2, f^3 against the diagonal\n")
@@ -365,6 +521,7 @@ def main():
               "fig11": ("phi", "Fig. 11 (tau_r = 35 N, tau_l = 5 N m): \"creation of the periodic orbits and its coexistence\" while phi varies."),
               "fig12a": ("tau_r", "Fig. 12A (tau_l = 5 N m, phi = -1.57 rad): increasing tau_r is \"almost opposite\" to increasing tau_l: the low-speed orbits disappear."),
               "fig12b": ("theta_reset", "Fig. 12B (tau_r = 35 N, tau_l = 0.5 N m, phi = -1.57 rad): a larger step length moves the freezing region from low to higher speeds.")}
+    fb_trend = {}
     for f, (fam, claim) in claims.items():
         fig("figures/%s_maps.png" % f, f, "%s: black f, green f^2, red f^3, blue the diagonal; red band: freezing set of f; filled markers: stable crossings. m = 70 kg, w in rad/s." % claim.split(":")[0])
         P, rows = read_csv(os.path.join(D, "%s_maps.csv" % f))
@@ -376,38 +533,84 @@ def main():
             p1 = sum(1 for x in c if x["n"] == "1")
             p3 = sum(1 for x in c if x["n"] == "3" and x["min_period"] == "3")
             fr = [-float(r["w"]) for r in rows if float(r[fam]) == v and r["n"] == "1" and r["fn"] == ""]
-            desc.append("%s = %s: %s fixed points, %s period-3 points, freezing up to |w| = %s" % (
+            fsp = N("%s.freeze_speed_%d" % (f, vals.index(v)), max(fr) if fr else None, "%.4f")
+            desc.append("%s = %s: %s fixed points, %s period-3 points, freezing boundary %s" % (
                 fam, N("%s.value_%d" % (f, vals.index(v)), v, "%g"), N("%s.p1_low_%d" % (f, vals.index(v)), p1),
-                N("%s.p3_low_%d" % (f, vals.index(v)), p3), N("%s.freeze_speed_%d" % (f, vals.index(v)), max(fr) if fr else None, "%.3f")))
+                N("%s.p3_low_%d" % (f, vals.index(v)), p3), ("|w| = " + fsp) if fr else "below the grid (no first-step freeze for |w| >= %g)" % -float(P["w_to"])))
         w("- **Paper:** %s\n" % claim)
-        w("- **Toolkit** (crossings with w in the low-speed window [%g, %g] rad/s): %s.\n" % (LOW[0], LOW[1], "; ".join(desc)))
+        w("- **Toolkit** (crossings with w in the low-speed window [%g, %g] rad/s; freezing boundary = the largest |w| whose first step freezes, on the "
+          "w grid [%s, %s] rad/s of step %s rad/s, the one definition of every freezing boundary in this report): %s.\n"
+          % (LOW[0], LOW[1], P["w_from"], P["w_to"], N("%s.w_step" % f, (float(P["w_to"]) - float(P["w_from"])) / (int(P["w_steps"]) - 1), "%.2g"), "; ".join(desc)))
+        fb_trend[f] = (fam, vals, [N.d.get("%s.freeze_speed_%d" % (f, i)) for i in range(len(vals))])
     f13a = fold_tau_l(os.path.join(D, "fig13a_events.csv"))
     w("- **Difference:** with m = 70 kg the low-speed fixed points are born in a fold at tau_l = %s N m (continuation, `fig13a_events.csv`), %s"
       "the threshold moves with m (Sensitivity). The other trends (tau_r opposite to tau_l, coexistence over phi, freezing region "
       "moving to higher speeds with |theta_reset|) agree.\n" % (N("fig13a.fold_tau_l", f13a, "%.3f"),
-                                                              "not near 3 N m; " if f13a is None or abs(f13a - 3) > 0.3 else "close to the paper's ~3 N m; "))
+                                                              "not near 3 N m (the cause is unexplained, see Sensitivity and What is not reproduced); " if f13a is None or abs(f13a - 3) > 0.3 else "close to the paper's ~3 N m; "))
 
     # ---------------------------------------------------------- Fig 13
     w("\n## Fig. 13: curves of fixed points f(x) = x coloured by stability\n")
-    for f, lab in (("fig13a", "A (tau_l, tau_r = 35 N, phi = -1.57 rad)"), ("fig13b", "B (tau_r, tau_l = 5 N m, phi = -1.57 rad)"),
-                   ("fig13c", "C (tau_l, low speed)"), ("fig13d", "D (tau_l, high speed)"), ("fig13p3", " companion: f^3(x) = x over tau_l (Fig. 14)")):
+    def stable_extent(path, q):
+        """Parameter extent (summed over branches) on which a curve of the CSV is stable."""
+        _, cr = read_csv(path)
+        tot = 0.0
+        for a, b in zip(cr, cr[1:]):
+            if a["curve"] == b["curve"] and a["stable"] == "1" and b["stable"] == "1":
+                tot += abs(float(b[q]) - float(a[q]))
+        return tot
+
+    def panel_events(f):
         P, ev = read_csv(os.path.join(D, "%s_events.csv" % f))
-        q = P.get("param", "tau_l")
-        folds = sorted(float(e[q]) for e in ev if e["event"] == "fold")
-        flips = sorted(float(e[q]) for e in ev if e["event"] == "flip")
+        return P, ev, P.get("param", "tau_l")
+
+    for f, lab in (("fig13a", "A (tau_l, tau_r = 35 N, phi = -1.57 rad)"), ("fig13b", "B (tau_r, tau_l = 5 N m, phi = -1.57 rad)"),
+                   ("fig13c", "C (tau_l, low speed, tau_r = 35 N thick; 30 and 40 N thin, separate continuations)"),
+                   ("fig13d", "D (tau_l, high speed, tau_r = 35 N thick; 30 and 40 N thin, separate continuations)"),
+                   ("fig13p3", " companion: f^3(x) = x over tau_l (Fig. 14)")):
         fig("figures/%s_curves.png" % f, f, "Fig. 13%s: blue stable |(f^n)'| < 1, red dashed unstable; triangles folds, squares flips; shaded: freezing region "
             "(x from which a step of f^n freezes, `%s_freeze.csv`). theta_reset = -0.1 rad, m = 70 kg." % (lab, f))
-        w("- %s: %s folds at %s = %s; %s flips at %s.\n" % (f, N("%s.folds" % f, len(folds)), q, ", ".join(N("%s.fold_%d" % (f, i), x, "%.3f") for i, x in enumerate(folds)) or "none",
-                                                          N("%s.flips" % f, len(flips)), ", ".join(N("%s.flip_%d" % (f, i), x, "%.3f") for i, x in enumerate(flips)) or "none"))
-    w("- **Paper:** in 13A two fixed points approach and vanish at high tau_l; a low-velocity periodic point emerges for non-zero tau_l; 13B: too low tau_r "
-      "destroys the orbit, higher tau_r separates them; 13C: stable only in a tiny part of the parameter space; 13D: stable at high speed.\n")
-    P13, ev13 = read_csv(os.path.join(D, "fig13a_events.csv"))
-    hsf = [e for e in ev13 if e["event"] == "fold" and float(e["x"]) < LOW[0]]
+        sibs = [f] + sorted(os.path.basename(x)[:-len("_events.csv")] for x in glob.glob(os.path.join(D, f + "_tr*_events.csv")))
+        for gname in sibs:
+            P, ev, q = panel_events(gname)
+            folds = sorted(float(e[q]) for e in ev if e["event"] == "fold")
+            flips = sorted(float(e[q]) for e in ev if e["event"] == "flip")
+            w("- %s (%s, %s in [%s, %s], x in [%s, %s] rad/s): %s folds at %s = %s; %s flips at %s; stable over %s %s of the parameter range (summed over branches).\n"
+              % (gname, ("tau_l = %s N m" % P.get("tau_l")) if q == "tau_r" else ("tau_r = %s N" % P.get("tau_r")), q, P["q_min"], P["q_max"], P["x_min"], P["x_max"], N("%s.folds" % gname, len(folds)), q,
+                 ", ".join(N("%s.fold_%d" % (gname, i), x, "%.3f") for i, x in enumerate(folds)) or "none",
+                 N("%s.flips" % gname, len(flips)), ", ".join(N("%s.flip_%d" % (gname, i), x, "%.3f") for i, x in enumerate(flips)) or "none",
+                 N("%s.stable_extent" % gname, stable_extent(os.path.join(D, "%s_curves.csv" % gname), q), "%.3g"), {"tau_l": "N m", "tau_r": "N"}.get(q, "")))
+    w("- **Paper:** in 13A \"two fixed points comes closer to each other and completely vanish for high values of tau_l\"; a low-velocity periodic point emerges "
+      "for non-zero tau_l; 13B: \"at a sufficiently low value of tau_r the periodic orbit disappears\", higher tau_r separates them; 13C: stable only in a tiny "
+      "part of the parameter space; 13D: stable at high speed, and \"an increase in tau_l moves the periodic orbit into an unstable region\".\n")
+    def fast_fold(f):
+        P, ev, q = panel_events(f)
+        hs = sorted(float(e[q]) for e in ev if e["event"] == "fold" and float(e["x"]) < LOW[0])
+        return P, hs
+    P13, hsa = fast_fold("fig13a")
+    P13b, hsb = fast_fold("fig13b")
+    dd = []
+    for gname in ["fig13d"] + sorted(os.path.basename(x)[:-len("_events.csv")] for x in glob.glob(os.path.join(D, "fig13d_tr*_events.csv"))):
+        Pg, hg = fast_fold(gname)
+        _, cg = read_csv(os.path.join(D, "%s_curves.csv" % gname))
+        st = [float(r["multiplier"]) for r in cg if r["stable"] == "1" and float(r["x"]) < LOW[0]]
+        dd.append("tau_r = %s N: %s" % (Pg.get("tau_r"), ("the stable fast fixed point meets an unstable one in a fold at tau_l = %s N m (multiplier -> 1)" %
+                                                         N("%s.fast_fold" % gname, hg[0], "%.3f")) if hg else
+                                      ("no fold up to tau_l = %s N m (largest multiplier on the stable branch %s)" % (Pg["q_max"], N("%s.fast_mult_max" % gname, max(st) if st else None, "%.3f")))))
     w("- **Difference:** the low-speed structure agrees (a fold pair is born at a positive tau_l, one branch loses stability in a flip, which starts "
-      "the period doublings). In 13A the high-speed branch (x < %g rad/s) has %s folds for tau_l up to %s N m, so the paper's \"two fixed points ... "
-      "completely vanish for high values of tau_l\" %s. The parameter values of all folds move with m (Sensitivity).\n"
-      % (LOW[0], N("fig13a.high_speed_folds", len(hsf)), N("fig13a.q_max", float(P13["q_max"]), "%g"),
-         "is not seen on the high-speed (walking) branch in this range" if not hsf else "is seen on the high-speed branch"))
+      "the period doublings). 13A: the high-speed (walking) branch (x < %g rad/s) has %s fold(s) for tau_l up to %s N m%s. 13B: %s. 13D: %s; the fast "
+      "orbit loses stability only where it disappears (multiplier through +1, no flip), and beyond the fold the walk from high speed has no fixed point to "
+      "settle on. The parameter values of all folds move with m (Sensitivity).\n"
+      % (LOW[0], N("fig13a.high_speed_folds", len(hsa)), N("fig13a.q_max", float(P13["q_max"]), "%g"),
+         (", at tau_l = %s N m: the paper's two walking fixed points that vanish for high tau_l, reproduced" % N("fig13a.fast_fold", hsa[0], "%.3f")) if hsa else
+         ": the paper's \"two fixed points ... completely vanish for high values of tau_l\" is not seen in this range",
+         ("the walking fixed points vanish in a fold at tau_r = %s N (below the tau_r = 20 N where the old panel started): the paper's claim, reproduced" %
+          N("fig13b.fast_fold", hsb[0], "%.3f")) if hsb else "no fold of the walking branch for tau_r >= %s N" % P13b["q_min"],
+         "; ".join(dd)))
+    cst = [(gname, N.d.get("%s.stable_extent" % gname)) for gname in ["fig13c"] + sorted(os.path.basename(x)[:-len("_events.csv")] for x in glob.glob(os.path.join(D, "fig13c_tr*_events.csv")))]
+    Pc, _, _ = panel_events("fig13c")
+    w("- 13C: the low-speed fixed point is stable on %s of the %s N m range of tau_l: a small part of the parameter space, as the paper says.\n"
+      % (", ".join("%.3g N m (%s)" % (v, "tau_r = 35 N" if g == "fig13c" else "tau_r = " + g.split("_tr")[1] + " N") for g, v in cst if v is not None),
+         "%g" % (float(Pc["q_max"]) - float(Pc["q_min"]))))
 
     # ---------------------------------------------------------- Fig 14
     w("\n## Fig. 14: period-3 orbits in the (tau_l, tau_r) plane\n")
@@ -429,10 +632,27 @@ def main():
     w("\n## Table 1: effect of raising each parameter\n")
     w("- **Paper:** raising tau_l: period 1-2-3 and higher orbits appear, freezing at lower speeds; phi: period doubling, freezing, variability; "
       "tau_r: the orbits disappear (a way out of a freeze); |theta_reset|: the freezing region moves from low to higher speeds.\n")
-    w("- **Toolkit** (`table1_statements.txt`, generated by `table1_effects`):\n\n```\n%s\n```\n" % open(os.path.join(D, "table1_statements.txt")).read().strip())
-    w("- **Difference:** the directions agree for tau_l (orbits of period 1, 2, 3 appear at low speed; the freezing boundary moves up, so slow walkers freeze), "
-      "tau_r (the orbits disappear, the freezing boundary moves down) and |theta_reset| (the freezing boundary moves to higher speeds). For phi the computed "
-      "sequence is freezing -> walking -> chaos -> walking: the phi effect is not monotone, as Fig. 9 shows.\n")
+    t1 = [ln for ln in open(os.path.join(D, "table1_statements.txt")).read().strip().split("\n") if "freezing boundary" not in ln]
+    w("- **Toolkit** (`table1_statements.txt`, generated by `table1_effects`; its freezing-boundary lines, computed there on a coarser w grid, are left out "
+      "and replaced by the Figs. 10-12 values below, so that each freezing boundary has one source):\n\n```\n%s\n```\n" % "\n".join(t1))
+    trend = []
+    for f, (fam, vals, fb) in fb_trend.items():
+        fb_a, fb_b = fb[0], fb[-1]
+        lab = "|theta_reset|" if fam == "theta_reset" else fam
+        va, vb = (abs(vals[0]), abs(vals[-1])) if fam == "theta_reset" else (vals[0], vals[-1])
+        if fam == "theta_reset" and va > vb:
+            va, vb, fb_a, fb_b = vb, va, fb[-1], fb[0]
+        fa = "%.4f" % fb_a if fb_a is not None else "below the grid"
+        fbs = "%.4f" % fb_b if fb_b is not None else "below the grid"
+        trend.append("raising %s from %g to %g moves the freezing boundary from %s to %s rad/s (%s)" % (
+            lab, va, vb, fa, fbs, "up" if (fb_a or 0) < (fb_b or 0) else "down"))
+    w("- **Freezing boundary** (Figs. 10-12 maps grid): %s.\n" % "; ".join(trend))
+    up_l = fb_trend.get("fig10") and (fb_trend["fig10"][2][0] or 0) < (fb_trend["fig10"][2][-1] or 0)
+    dn_r = fb_trend.get("fig12a") and (fb_trend["fig12a"][2][0] or 0) > (fb_trend["fig12a"][2][-1] or 0)
+    w("- **Difference:** the directions agree for tau_l (orbits of period 1, 2, 3 appear at low speed; the freezing boundary moves %s), "
+      "tau_r (the orbits disappear, the freezing boundary moves %s) and |theta_reset| (the freezing boundary moves to higher speeds). For phi the computed "
+      "sequence is freezing -> walking -> chaos -> walking: the phi effect is not monotone, as Fig. 9 shows.\n" % ("up, so slow walkers freeze" if up_l else "down",
+                                                                                                                "down" if dn_r else "up"))
 
     # ---------------------------------------------------------- new figures
     w("\n## New: Lyapunov exponent and proven entropy over phi, certified regions\n")
@@ -535,7 +755,7 @@ def main():
                 else:
                     w("- No period-3 orbit proven on this tiling (quick grids are too coarse for period-3 proofs).\n")
         w("- The region CSVs record the exact hex endpoints of every box with its proven facts; they are re-derivable by re-running `prove-regions` "
-          "(deterministic; `--shard i/N` + `--merge` for clusters) but are not re-checked by the independent certificate checker.\n")
+          "(deterministic; `--shard i/N` + `--merge` for clusters) but are not re-checked by `check-certificate`.\n")
     else:
         w("- `prove-regions` not available in this run.\n")
 
@@ -545,7 +765,10 @@ def main():
     if have("certificates/checks.csv"):
         _, cc = read_csv(os.path.join(D, "certificates", "checks.csv"))
         checks = {r["certificate"]: r for r in cc}
-    w("| # | theorem (claim of the certificate) | parameters | certificate | re-verify | independent check |\n|---|---|---|---|---|---|\n")
+    w("All theorems are theorems of the model with the parameters listed, in particular m = 70 kg, a reading chosen to place the cascade (the paper does "
+      "not state m). The last column is `check-certificate`, which re-proves each certificate from scratch in MPFI at 128 bits: a re-run of the same "
+      "code base (the same formulas and algorithms) in another precision, not an independent check.\n\n")
+    w("| # | theorem (claim of the certificate) | parameters | certificate | re-verify | same-code re-run (MPFI 128 bits) |\n|---|---|---|---|---|---|\n")
     nth = 0
     for p in sorted(glob.glob(os.path.join(D, "certificates", "*.json"))):
         j = load_json(p)
@@ -564,7 +787,14 @@ def main():
             cl = j["claims"]
             nth += 1
             text = "covering relations %s on intervals where f is proven continuous: topological entropy >= %s; periodic orbits of every minimal period 1..%s" % (
-                " ".join("I%d->I%d" % (e[0] + 1, e[1] + 1) for e in cl["edges"]), N("thm.%s.entropy" % rel, hexf(cl["log_entropy_lower"]), "%.6f"), len(cl.get("periods", [])))
+                covering_text(cl["edges"]), N("thm.%s.entropy" % rel, hexf(cl["log_entropy_lower"]), "%.6f"), len(cl.get("periods", [])))
+            cmd = "`build/bin/check-certificate %s`" % rel
+        elif kind == "fog.cascade_certificate" and rel.endswith("cascade_levels.json"):
+            nth += 1
+            lv = [x for x in j.get("levels", []) if x.get("proven")]
+            text = ("%s transversal period doublings phi_1 > ... > phi_%s (each unique in its box, every level of the guess file; no windows or horseshoes "
+                    "in this certificate), %s of them proven non-degenerate and supercritical (all_proven = %s)") % (
+                len(lv), len(lv), N("thm.cascade_levels.supercritical", sum(1 for x in lv if x.get("normal_form", {}).get("supercritical"))), j.get("all_proven"))
             cmd = "`build/bin/check-certificate %s`" % rel
         elif kind == "fog.cascade_certificate":
             nth += 1
@@ -601,36 +831,58 @@ def main():
         w("| %s | %s | %s | %s | %s | [%s, %s] | %s | %s |\n" % (
             v["name"], N(k + "m", v["m"], "%g"), N(k + "pd2", v["pd2"], "%.4f"), N(k + "pd4", v["pd4"], "%.4f"), N(k + "phi_chaos", v["phi_chaos"], "%.4f"),
             N(k + "p3_from", v["p3_from"], "%.4f"), N(k + "p3_to", v["p3_to"], "%.4f"), N(k + "freeze_speed", v["freeze_speed"], "%.4f"), N(k + "fold_tau_l", v["fold_tau_l"], "%.3f")))
-    dm = [v for v in sens if v["reading"] == "default" and v["phi_chaos"] is not None]
+    dm_all = sorted([v for v in sens if v["reading"] == "default"], key=lambda v: v["m"])
+    dm = [v for v in dm_all if v["phi_chaos"] is not None]
     if len(dm) >= 2:
-        dm.sort(key=lambda v: v["m"])
-        slope = (dm[-1]["phi_chaos"] - dm[0]["phi_chaos"]) / (dm[-1]["m"] - dm[0]["m"])
-        w("\nThe first chaotic phi moves by %s rad per kg between m = %s and %s kg; " % (N("sens.phi_chaos_per_kg", slope, "%.4f"), N("sens.m_lo", dm[0]["m"], "%g"), N("sens.m_hi", dm[-1]["m"], "%g")))
-        fl = [v for v in dm if v["fold_tau_l"] is not None]
-        if len(fl) >= 2:
-            w("the Fig. 10 threshold by %s N m per kg. " % N("sens.fold_per_kg", (fl[-1]["fold_tau_l"] - fl[0]["fold_tau_l"]) / (fl[-1]["m"] - fl[0]["m"]), "%.4f"))
-            fs = (fl[-1]["fold_tau_l"] - fl[0]["fold_tau_l"]) / (fl[-1]["m"] - fl[0]["m"])
-            w("A linear extrapolation of that slope puts the threshold at the paper's 3 N m for m = %s kg (extrapolated, not computed). "
-              % N("sens.m_for_fold_3", fl[0]["m"] + (3.0 - fl[0]["fold_tau_l"]) / fs if fs != 0 else None, "%.0f"))
-        inw = [v["m"] for v in dm if v["p3_from"] is not None and v["p3_from"] <= -math.pi / 2 <= v["p3_to"]]
-        w("The longest period-3 window contains the paper's phi = -pi/2 for %s of these masses (m = %s kg). "
-          % (N("sens.p3_contains_count", len(inw)), ", ".join(N("sens.p3_contains_%d" % i, x, "%g") for i, x in enumerate(inw)) or "none"))
+        w("\nThe dependence on m is strongly nonlinear (the first chaotic phi jumps by %s rad between m = %s and %s kg and by %s rad between %s and %s kg), "
+          "so no slope per kg is quoted: the curve is the figure below and the table above. "
+          % (N("sens.jump_first", dm[1]["phi_chaos"] - dm[0]["phi_chaos"], "%.3f"), N("sens.m_first_lo", dm[0]["m"], "%g"), N("sens.m_first_hi", dm[1]["m"], "%g"),
+             N("sens.jump_second", dm[2]["phi_chaos"] - dm[1]["phi_chaos"], "%.3f") if len(dm) > 2 else "none",
+             N("sens.m_second_lo", dm[1]["m"], "%g"), N("sens.m_second_hi", dm[2]["m"] if len(dm) > 2 else None, "%g")))
+        fl = [v for v in dm_all if v["fold_tau_l"] is not None]
+        if fl:
+            le3 = [v for v in fl if v["fold_tau_l"] <= 3.0]
+            w("The Fig. 10 threshold falls from %s N m at m = %s kg to %s N m at m = %s kg (computed at every mass of the table); %s. "
+              % (N("sens.fold_at_m_lo", fl[0]["fold_tau_l"], "%.3f"), N("sens.fold_m_lo", fl[0]["m"], "%g"), N("sens.fold_at_m_hi", fl[-1]["fold_tau_l"], "%.3f"),
+                 N("sens.fold_m_hi", fl[-1]["m"], "%g"),
+                 ("it first reaches the paper's 3 N m at m = %s kg, where %s: no single m reproduces both the threshold and the cascade"
+                  % (N("sens.m_fold_3", le3[0]["m"], "%g"),
+                     ("the first chaotic phi is %s rad instead of about -1.37" % N("sens.phi_chaos_at_fold_3", le3[0]["phi_chaos"], "%.4f")) if le3[0]["phi_chaos"] is not None
+                     else ("the cascade has left the phi grid (no chaos in [-2.2, -0.6] rad; last period-2 phi %s rad, against %s at 70 kg)"
+                           % (N("sens.pd2_at_fold_3", le3[0]["pd2"], "%.4f"), "%.4f" % N.d["sens.m70.pd2"] if N.d.get("sens.m70.pd2") is not None else "none"))))
+                 if le3 else "it stays above the paper's 3 N m at every mass computed"))
+        inw = [v["m"] for v in dm_all if v["p3_from"] is not None and v["p3_from"] <= -math.pi / 2 <= v["p3_to"]]
+        w("The longest period-3 window contains the paper's phi = -pi/2 for %s of the %s masses tried (m = %s kg). "
+          % (N("sens.p3_contains_count", len(inw)), N("sens.masses", len(dm_all)), ", ".join(N("sens.p3_contains_%d" % i, x, "%g") for i, x in enumerate(inw)) or "none"))
         def spread(key):
-            xs = [v[key] for v in dm if v.get(key) is not None]
+            xs = [v[key] for v in dm_all if v.get(key) is not None]
             return max(xs) - min(xs) if xs else None
-        w("Spread over these masses: first chaotic phi %s rad, last period-2 phi %s rad, freezing boundary %s rad/s, Fig. 10 threshold %s N m. "
-          % (N("sens.spread_phi_chaos", spread("phi_chaos"), "%.3f"), N("sens.spread_pd2", spread("pd2"), "%.3f"),
+        w("Spread over these masses (%s to %s kg; first chaotic phi only where it lies on the grid): first chaotic phi %s rad, last period-2 phi %s rad, freezing boundary %s rad/s, Fig. 10 threshold %s N m. "
+          % (N("sens.m_lo", dm_all[0]["m"], "%g"), N("sens.m_hi", dm_all[-1]["m"], "%g"), N("sens.spread_phi_chaos", spread("phi_chaos"), "%.3f"), N("sens.spread_pd2", spread("pd2"), "%.3f"),
              N("sens.spread_freeze", spread("freeze_speed"), "%.4f"), N("sens.spread_fold", spread("fold_tau_l"), "%.3f")))
         w("The mass enters only through A = tau_l/(m l^2) and B = tau_r sin(theta_h)/(m l): changing m is the same as scaling tau_l and tau_r together "
-          "by 70/m at m = 70 kg. So the torque values of every figure (the paper's tau_l = 5 N m, tau_r = 35 N) only mean something together with m; "
-          "the freezing boundary barely moves, the onset of chaos moves most.\n")
+          "by 70/m at m = 70 kg. So the torque values of every figure (the paper's tau_l = 5 N m, tau_r = 35 N) only mean something together with m.\n")
         eq = [v for v in sens if v["reading"] == "eq38"]
         if eq and eq[0]["phi_chaos"] is not None:
             near = min(dm, key=lambda v: abs(v["phi_chaos"] - eq[0]["phi_chaos"]))
             w("The Eq. (38) reset reading (`eq38_m70`) puts the first chaotic phi at %s rad, closest to the default reading at m = %s kg, and the Fig. 10 "
               "threshold at %s N m.\n" % (N("sens.eq38.phi_chaos", eq[0]["phi_chaos"], "%.4f"), N("sens.eq38.nearest_m", near["m"], "%g"),
                                           N("sens.eq38.fold", eq[0]["fold_tau_l"], "%.3f")))
-    fig("figures/sensitivity_map.png", "sensitivity", "Map results against the body mass m (blue) and the Eq. (38) reset reading (red squares). tau_l = 5 N m, tau_r = 35 N, theta_reset = -0.1 rad.")
+        l7 = [v for v in sens if v["reading"] == "l07"]
+        m70 = [v for v in dm if v["m"] == 70]
+        l7c = l7[0]["phi_chaos"] if l7 else None
+        if l7:
+            w("**l = 0.7 m.** The paper uses l = 0.7 m once, in the Sec. 2.2 estimate l omega1^2 = 0.448 = 0.7 x 0.8^2 (there only to show l omega1^2 << g; with "
+              "l = 0.6 m it is 0.384, the same conclusion), and l = 0.6 m in Sec. 4 and for every computed figure. With l = 0.7 m (`l07_m70`, m = 70 kg) the first "
+              "chaotic phi is %s, the freezing boundary %s rad/s and the Fig. 10 threshold %s N m: l = 0.7 m moves the cascade %s the paper's -1.37 "
+              "(m = 70 kg, l = 0.6 m: first chaotic phi %s rad) and %s.\n"
+              % ((N("sens.l07.phi_chaos", l7c, "%.4f") + " rad") if l7c is not None else
+                 ("not on the grid (no chaos%s for phi in [-2.2, -0.6] rad)" % (" and no period doubling" if l7[0]["pd2"] is None else "")),
+                 N("sens.l07.freeze", l7[0]["freeze_speed"], "%.4f"), N("sens.l07.fold", l7[0]["fold_tau_l"], "%.3f"),
+                 "towards" if m70 and l7c is not None and abs(l7c + 1.37) < abs(m70[0]["phi_chaos"] + 1.37) else ("off the phi grid, away from" if l7c is None else "away from"),
+                 "%.4f" % m70[0]["phi_chaos"] if m70 else "none",
+                 "does not bring the Fig. 10 threshold near 3 N m" if l7[0]["fold_tau_l"] is None or abs(l7[0]["fold_tau_l"] - 3) > 0.3 else "brings the Fig. 10 threshold near 3 N m"))
+    fig("figures/sensitivity_map.png", "sensitivity", "Map results against the body mass m (blue), the Eq. (38) reset reading (red squares) and l = 0.7 m (green triangles, where on the grid). tau_l = 5 N m, tau_r = 35 N, theta_reset = -0.1 rad.")
     f7 = fig07_sensitivity(D)
     w("\nFig. 7 freeze time (s) against m, for the four readings (closed-form flow; 'none' = no freeze within the 25 s window):\n\n| m (kg) | global + cos theta_n | global + cos theta_h | per_step + cos theta_h | per_step + cos theta_n |\n|---|---|---|---|---|\n")
     for m in sorted(f7):
@@ -644,17 +896,21 @@ def main():
 
     # ---------------------------------------------------------- limitations
     w("\n## What is not reproduced, and why\n")
-    w("- **The mass is not stated** in the paper; m = 70 kg was chosen (MODEL.md) to put the end of the cascade near -1.37 rad and a period-3 attractor at "
+    w("- **The mass is not stated** in the paper; m = 70 kg was chosen (docs/MODEL.md) to put the end of the cascade near -1.37 rad and a period-3 attractor at "
       "phi = -pi/2. Every torque threshold of the paper (Figs. 6, 8, 10-14) is a threshold on tau/m, so absolute torque values can only be compared with m fixed.\n")
     w("- **Two forcing clocks.** The map figures (9-14) need the forcing restarted at each heel strike (the map is then one-dimensional); Fig. 7's freeze "
       "after 18 s only appears with a global clock and the cos(theta_n) reset of Eq. (38). The paper does not say which clock each figure used.\n")
     folds = [v["fold_tau_l"] for v in sens if v.get("fold_tau_l") is not None]
-    if folds and min(folds) > 3.3:
-        w("- **Fig. 10 threshold.** The low-speed fixed points appear in a fold above the paper's ~3 N m at every mass and reading tried "
-          "(smallest: %s N m; table above).\n" % N("sens.fold_min_all", min(folds), "%.3f"))
-    elif folds:
-        w("- **Fig. 10 threshold.** Some variant puts the fold within 0.3 N m of the paper's ~3 N m (smallest: %s N m).\n" % N("sens.fold_min_all", min(folds), "%.3f"))
-    w("- **Feigenbaum ratios.** Proven, but they are not close to 4.669 at the levels reached; phi_inf is an extrapolated estimate, not a theorem.\n")
+    if folds:
+        mf3 = N.d.get("sens.m_fold_3")
+        why_m = (("the threshold reaches 3 N m only from m = %g kg, where the cascade no longer ends near -1.37" % mf3)
+                 if mf3 is not None else "the threshold stays above 3 N m at every mass computed")
+        w("- **Fig. 10 threshold: unexplained.** With m = 70 kg the low-speed fixed points are born at tau_l = %s N m, not ~3 N m. Not the mass "
+          "(%s; table above), not the Eq. (38) reset, not l = 0.7 m: no variant tried reproduces both the threshold and the cascade; the smallest "
+          "threshold over all variants is %s N m. We do not know the cause.\n"
+          % (N("fig13a.fold_tau_l", f13a, "%.3f"), why_m, N("sens.fold_min_all", min(folds), "%.3f")))
+    w("- **Feigenbaum ratios.** Proven; the first ones are far from 4.669 (see the turning-point table of Fig. 9 for a measured mechanism), the last ones close "
+      "to it; phi_inf is an extrapolated estimate with a stated band, not a theorem.\n")
     w("- **Figure details** (axis ranges, colour scales of Figs. 6, 8, 14) cannot be compared: the paper's figures are not available as data, and the "
       "text gives no ranges (the ranges used are readings, in the CSV headers).\n")
     w("- **Chaos in the time-domain figures** (Figs. 5, 7) is not addressed by the proofs: every theorem here is about the per-step map.\n")
@@ -662,7 +918,7 @@ def main():
     # ---------------------------------------------------------- summary
     summary_start = len(L)
     w("\n## Summary: paper vs toolkit\n\n| claim | paper | toolkit (this run) | agrees? |\n|---|---|---|---|\n")
-    phi_inf = float(cas["phi_inf_estimate"]["with_feigenbaum_delta"]) if cas and cas.get("phi_inf_estimate", {}).get("with_feigenbaum_delta") else None
+    phi_inf = N.d.get("levels.phi_inf")
     def default_params(j):
         pr = j.get("inputs", {}).get("params", {})
         return pr.get("tau_l") == "5" and pr.get("tau_r") == "35" and pr.get("phi") in ("-pi/2", "-1.5707963267948966") and pr.get("m", "70") == "70"
@@ -683,17 +939,19 @@ def main():
         ("Fig. 7 IP freeze", "after 18 s", "%.2f s (global clock + Eq. 38 reset); %s with the map's clock" % (
             float(g["t_final"]), "none" if cf[("per_step", "hip_angle")]["end"] != "freeze" else "%.2f s" % float(cf[("per_step", "hip_angle")]["t_final"])),
          "only with the Fig. 7 reading" if 18 <= float(g["t_final"]) <= 20 and cf[("per_step", "hip_angle")]["end"] != "freeze" else ("yes" if 18 <= float(g["t_final"]) <= 20 else "no")),
-        ("Fig. 9 end of cascade / onset of chaos", "phi = -1.37", ("phi_inf ~ %.4f (estimate from the proven phi_k); " % phi_inf if phi_inf is not None else "") + "numerical first chaos %.4f" % b9["phi_chaos"],
+        ("Fig. 9 end of cascade / onset of chaos", "phi = -1.37", ("phi_inf ~ %.6f (estimate from all proven phi_k, not proven); " % phi_inf if phi_inf is not None else "") + "numerical first chaos %.4f" % b9["phi_chaos"],
          "yes, for m = 70 kg (m was chosen for it)" if onset is not None and abs(onset + 1.37) < 0.02 else "no"),
         ("Fig. 9 cascade starts (first period doubling)", "phi = -pi/4 = -0.785",
          ("proven phi_1 = %.5f; " % hexf(cas["levels"][0]["phi"][0]) if cas and cas.get("levels") and cas["levels"][0].get("proven") else "")
          + ("last period-2 phi on the grid %.3f" % b9["pd2"] if b9["pd2"] is not None else "none"),
          "close" if b9["pd2"] is not None and abs(b9["pd2"] + math.pi / 4) < 0.1 else "no"),
         ("Fig. 10 low-speed orbits appear", "tau_l ~ 3 N m", "fold at %.3f N m" % f13a if f13a else "none",
-         "yes" if f13a is not None and abs(f13a - 3) < 0.3 else "no (m = 70 kg; see Sensitivity)"),
+         "yes" if f13a is not None and abs(f13a - 3) < 0.3 else "no; unexplained (no mass, nor the Eq. 38 reset, nor l = 0.7 m gives it together with the cascade; see Sensitivity)"),
         ("Fig. 14 stable period 3", "a green region", "%d of %d grid points" % (len(stab), len(r14)), "yes" if stab else "no stable point on this grid"),
         ("period 3 and chaos at (5, 35, -pi/2)", "stated (numerically)", "proven: period-3 orbit%s" % (" and topological entropy >= log of the golden ratio" if hs_thm else "")
-         if p3_thm else "proof not available in this run", "yes, now a theorem" if p3_thm and hs_thm else "not checked"),
+         if p3_thm else "proof not available in this run",
+         ("yes: a theorem of the model with m = 70 kg (a reading chosen to place the cascade); the numerical period-3 window contains -pi/2 for %s of the %s masses tried"
+          % (N.d.get("sens.p3_contains_count"), N.d.get("sens.masses"))) if p3_thm and hs_thm else "not checked"),
     ]
     for r in rows:
         w("| %s | %s | %s | %s |\n" % r)

@@ -194,9 +194,11 @@ def cmd_lyapunov(out_dir):
             if lv.get("proven"):
                 ph = 0.5 * (hexf(lv["phi"][0]) + hexf(lv["phi"][1]))
                 axs[1].axvline(ph, color="g", lw=0.8, ls="--", label="proven period doublings $\\phi_k$" if i == 0 else None)
-        est = cert.get("phi_inf_estimate", {}).get("with_feigenbaum_delta")
-        if est:
-            axs[1].axvline(float(est), color="m", lw=1, label=r"$\phi_\infty$ estimate (%.4f)" % float(est))
+        from _cascade_est import phi_inf_estimate
+        lp = os.path.join(out_dir, "certificates", "cascade_levels.json")
+        e = phi_inf_estimate(json.load(open(lp)) if os.path.exists(lp) else cert)
+        if e:
+            axs[1].axvline(e[0], color="m", lw=1, label=r"$\phi_\infty$ estimate (%.6f, not proven)" % e[0])
     axs[1].axvline(-1.37, color="k", lw=1, ls=":", label=r"paper: $\phi = -1.37$")
     axs[1].legend(fontsize=7, loc="lower left")
     axs[0].legend(fontsize=7, loc="lower left")
@@ -337,7 +339,8 @@ def cmd_sensitivity(out_dir):
     sens = mr.sensitivity(out_dir)
     ms = [v for v in sens if v["reading"] == "default"]
     ms.sort(key=lambda v: v["m"])
-    alt = [v for v in sens if v["reading"] != "default"]
+    alt = [v for v in sens if v["reading"] == "eq38"]
+    l07 = [v for v in sens if v["reading"] == "l07"]
     fig, axs = plt.subplots(2, 2, figsize=(10, 7))
     panels = [
         (axs[0][0], "phi_chaos", r"first chaotic $\phi$ from the right (rad)", -1.37, "paper: -1.37"),
@@ -348,7 +351,7 @@ def cmd_sensitivity(out_dir):
     for ax, key, lab, paper, plab in panels:
         xs = [v["m"] for v in ms if v.get(key) is not None]
         ys = [v[key] for v in ms if v.get(key) is not None]
-        ax.plot(xs, ys, "o-", color="b", label="MODEL.md readings (cos 0.2 reset)")
+        ax.plot(xs, ys, "o-", color="b", label="docs/MODEL.md readings (cos 0.2 reset)")
         if key == "p3_mid":
             for v in ms:
                 if v.get("p3_from") is not None:
@@ -356,6 +359,9 @@ def cmd_sensitivity(out_dir):
         for v in alt:
             if v.get(key) is not None:
                 ax.plot([v["m"]], [v[key]], "s", color="r", label="reset factor cos(theta_n) = cos 0.1 (Eq. 38)")
+        for v in l07:
+            if v.get(key) is not None:
+                ax.plot([v["m"]], [v[key]], "^", color="g", label="l = 0.7 m")
         if paper is not None:
             ax.axhline(paper, color="k", ls=":", label=plab)
         ax.set_xlabel("body mass m (kg) [unstated in the paper]")

@@ -38,15 +38,30 @@ ax.set_ylabel(r'$\omega_n$ after heel strike (rad s$^{-1}$)')
 ax.set_title('Fig. 9: orbit diagram over %s (w0 = %s rad/s, tau_l = %s N m, tau_r = %s N)'
              % (axis, P.get('w0'), P.get('tau_l'), P.get('tau_r')), fontsize=10)
 ax.legend(loc='lower left', fontsize=8)
-# inset: cascade
-ins = ax.inset_axes([0.43, 0.56, 0.27, 0.40])
-sel = [i for i in walk if -1.65 <= q[i] <= -0.6]
+# inset: cascade. It is placed, in data coordinates, over the longest run of phi values whose orbit
+# freezes (no attractor points there), so it cannot hide any part of the diagram; its phi range is
+# written to <png>.inset.json, and check_report.py verifies that no walking phi lies under it.
+fr_runs = sorted(runs(qs, [per_value[x][0] == 'freezing' for x in qs]), key=lambda r: r[0] - r[1])
+ax.autoscale_view()
+y0, y1 = ax.get_ylim()
+if fr_runs and fr_runs[0][1] - fr_runs[0][0] > 0.15 * (qs[-1] - qs[0]):
+    a, b = fr_runs[0]
+    pad = 0.04 * (b - a)
+    box = [a + pad, y0 + 0.45 * (y1 - y0), (b - a) - 2 * pad, 0.52 * (y1 - y0)]
+    ins = ax.inset_axes(box, transform=ax.transData)
+    ax.set_ylim(y0, y1)
+    import json
+    json.dump({'phi_from': box[0], 'phi_to': box[0] + box[2], 'w_from': box[1], 'w_to': box[1] + box[3]},
+              open(out + '.inset.json', 'w'))
+else:  # no long freezing run: the inset goes below the plot instead of over it
+    ins = ax.inset_axes([0.43, -0.9, 0.27, 0.40])
+sel = [i for i in walk if -2.05 <= q[i] <= -0.6]
 ins.plot([q[i] for i in sel], [w[i] for i in sel], ',', color='k')
 for a, b in runs(qs, [per_value[x][0] == 'chaotic' for x in qs]):
-    if b >= -1.65 and a <= -0.6:
+    if b >= -2.05 and a <= -0.6:
         ins.axvspan(a - step / 2, b + step / 2, color='orange', alpha=0.35, lw=0)
-ins.set_xlim(-1.65, -0.6)
-ins.set_title('period-doubling cascade', fontsize=8)
+ins.set_xlim(-2.05, -0.6)
+ins.set_title('low-speed band: period-doubling cascade and chaos', fontsize=8)
 ins.tick_params(labelsize=7)
 lq = [x for x in qs if per_value[x][1] == per_value[x][1]]
 axl.plot(lq, [per_value[x][1] for x in lq], 'b.', ms=1.5)

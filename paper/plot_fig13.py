@@ -3,7 +3,11 @@
 plane from the continuation CSVs only, coloured by stability (blue: |(f^n)'| < 1, red: unstable);
 folds (triangles) and flips (squares) marked; the freezing region (x from which a step of f^n
 freezes, from ..._freeze.csv of fig13_curves) shaded.
-Usage: plot_fig13.py curves.csv [events.csv] [out.png] [freeze.csv]"""
+Usage: plot_fig13.py curves.csv [events.csv] [out.png] [freeze.csv]
+Continuations of the same panel at other tau_r (fig13c_tr30_curves.csv next to fig13c_curves.csv,
+written by fig13_curves for Figs. 13C and 13D) are drawn too, thinner, labelled with their tau_r;
+the freezing region shaded is the main file's (tau_r of its header)."""
+import glob
 import os
 import sys
 import matplotlib
@@ -30,18 +34,38 @@ if os.path.exists(fp):
                                facecolor='#f4b6b6', edgecolor='none', zorder=0))
     ax.add_patch(Rectangle((0, 0), 0, 0, facecolor='#f4b6b6', edgecolor='none',
                            label='freezing: a step of f^%s freezes from x' % PF.get('n', '1')))
-curves = sorted({int(r['curve']) for r in rows})
-for c in curves:
-    R = [r for r in rows if int(r['curve']) == c]
-    for a, b in zip(R[:-1], R[1:]):
-        st = a['stable'] == '1' and b['stable'] == '1'
-        ax.plot([num(a[q]), num(b[q])], [num(a['x']), num(b['x'])], color='b' if st else 'r',
-                lw=2 if st else 1, ls='-' if st else '--')
-for e in ev:
-    if e['event'] == 'fold':
-        ax.plot(num(e[q]), num(e['x']), 'k^', ms=7)
-    elif e['event'] == 'flip':
-        ax.plot(num(e[q]), num(e['x']), 'ks', ms=5, mfc='none')
+stem = cp[:-len('_curves.csv')] if cp.endswith('_curves.csv') else None
+family = [(cp, ep, P, rows, ev, True)]
+if stem:
+    for sp in sorted(glob.glob(stem + '_tr*_curves.csv')):
+        Ps, rs = read(sp)
+        _, es = read(sp.replace('_curves.csv', '_events.csv'))
+        family.append((sp, None, Ps, rs, es, False))
+
+
+def draw(rows, ev, main, label):
+    wid = 1.0 if main else 0.55
+    for c in sorted({int(r['curve']) for r in rows}):
+        R = [r for r in rows if int(r['curve']) == c]
+        for a, b in zip(R[:-1], R[1:]):
+            st = a['stable'] == '1' and b['stable'] == '1'
+            ax.plot([num(a[q]), num(b[q])], [num(a['x']), num(b['x'])], color='b' if st else 'r',
+                    lw=(2 if st else 1) * wid, ls='-' if st else '--', alpha=1 if main else 0.8)
+        if label and R:
+            mid = R[len(R) // 2]
+            ax.annotate(label, (num(mid[q]), num(mid['x'])), fontsize=7, color='0.25',
+                        xytext=(3, 3), textcoords='offset points')
+    for e in ev:
+        if e['event'] == 'fold':
+            ax.plot(num(e[q]), num(e['x']), 'k^', ms=7 if main else 5)
+        elif e['event'] == 'flip':
+            ax.plot(num(e[q]), num(e['x']), 'ks', ms=5 if main else 4, mfc='none')
+
+
+for path, _, Pf, rf, ef, main in family:
+    draw(rf, ef, main, ('tau_r = %s' % Pf.get('tau_r')) if len(family) > 1 else None)
+if len(family) > 1:
+    ax.plot([], [], color='0.4', lw=0.6, label='thin: tau_r = %s (thick: %s)' % (', '.join(f[2].get('tau_r') for f in family[1:]), P.get('tau_r')))
 ax.plot([], [], 'b-', lw=2, label="stable, |(f^%s)'| < 1" % P.get('n', '1'))
 ax.plot([], [], 'r--', lw=1, label='unstable')
 ax.plot([], [], 'k^', label="fold ((f^n)' = 1)")

@@ -23,6 +23,7 @@ ncol = 3
 nrow = math.ceil(len(panels) / ncol)
 fig, axs = plt.subplots(nrow, ncol, figsize=(4.2 * ncol, 3.8 * nrow), squeeze=False)
 colours = {1: 'k', 2: 'g', 3: 'r'}
+limits = {}
 for k, pn in enumerate(panels):
     ax = axs[k // ncol][k % ncol]
     R = [r for r in rows if int(r['panel']) == pn]
@@ -61,7 +62,14 @@ for k, pn in enumerate(panels):
         col = colours.get(int(c['n']), 'm')
         ax.plot([x], [x], 'o', ms=5, mfc=col if st else 'none', mec=col)
     ax.set_xlim(ws[0], ws[-1])
-    ax.set_ylim(ws[0] - 0.1 * (ws[-1] - ws[0]), ws[-1] + 0.1 * (ws[-1] - ws[0]))
+    # y range: the w window and every finite value of f, f^2, f^3 in this panel (nothing runs off
+    # the plot); written to <png>.axes.json, checked by check_report.py against the CSV
+    fin = [num(r['fn']) for r in R if r['fn'] != '']
+    ylo = min([ws[0]] + fin)
+    yhi = max([ws[-1]] + fin)
+    pad = 0.05 * (yhi - ylo)
+    ax.set_ylim(ylo - pad, yhi + pad)
+    limits[str(val)] = [ylo - pad, yhi + pad]
     ax.set_title('%s = %s' % (fam, val), fontsize=10)
     ax.set_xlabel(r'$\omega_n$ (rad s$^{-1}$)')
     ax.set_ylabel(r'$\omega_{n+k}$ (rad s$^{-1}$)')
@@ -74,4 +82,6 @@ others = ', '.join('%s = %s' % (k, P[k]) for k in ('tau_l', 'tau_r', 'phi', 'the
 fig.suptitle('Maps f, f^2, f^3 while %s varies (%s)' % (fam, others), fontsize=11)
 fig.tight_layout()
 fig.savefig(out, dpi=130)
+import json
+json.dump({'family': fam, 'ylim': limits}, open(out + '.axes.json', 'w'), indent=1)
 print('wrote', out)

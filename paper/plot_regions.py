@@ -19,15 +19,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
+# Colours as in every other figure of the report: freezing red (Figs. 9, 10-12, 14), stable
+# period 3 green and "period-3 orbit exists" blue (Fig. 14). check_report.py checks the freezing
+# colour is red.
 COLOURS = {
-    "freezes": "#4a6fa5",
+    "freezes": "#d62728",
     "attracting_p1": "#8fd694",
     "attracting_p2": "#f4d35e",
-    "attracting_p3": "#d7263d",
+    "attracting_p3": "#1b7837",
     "attracting_p4": "#f08a4b",
     "attracting_p6": "#b5446e",
     "entropy": "#6a0572",
-    "period3": "#ff9f1c",
+    "period3": "#4a6fa5",
     "undecided": "#d9d9d9",
 }
 LABELS = {
@@ -126,14 +129,14 @@ def plot_tau(params, rows, out):
         ys = [float(r["tau_r_lo"]) for r in p3rows] + [float(r["tau_r_hi"]) for r in p3rows]
         mx, my = 0.15 * (max(xs) - min(xs)) + 0.05, 0.15 * (max(ys) - min(ys)) + 0.25
         zx, zy = (min(xs) - mx, max(xs) + mx), (min(ys) - my, max(ys) + my)
-        ax.add_patch(Rectangle((zx[0], zy[0]), zx[1] - zx[0], zy[1] - zy[0], facecolor="none", edgecolor="red", linewidth=0.8))
+        ax.add_patch(Rectangle((zx[0], zy[0]), zx[1] - zx[0], zy[1] - zy[0], facecolor="none", edgecolor="black", linewidth=1.0, linestyle="--"))
         az = axes[0][1]
         inside = [r for r in rows if float(r["tau_l_hi"]) >= zx[0] and float(r["tau_l_lo"]) <= zx[1]
                   and float(r["tau_r_hi"]) >= zy[0] and float(r["tau_r_lo"]) <= zy[1]]
         draw_tau(az, inside, 0.3)
         az.set_xlim(*zx)
         az.set_ylim(*zy)
-        az.set_title("zoom (red frame): boxes with a proven period-3 orbit outlined", fontsize=9)
+        az.set_title("zoom (dashed frame): boxes with a proven period-3 orbit outlined", fontsize=9)
     legend(axes[0][-1], order(classes), p3)
     fig.tight_layout()
     for ext in ("png", "pdf"):

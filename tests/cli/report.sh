@@ -37,6 +37,28 @@ grep -q "fig09.phi_chaos" "$T/bad.log" || fail "the changed number is not named"
 cp -r "$T/out" "$T/bad2"
 rm "$T/bad2/figures/fig09_bifurcation.png"
 "$PY" "$ROOT/paper/check_report.py" --dir "$T/bad2" > "$T/bad2.log" 2>&1 && fail "a missing figure was not detected"
+# the statement checks must be able to fail too: each old wrong statement, put back into the
+# report, is detected (covering relations read as an edge list, freezing "alternating" in Fig. 9,
+# "now a theorem", a Fig. 8 swing leg, a freezing boundary from another grid)
+tamper_text() {  # tamper_text <name> <python expression on the text t> <expected message part>
+  rm -rf "$T/bad3"
+  cp -r "$T/out" "$T/bad3"
+  "$PY" -c 'import sys
+p = sys.argv[1]
+t = open(p).read()
+u = eval(sys.argv[2])
+if u == t:
+    sys.exit("tamper " + sys.argv[3] + " did not change the text")
+open(p, "w").write(u)' "$T/bad3/REPORT.md" "$2" "$1" || fail "tamper $1"
+  "$PY" "$ROOT/paper/check_report.py" --dir "$T/bad3" > "$T/bad3.log" 2>&1 && fail "tampered statement not detected: $1"
+  grep -q "$3" "$T/bad3.log" || fail "tampered statement $1 detected without naming it: $(grep FAIL "$T/bad3.log" | head -3)"
+}
+tamper_text coverings 't.replace("I1->I2, I2->I1, I2->I2", "I1->I2, I2->I2")' "covering relations"
+tamper_text fig9 't.replace("Below the accumulation point chaos and periodic windows", "Below the accumulation point chaos, periodic windows and freezing alternate; windows")' "freezing alternates"
+tamper_text theorem 't.replace("yes: a theorem of the model", "yes, now a theorem of the model")' "now a theorem"
+tamper_text swingleg 't.replace("(the IP has no swing leg; a walk either freezes or walks the whole window)", ", xx: the swing leg diverged (fell over)")' "swing leg"
+tamper_text freezing 't.replace("freezing boundary |w| = ", "freezing boundary |w| = 0.3788 or ", 1)' "freezing boundary 0.3788"
+
 # determinism: the report's numbers do not change when the report is regenerated
 cp "$T/out/report_numbers.json" "$T/numbers1.json"
 "$PY" "$ROOT/paper/make_report.py" --dir "$T/out" > /dev/null || fail "make_report.py rerun"
