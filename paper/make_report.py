@@ -789,14 +789,14 @@ def main():
             text = "covering relations %s on intervals where f is proven continuous: topological entropy >= %s; periodic orbits of every minimal period 1..%s" % (
                 covering_text(cl["edges"]), N("thm.%s.entropy" % rel, hexf(cl["log_entropy_lower"]), "%.6f"), len(cl.get("periods", [])))
             cmd = "`build/bin/check-certificate %s`" % rel
-        elif kind == "fog.cascade_certificate" and rel.endswith("cascade_levels.json"):
+        elif kind == "cascade" and rel.endswith("cascade_levels.json"):
             nth += 1
             lv = [x for x in j.get("levels", []) if x.get("proven")]
             text = ("%s transversal period doublings phi_1 > ... > phi_%s (each unique in its box, every level of the guess file; no windows or horseshoes "
                     "in this certificate), %s of them proven non-degenerate and supercritical (all_proven = %s)") % (
                 len(lv), len(lv), N("thm.cascade_levels.supercritical", sum(1 for x in lv if x.get("normal_form", {}).get("supercritical"))), j.get("all_proven"))
             cmd = "`build/bin/check-certificate %s`" % rel
-        elif kind == "fog.cascade_certificate":
+        elif kind == "cascade":
             nth += 1
             lv = [x for x in j.get("levels", []) if x.get("proven")]
             nsup = sum(1 for x in lv if x.get("normal_form", {}).get("supercritical"))
