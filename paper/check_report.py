@@ -581,7 +581,7 @@ def text_checks(D, text, E):
     # re-derived freezing value (maps grid, sensitivity, certified boxes, cascade maps)
     fz = [v for k, v in E.items() if isinstance(v, float) and (".freeze_speed" in k or k.startswith("certified.") or k.endswith(".freeze")
                                                                 or k.startswith("sens.spread_freeze") or k == "sens.l07.freeze")]
-    for m in re.finditer(r"freezing boundary[^0-9\n|:;]{0,80}?(\d+\.\d+)", text):
+    for m in re.finditer(r"freezing boundary(?: \|w\|)?[^0-9\n|:;]{0,80}?(\d+\.\d+)", text):
         x = float(m.group(1))
         dig = len(m.group(1).split(".")[1])
         if not any(abs(x - v) <= 0.5 * 10 ** -dig + 1e-12 for v in fz):

@@ -55,7 +55,7 @@ if fr_runs and fr_runs[0][1] - fr_runs[0][0] > 0.15 * (qs[-1] - qs[0]):
               open(out + '.inset.json', 'w'))
 else:  # no long freezing run: the inset goes below the plot instead of over it
     ins = ax.inset_axes([0.43, -0.9, 0.27, 0.40])
-sel = [i for i in walk if -2.05 <= q[i] <= -0.6]
+sel = [i for i in walk if -2.05 <= q[i] <= -0.6 and w[i] >= -0.6]  # the low-speed band only
 ins.plot([q[i] for i in sel], [w[i] for i in sel], ',', color='k')
 for a, b in runs(qs, [per_value[x][0] == 'chaotic' for x in qs]):
     if b >= -2.05 and a <= -0.6:
