@@ -568,7 +568,7 @@ def text_checks(D, text, E):
         fails.append("Fig. 9 text says freezing alternates with chaos, but no phi in the walking range freezes")
     # overclaims that the data never supported
     for pat, why in ((r"now a theorem", "a theorem only of the model with m = 70 kg"),
-                     (r"(?<!not an )independent check(?!er is)", "check-certificate is a same-code re-run, not an independent check"),
+                     (r"(?<!not an )independent check(?!er)", "check-certificate is a same-code re-run, not an independent check (the independent checker is fog-check)"),
                      (r"rad per kg", "a linear slope over a nonlinear curve"),
                      (r"folds and a freezing set close to the attractor", "unsupported mechanism for delta_k")):
         if re.search(pat, text):

@@ -493,13 +493,23 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
-/// Checkpoint: "fingerprint <hex>\n" then per finished cell "cell <index> <bytes>\n<rows>".
+/// Checkpoint (format 2): "prove-regions checkpoint 2\nfingerprint <hex>\n", then per finished cell
+/// "cell <index> <bytes> <checksum>\n<rows>", the checksum FNV-1a over the fingerprint, the index and
+/// the rows: a row edited by hand (a class relabelled, a digit changed) is refused on resume
+/// instead of flowing into the output.
+std::string cell_checksum(std::uint64_t fp, long cell, const std::string& rows) {
+  std::ostringstream o;
+  o << std::hex << fnv1a(std::to_string(fp) + " " + std::to_string(cell) + "\n" + rows);
+  return o.str();
+}
+
 void write_checkpoint(const std::string& path, std::uint64_t fp, const std::vector<long>& cells,
                       const std::vector<std::string>& rows, const std::vector<char>& done) {
   std::ostringstream o;
-  o << "prove-regions checkpoint\nfingerprint " << std::hex << fp << std::dec << "\n";
+  o << "prove-regions checkpoint 2\nfingerprint " << std::hex << fp << std::dec << "\n";
   for (std::size_t k = 0; k < cells.size(); ++k)
-    if (done[k]) o << "cell " << cells[k] << ' ' << rows[k].size() << '\n' << rows[k];
+    if (done[k])
+      o << "cell " << cells[k] << ' ' << rows[k].size() << ' ' << cell_checksum(fp, cells[k], rows[k]) << '\n' << rows[k];
   write_file_atomic(path, o.str());
 }
 
@@ -510,7 +520,9 @@ long load_checkpoint(const std::string& path, std::uint64_t fp, const std::vecto
   std::istringstream in(t);
   std::string line, word;
   std::getline(in, line);
-  if (line != "prove-regions checkpoint") throw std::runtime_error("checkpoint " + path + " is not a prove-regions checkpoint");
+  if (line == "prove-regions checkpoint")
+    throw std::invalid_argument("checkpoint " + path + " has the old format without row checksums: delete it");
+  if (line != "prove-regions checkpoint 2") throw std::runtime_error("checkpoint " + path + " is not a prove-regions checkpoint");
   std::uint64_t f = 0;
   in >> word >> std::hex >> f >> std::dec;
   if (word != "fingerprint" || f != fp)
@@ -518,19 +530,31 @@ long load_checkpoint(const std::string& path, std::uint64_t fp, const std::vecto
   in.get();
   std::map<long, std::size_t> slot;
   for (std::size_t k = 0; k < cells.size(); ++k) slot[cells[k]] = k;
-  long loaded = 0;
+  std::vector<std::string> got(cells.size());
+  std::vector<char> have(cells.size(), 0);
   long cell = 0;
   std::size_t bytes = 0;
-  while (in >> word >> cell >> bytes) {
+  std::string sum;
+  while (in >> word >> cell >> bytes >> sum) {
     in.get();
     std::string r(bytes, '\0');
     in.read(&r[0], static_cast<std::streamsize>(bytes));
-    if (word != "cell" || !in || !slot.count(cell)) throw std::runtime_error("checkpoint " + path + " is corrupt");
-    std::size_t k = slot[cell];
-    rows[k] = r;
-    if (!done[k]) ++loaded;
-    done[k] = 1;
+    if (word != "cell" || !in || !slot.count(cell))
+      throw std::invalid_argument("checkpoint " + path + " is corrupted (unreadable cell record): delete it");
+    if (sum != cell_checksum(fp, cell, r))
+      throw std::invalid_argument("checkpoint " + path + " is corrupted: the rows of cell " + std::to_string(cell) +
+                                  " do not match their checksum (edited?): delete it");
+    got[slot[cell]] = r;
+    have[slot[cell]] = 1;
   }
+  // only a checkpoint that verified completely is used
+  long loaded = 0;
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    if (have[k]) {
+      rows[k] = got[k];
+      if (!done[k]) ++loaded;
+      done[k] = 1;
+    }
   return loaded;
 }
 

@@ -110,6 +110,17 @@ int check_file(const std::string& path) {
       for (const char* k : {"tool", "checks"})
         if (!j.contains(k)) throw BadInput(std::string("certificate.") + k + ": missing (schema 2 header)");
     std::printf("kind: %s (schema %ld)\n", kind.c_str(), schema);
+    // a certificate proven at P bits states boxes as narrow as 2^-P (relative): work with at least
+    // P + 64 bits for it, so that the balls can resolve them
+    const slong saved_prec = prec();
+    if (j.contains("precision_bits") && j["precision_bits"].is_number_integer()) {
+      const long pb = j["precision_bits"].get<long>();
+      if (pb > 0 && pb <= 4096 && pb + 64 > prec()) prec() = pb + 64;
+    }
+    struct RestorePrec {
+      slong v;
+      ~RestorePrec() { prec() = v; }
+    } restore{saved_prec};
     if (kind == "step") check_step(j, r);
     else if (kind == "periodic_orbit") check_periodic_orbit(j, r);
     else if (kind == "covering") check_covering(j, r);

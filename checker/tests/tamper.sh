@@ -34,13 +34,10 @@ accept() {
   if grep -q "^not confirmed" "$T/acc.log"; then fail "not-confirmed line in an accepted run ($1)"; fi
   n_ok=$((n_ok + 1))
 }
-for f in step stepbox freeze steppar p3 p2 hs c3 k6; do accept "$T/$f.json"; done
-# Known prover defect (reported in checker/README.md): prove-step --precision 128 writes w_enclosure
-# as the binary64 hull of w (2 ulps wide) but its T/f/f'/T' enclosures hold only for the exact w
-# (MPFI ball of 1e-38): over the stated w_enclosure they are too narrow, so fog-check must say
-# "not confirmed" for them. When prove-step is fixed, move stepmp into the list above.
-"$CHECK" "$T/stepmp.json" > "$T/stepmp.check" 2>&1 && { cat "$T/stepmp.check"; fail "stepmp: the prover defect is gone? update this test"; }
-grep -q "^not confirmed: enclosures.T " "$T/stepmp.check" || { cat "$T/stepmp.check"; fail "stepmp: expected enclosures.T not confirmed"; }
+# stepmp: prove-step --precision 128 states exactly the MPFI w box it proved (width ~1e-38); fog-check
+# works at >= 128 + 64 bits for it. (Before the prover recorded that box it stated the binary64 hull,
+# over which its enclosures were too narrow, and fog-check rejected it.)
+for f in step stepbox freeze steppar stepmp p3 p2 hs c3 k6; do accept "$T/$f.json"; done
 accept "$T/default/periodic-orbit-p3.json"
 accept "$T/default/horseshoe.json"
 accept "$T/regions_phi.csv"

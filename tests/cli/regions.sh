@@ -77,6 +77,25 @@ kill -9 $PID 2>/dev/null
 wait $PID 2>/dev/null
 PID=
 [ -e "$T/run.csv" ] && fail "a killed run left an output file (must be atomic)"
+# a tampered copy of the checkpoint (a class relabelled as attracting_p6, or one digit changed) is
+# refused on resume with exit 2 and no output
+for how in relabel digit; do
+  if [ $how = relabel ]; then
+    awk 'BEGIN{d=0} /^cell /{print; next} !d && match($0, /,(undecided|freezes|attracting_p[0-9]+|orbit_p[0-9]+|period3|entropy),/) {
+           sub(/,(undecided|freezes|attracting_p[0-9]+|orbit_p[0-9]+|period3|entropy),/, ",attracting_p6,"); d=1 } {print}' \
+      "$T/run.csv.ckpt" > "$T/tam.csv.ckpt"
+  else
+    awk 'BEGIN{d=0} /^cell /{print; next} !d && match($0, /[0-9]\.[0-9]/) { c = substr($0, RSTART, 1); n = (c == "9") ? "8" : c + 1;
+           $0 = substr($0, 1, RSTART - 1) n substr($0, RSTART + 1); d=1 } {print}' "$T/run.csv.ckpt" > "$T/tam.csv.ckpt"
+  fi
+  cmp -s "$T/run.csv.ckpt" "$T/tam.csv.ckpt" && fail "tamper ($how) did not change the checkpoint"
+  "$PR" --coarse 5x5 --max-depth 1 --p3-depth 0 --no-timing --threads 2 --out "$T/tam.csv" > /dev/null 2> "$T/tam.err"
+  rc=$?
+  [ $rc -eq 2 ] || fail "tampered checkpoint ($how) not refused with exit 2 (exit $rc): $(cat "$T/tam.err")"
+  grep -q "corrupted" "$T/tam.err" || fail "tampered checkpoint ($how): message does not say corrupted: $(cat "$T/tam.err")"
+  [ -e "$T/tam.csv" ] && fail "a run with a tampered checkpoint ($how) wrote output"
+  rm -f "$T/tam.csv.ckpt"
+done
 "$PR" --coarse 5x5 --max-depth 1 --p3-depth 0 --no-timing --threads 2 --out "$T/run.csv" > /dev/null 2> "$T/resume.err" ||
   fail "resumed run failed: $(cat "$T/resume.err")"
 grep -q "resumed [1-9][0-9]* of 25 coarse cells" "$T/resume.err" || fail "resumed run did not load the checkpoint: $(cat "$T/resume.err")"
@@ -95,7 +114,7 @@ cmp -s "$T/ref.csv" "$T/merged.csv" || fail "merged shards differ from the unsha
 grep -q "shard 1/3 missing" "$T/merge.err" || fail "missing-shard message: $(cat "$T/merge.err")"
 
 # --- a checkpoint of another run is refused (exit 1, no output) ---
-printf 'prove-regions checkpoint\nfingerprint 1234\n' > "$T/other.csv.ckpt"
+printf 'prove-regions checkpoint 2\nfingerprint 1234\n' > "$T/other.csv.ckpt"
 "$PR" "${ARGS[@]}" --out "$T/other.csv" > /dev/null 2> "$T/other.err"
 [ $? -eq 1 ] || fail "foreign checkpoint did not exit 1"
 grep -q "belongs to another run" "$T/other.err" || fail "foreign checkpoint message: $(cat "$T/other.err")"
