@@ -306,6 +306,7 @@ int main(int argc, char** argv) {
     if (mp_levels < 0 || mp_levels > 6) throw ParamError("mp-levels", "0..6", std::to_string(mp_levels));
     if (mp_bits < 64 || mp_bits > 1024) throw ParamError("mp-bits", "64..1024", std::to_string(mp_bits));
     if (!check.empty()) return run_check(check);
+    if (!out.empty()) require_writable(out, "out");  // bad input (exit 2) before the proof, not after it
 
     json g = read_json(guess, "guess");
     if (!g.contains("params") || !g.contains("levels")) throw ParamError("guess", "params and levels present", guess);
@@ -656,7 +657,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "wrote %s\n", out.c_str());
     }
     return all ? 0 : 1;
-  } catch (const ParamError& e) {
+  } catch (const std::invalid_argument& e) {  // ParamError, OutputError: bad input
     std::cerr << "prove-cascade: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

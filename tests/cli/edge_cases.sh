@@ -87,6 +87,10 @@ grep -q "cannot write" "$T/err" || fail "unwritable output: unclear message: $(c
 expect_rc 2 "prove-step --certificate /nonexistent/c.json" "$BIN/prove-step" --w -0.42 --certificate /nonexistent/c.json
 grep -q "cannot write" "$T/err" || fail "unwritable certificate: unclear message: $(cat "$T/err")"
 grep -q "proven" "$T/out" && fail "prove-step printed a verdict although the certificate cannot be written"
+expect_rc 2 "prove-cascade --out /nonexistent/c.json" "$BIN/prove-cascade" --quiet --levels 1 --no-chaos --no-windows \
+  --guess "$(cd "$(dirname "$0")/../.." && pwd)/proofs/data/cascade_guess.json" --out /nonexistent/c.json
+grep -q "cannot write" "$T/err" || fail "prove-cascade unwritable certificate: unclear message: $(cat "$T/err")"
+grep -q "PROVEN" "$T/out" && fail "prove-cascade ran the proof although the certificate cannot be written"
 
 # ---- 4. merge-shards of a non-shard --------------------------------------------------------------
 "$FOG" bifurcation --steps 4 --iterations 300 -q -o "$T/whole.csv" || fail "small bifurcation run failed"
