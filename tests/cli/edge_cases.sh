@@ -80,15 +80,18 @@ expect_rc 2 "checkpoint of other parameters" "$FOG" "${ARGS[@]}" --tau-l 4.9 -q 
 grep -q "different run" "$T/err" || fail "foreign checkpoint: unclear message: $(cat "$T/err")"
 
 # ---- 3. unwritable outputs: exit 2 before the computation --------------------------------------
+# (under a regular file, so the path cannot be created even by root: a "/nonexistent/..." path can be)
+touch "$T/notadir"
+NX="$T/notadir"
 start=$(date +%s)
-expect_rc 2 "fog bifurcation -o /nonexistent/x.csv" "$FOG" bifurcation --steps 2000 --iterations 2000 -q -o /nonexistent/x.csv
+expect_rc 2 "fog bifurcation -o $NX/x.csv" "$FOG" bifurcation --steps 2000 --iterations 2000 -q -o $NX/x.csv
 grep -q "cannot write" "$T/err" || fail "unwritable output: unclear message: $(cat "$T/err")"
 [ $(( $(date +%s) - start )) -le 5 ] || fail "unwritable output detected only after the computation"
-expect_rc 2 "prove-step --certificate /nonexistent/c.json" "$BIN/prove-step" --w -0.42 --certificate /nonexistent/c.json
+expect_rc 2 "prove-step --certificate $NX/c.json" "$BIN/prove-step" --w -0.42 --certificate $NX/c.json
 grep -q "cannot write" "$T/err" || fail "unwritable certificate: unclear message: $(cat "$T/err")"
 grep -q "proven" "$T/out" && fail "prove-step printed a verdict although the certificate cannot be written"
-expect_rc 2 "prove-cascade --out /nonexistent/c.json" "$BIN/prove-cascade" --quiet --levels 1 --no-chaos --no-windows \
-  --guess "$(cd "$(dirname "$0")/../.." && pwd)/proofs/data/cascade_guess.json" --out /nonexistent/c.json
+expect_rc 2 "prove-cascade --out $NX/c.json" "$BIN/prove-cascade" --quiet --levels 1 --no-chaos --no-windows \
+  --guess "$(cd "$(dirname "$0")/../.." && pwd)/proofs/data/cascade_guess.json" --out $NX/c.json
 grep -q "cannot write" "$T/err" || fail "prove-cascade unwritable certificate: unclear message: $(cat "$T/err")"
 grep -q "PROVEN" "$T/out" && fail "prove-cascade ran the proof although the certificate cannot be written"
 
