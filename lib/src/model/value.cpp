@@ -1,4 +1,5 @@
 #include "fog/value.hpp"
+#include "fog/value_mpfr.hpp"
 
 #include <cctype>
 #include <cstdio>
@@ -108,18 +109,18 @@ bool Value::exactly_double() const {
   return exact;
 }
 
-int Value::compare(double b) const {
-  // Enclose sign * num * (pi) / den with directed rounding at growing precision until the
-  // enclosure excludes b or is the point b itself (then the number equals b exactly).
-  for (mpfr_prec_t prec = 128; prec <= (mpfr_prec_t(1) << 20); prec *= 8) {
-    mpfr_t nl, nh, dl, dh, pl, ph, lo, hi;
-    mpfr_inits2(prec, nl, nh, dl, dh, pl, ph, lo, hi, static_cast<mpfr_ptr>(nullptr));
-    mpfr_set_str(nl, num_.c_str(), 0, MPFR_RNDD);
-    mpfr_set_str(nh, num_.c_str(), 0, MPFR_RNDU);
-    mpfr_set_str(dl, den_.c_str(), 0, MPFR_RNDD);
-    mpfr_set_str(dh, den_.c_str(), 0, MPFR_RNDU);
-    // num, den >= 0 (the sign is separate); magnitude in [nl * pl / dh, nh * ph / dl]
-    if (has_pi_) {
+bool enclose_value_mpfr(const Value& v, mpfr_ptr lo, mpfr_ptr hi) {
+  mpfr_prec_t p = mpfr_get_prec(lo);
+  mpfr_t nl, nh, dl, dh, pl, ph;
+  mpfr_inits2(p, nl, nh, dl, dh, pl, ph, static_cast<mpfr_ptr>(nullptr));
+  int e1 = mpfr_set_str(nl, v.num().c_str(), 0, MPFR_RNDD);
+  int e2 = mpfr_set_str(nh, v.num().c_str(), 0, MPFR_RNDU);
+  int e3 = mpfr_set_str(dl, v.den().c_str(), 0, MPFR_RNDD);
+  int e4 = mpfr_set_str(dh, v.den().c_str(), 0, MPFR_RNDU);
+  bool ok = !(e1 || e2 || e3 || e4 || mpfr_sgn(dl) <= 0 || mpfr_sgn(nl) < 0);
+  if (ok) {
+    // num, den >= 0 (den > 0), the sign is separate: lo = num_lo (* pi_lo) / den_hi, hi = num_hi (* pi_hi) / den_lo
+    if (v.has_pi()) {
       mpfr_const_pi(pl, MPFR_RNDD);
       mpfr_const_pi(ph, MPFR_RNDU);
       mpfr_mul(nl, nl, pl, MPFR_RNDD);
@@ -127,14 +128,27 @@ int Value::compare(double b) const {
     }
     mpfr_div(lo, nl, dh, MPFR_RNDD);
     mpfr_div(hi, nh, dl, MPFR_RNDU);
-    if (negative_) {
-      mpfr_neg(nl, hi, MPFR_RNDN);  // exact
-      mpfr_neg(hi, lo, MPFR_RNDN);
-      mpfr_set(lo, nl, MPFR_RNDN);
+    if (v.negative()) {
+      mpfr_swap(lo, hi);
+      mpfr_neg(lo, lo, MPFR_RNDD);  // exact
+      mpfr_neg(hi, hi, MPFR_RNDU);
     }
+  }
+  mpfr_clears(nl, nh, dl, dh, pl, ph, static_cast<mpfr_ptr>(nullptr));
+  return ok;
+}
+
+int Value::compare(double b) const {
+  // Enclose the number with directed rounding at growing precision until the enclosure excludes
+  // b or is the point b itself (then the number equals b exactly).
+  for (mpfr_prec_t prec = 128; prec <= (mpfr_prec_t(1) << 20); prec *= 8) {
+    mpfr_t lo, hi;
+    mpfr_inits2(prec, lo, hi, static_cast<mpfr_ptr>(nullptr));
+    const bool ok = enclose_value_mpfr(*this, lo, hi);
     int c_lo = mpfr_cmp_d(lo, b), c_hi = mpfr_cmp_d(hi, b);
     bool point = mpfr_equal_p(lo, hi) != 0;
-    mpfr_clears(nl, nh, dl, dh, pl, ph, lo, hi, static_cast<mpfr_ptr>(nullptr));
+    mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
+    if (!ok) throw std::invalid_argument("cannot enclose the number '" + text() + "'");
     if (c_lo > 0) return 1;
     if (c_hi < 0) return -1;
     if (point) return 0;

@@ -2,6 +2,8 @@
 // IntervalMP. See fog/rigorous/interval.hpp for the method.
 #include "fog/rigorous/interval.hpp"
 
+#include "fog/value_mpfr.hpp"
+
 #include <mpfr.h>
 
 #include <algorithm>
@@ -454,33 +456,8 @@ IntervalD sqrt(const IntervalD& x) {
 namespace {
 // Encloses a Value with MPFR variables lo, hi (their precision decides the tightness).
 void enclose_value_fr(const Value& v, mpfr_ptr lo, mpfr_ptr hi) {
-  mpfr_prec_t p = mpfr_get_prec(lo);
-  mpfr_t nl, nh, dl, dh, pl, ph;
-  mpfr_inits2(p, nl, nh, dl, dh, pl, ph, static_cast<mpfr_ptr>(nullptr));
-  int e1 = mpfr_set_str(nl, v.num().c_str(), 0, MPFR_RNDD);
-  int e2 = mpfr_set_str(nh, v.num().c_str(), 0, MPFR_RNDU);
-  int e3 = mpfr_set_str(dl, v.den().c_str(), 0, MPFR_RNDD);
-  int e4 = mpfr_set_str(dh, v.den().c_str(), 0, MPFR_RNDU);
-  bool bad = e1 || e2 || e3 || e4 || mpfr_sgn(dl) <= 0 || mpfr_sgn(nl) < 0;
-  if (!bad) {
-    // all of num, den >= 0 (den > 0): lo = num_lo (* pi_lo) / den_hi, hi = num_hi (* pi_hi) / den_lo
-    if (v.has_pi()) {
-      mpfr_thread_cache_guard();
-      mpfr_const_pi(pl, MPFR_RNDD);
-      mpfr_const_pi(ph, MPFR_RNDU);
-      mpfr_mul(nl, nl, pl, MPFR_RNDD);
-      mpfr_mul(nh, nh, ph, MPFR_RNDU);
-    }
-    mpfr_div(lo, nl, dh, MPFR_RNDD);
-    mpfr_div(hi, nh, dl, MPFR_RNDU);
-    if (v.negative()) {
-      mpfr_swap(lo, hi);
-      mpfr_neg(lo, lo, MPFR_RNDD);  // exact
-      mpfr_neg(hi, hi, MPFR_RNDU);
-    }
-  }
-  mpfr_clears(nl, nh, dl, dh, pl, ph, static_cast<mpfr_ptr>(nullptr));
-  if (bad) throw DomainError("cannot enclose the number '" + v.text() + "'");
+  mpfr_thread_cache_guard();  // mpfr_const_pi caches per thread
+  if (!enclose_value_mpfr(v, lo, hi)) throw DomainError("cannot enclose the number '" + v.text() + "'");
 }
 }  // namespace
 
