@@ -125,9 +125,9 @@ void check_periodic(const json& j) {
     reject("stability", "claimed " + claimed + ", re-computed multiplier " + V::str(mult) + " gives " + to_string(st));
   const json& res = field(j, "results");
   if (res.contains("multiplier")) {
-    MP stored = box_mp(res["multiplier"]), tmp;
-    if (!V::intersect(stored, mult, tmp))
-      reject("stability", "stored multiplier enclosure is disjoint from the re-computed " + V::str(mult));
+    MP stored = box_mp(res["multiplier"]);
+    if (!V::subset(mult, stored))
+      reject("stability", "the stored multiplier enclosure " + V::str(stored) + " does not contain the re-computed " + V::str(mult));
   }
   pass("stability", "multiplier in " + V::str(mult) + ": " + to_string(st));
 }

@@ -115,6 +115,20 @@ void parse_hex(arf_t out, const std::string& text, const std::string& field) {
   fmpz_clear(m);
 }
 
+Ball hex_to_ball(const std::string& text, const std::string& field) {
+  arf_t a;
+  arf_init(a);
+  try {
+    parse_hex(a, text, field);
+  } catch (...) {
+    arf_clear(a);
+    throw;
+  }
+  Ball b = Ball::exact(a);
+  arf_clear(a);
+  return b;
+}
+
 Ball parse_value(const std::string& text, const std::string& field) {
   auto bad = [&]() -> BadInput {
     return BadInput(field + ": \"" + text.substr(0, 60) + "\" is not an exact number ([sign] decimal [*] [pi] [/ decimal], or a hex float)");
@@ -126,19 +140,7 @@ Ball parse_value(const std::string& text, const std::string& field) {
   // hex float text (Value::from_double writes these)
   {
     size_t j = (s[0] == '-' || s[0] == '+') ? 1 : 0;
-    if (s.compare(j, 2, "0x") == 0 || s.compare(j, 2, "0X") == 0) {
-      arf_t a;
-      arf_init(a);
-      try {
-        parse_hex(a, s, field);
-      } catch (...) {
-        arf_clear(a);
-        throw;
-      }
-      Ball b = Ball::exact(a);
-      arf_clear(a);
-      return b;
-    }
+    if (s.compare(j, 2, "0x") == 0 || s.compare(j, 2, "0X") == 0) return hex_to_ball(s, field);
   }
   size_t i = 0;
   bool negative = false;

@@ -24,6 +24,8 @@ struct BadInput : std::runtime_error {
 
 /// Exact hex float text -> arf. Throws BadInput("<field>: ...").
 void parse_hex(arf_t out, const std::string& text, const std::string& field);
+/// The exact ball of a hex-float text (parse_hex; BadInput naming `field` otherwise).
+Ball hex_to_ball(const std::string& text, const std::string& field);
 /// Exact parameter text -> ball containing the number. Throws BadInput.
 Ball parse_value(const std::string& text, const std::string& field);
 /// Approximate double of a parameter text (for untrusted guesses only).

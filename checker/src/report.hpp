@@ -78,17 +78,7 @@ inline std::vector<Interval> intervals_of(const json& v, const std::string& wher
 }
 inline Ball hex_ball(const json& v, const std::string& where) {
   if (!v.is_string()) throw BadInput(where + ": must be a hex-float string");
-  arf_t a;
-  arf_init(a);
-  try {
-    parse_hex(a, v.get<std::string>(), where);
-  } catch (...) {
-    arf_clear(a);
-    throw;
-  }
-  Ball b = Ball::exact(a);
-  arf_clear(a);
-  return b;
+  return hex_to_ball(v.get<std::string>(), where);
 }
 
 /// The per-kind checks (each prints its lines into the report).

@@ -41,6 +41,9 @@ tamper phi "$T/p3.json" 'j["inputs"]["params"]["phi"] = "-1.5707"'
 tamper minper "$T/p3.json" 'j["claims"]["minimal_period"] = 1'
 tamper period "$T/p3.json" 'j["claims"]["period"] = 6'
 tamper stab "$T/p3.json" 'j["claims"]["stability"] = "repelling"'
+# multiplier narrowed to its midpoint: it still meets the re-computed enclosure but no longer
+# contains it (a checker that only tests for intersection accepts this)
+tamper mult_narrow "$T/p3.json" 'm = j["results"]["multiplier"]; c = float.hex((float.fromhex(m[0]) + float.fromhex(m[1])) / 2); j["results"]["multiplier"] = [c, c]'
 # covering: extra claimed edge L -> L, inflated entropy claim, moved interval end, bad loop
 tamper edge "$T/hs.json" 'j["claims"]["edges"][0][0] = 1'
 tamper entropy "$T/hs.json" 'j["claims"]["log_entropy_lower"] = float.hex(0.5)'

@@ -420,7 +420,7 @@ IntervalD exp_small(const IntervalD& x) {
   const auto& f = inv_factorials();
   IntervalD p = f[static_cast<std::size_t>(N)];
   for (int n = N - 1; n >= 0; --n) p = p * x + f[static_cast<std::size_t>(n)];
-  const double r = remainder_bound(m, N + 1, 1.6487212707001282);  // >= e^{1/2} = 1.6487212707001281468...
+  const double r = remainder_bound(m, N + 1, 1.65);  // 1.65 > e^{1/2} = 1.6487212707001281468...
   return p + IntervalD(-r, r);
 }
 
