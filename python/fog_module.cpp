@@ -152,10 +152,20 @@ py::tuple enclosure(const I& x) {
   return py::make_tuple(fr::IV<I>::lo_d(x), fr::IV<I>::hi_d(x));
 }
 
-StepOptions step_options(double t_max, double cell) {
+/// The stance equation: 'ip' (small angle, closed form; the default) or 'ip-nonlinear' (sin(theta),
+/// Taylor integration), the values of the CLI's --model.
+StepModel step_model(const std::string& model) {
+  std::string m = model;
+  for (char& ch : m)
+    if (ch == '_') ch = '-';
+  return parse_step_model(m);  // ParamError naming "model" and its values
+}
+
+StepOptions step_options(double t_max, double cell, const std::string& model = "ip") {
   StepOptions so;
   so.t_max = t_max;
   so.h = cell;
+  so.model = step_model(model);
   check_step_options(so);
   return so;
 }
@@ -167,8 +177,8 @@ void require_map_clock(const IPParams& p) {
 
 // ---- exploration ---------------------------------------------------------------------------------
 
-py::dict py_step(const PyParams& P, double w, double t_max, double cell) {
-  const StepOptions so = step_options(t_max, cell);
+py::dict py_step(const PyParams& P, double w, double t_max, double cell, const std::string& model) {
+  const StepOptions so = step_options(t_max, cell, model);
   check_initial_velocity(w);
   const StepResult r = step(P.c, w, so);
   if (r.status == StepStatus::no_event)
@@ -186,11 +196,12 @@ py::dict py_step(const PyParams& P, double w, double t_max, double cell) {
     d["theta_freeze"] = r.theta_freeze;
   }
   d["rigorous"] = false;
+  if (so.model != StepModel::small_angle) d["model"] = to_string(so.model);
   return d;
 }
 
-py::dict py_orbit(const PyParams& P, double w0, long n, double t_max, double cell) {
-  const StepOptions so = step_options(t_max, cell);
+py::dict py_orbit(const PyParams& P, double w0, long n, double t_max, double cell, const std::string& model) {
+  const StepOptions so = step_options(t_max, cell, model);
   check_initial_velocity(w0, "w0");
   const int steps = to_int(n, "n", 1, 10000000);
   Orbit o;
@@ -210,7 +221,8 @@ py::dict py_orbit(const PyParams& P, double w0, long n, double t_max, double cel
 }
 
 dyn::DiagramOptions diagram_options(double w0, long n, long keep, std::optional<long> max_period, double period_tol,
-                                    std::optional<long> lyap_steps, double t_max, double cell) {
+                                    std::optional<long> lyap_steps, double t_max, double cell,
+                                    const std::string& model) {
   dyn::DiagramOptions d;
   d.w0 = w0;
   d.iterations = to_int(n, "n", 1, 100000000);
@@ -218,14 +230,15 @@ dyn::DiagramOptions diagram_options(double w0, long n, long keep, std::optional<
   d.max_period = max_period ? to_int(*max_period, "max_period", 1, keep / 2) : std::max(1, std::min(d.max_period, d.keep / 2));
   d.period_tol = period_tol;
   d.lyap_steps = lyap_steps ? to_int(*lyap_steps, "lyap_steps", 1, n) : std::min(d.lyap_steps, d.iterations);
-  d.step = step_options(t_max, cell);
+  d.step = step_options(t_max, cell, model);
   d.validate();
   return d;
 }
 
 py::dict py_orbit_diagram(const PyParams& P, const std::string& param, py::array_t<double, py::array::c_style | py::array::forcecast> values,
                           double w0, long n, long keep, std::optional<long> max_period, double period_tol,
-                          std::optional<long> lyap_steps, int threads, double t_max, double cell) {
+                          std::optional<long> lyap_steps, int threads, double t_max, double cell,
+                          const std::string& model) {
   if (values.ndim() != 1) throw ParamError("values", "a 1-D array of axis values", std::to_string(values.ndim()) + "-D");
   if (threads < 0 || threads > 4096) throw ParamError("threads", "[0, 4096]", std::to_string(threads));
   dyn::BifurcationConfig cfg;
@@ -233,7 +246,7 @@ py::dict py_orbit_diagram(const PyParams& P, const std::string& param, py::array
   cfg.axis = param;
   for (char& ch : cfg.axis)
     if (ch == '-') ch = '_';
-  cfg.diag = diagram_options(w0, n, keep, max_period, period_tol, lyap_steps, t_max, cell);
+  cfg.diag = diagram_options(w0, n, keep, max_period, period_tol, lyap_steps, t_max, cell, model);
   std::vector<double> q(values.data(), values.data() + values.size());
   std::vector<dyn::Attractor> a;
   {
@@ -276,10 +289,11 @@ py::dict py_orbit_diagram(const PyParams& P, const std::string& param, py::array
   return d;
 }
 
-py::object py_lyapunov(const PyParams& P, double w0, long n, std::optional<long> lyap_steps, double t_max, double cell) {
+py::object py_lyapunov(const PyParams& P, double w0, long n, std::optional<long> lyap_steps, double t_max, double cell,
+                       const std::string& model) {
   require_map_clock(P.p);
   to_int(n, "n", 2, 100000000);
-  const dyn::DiagramOptions d = diagram_options(w0, n, std::min(50L, n), std::nullopt, 1e-6, lyap_steps, t_max, cell);
+  const dyn::DiagramOptions d = diagram_options(w0, n, std::min(50L, n), std::nullopt, 1e-6, lyap_steps, t_max, cell, model);
   dyn::Attractor a;
   {
     py::gil_scoped_release nogil;
@@ -433,7 +447,7 @@ py::dict verified_step_dict(const IPParams& p, const Value& lo, const Value& hi,
 }
 
 py::dict py_verified_step(const PyParams& P, const py::object& w_lo, const py::object& w_hi, unsigned precision,
-                          int max_subdivisions, double t_max) {
+                          int max_subdivisions, double t_max, const std::string& model) {
   check_rigorous_params(P.p);
   const Value lo = to_value(w_lo, "w_lo");
   const Value hi = w_hi.is_none() ? lo : to_value(w_hi, "w_hi");
@@ -448,9 +462,14 @@ py::dict py_verified_step(const PyParams& P, const py::object& w_lo, const py::o
   fr::VerifiedStepOptions vo;
   vo.max_subdivisions = max_subdivisions;
   vo.t_max = t_max;
+  vo.model = step_model(model);
+  if (vo.model != StepModel::small_angle && precision != 0)
+    throw ParamError("precision", "0 for model='ip-nonlinear' (its validated integrator runs in binary64 intervals)",
+                     std::to_string(precision));
   if (precision == 0) {
     py::dict d = verified_step_dict<fr::IntervalD>(P.p, lo, hi, vo);
     d["arithmetic"] = "IntervalD";
+    if (vo.model != StepModel::small_angle) d["model"] = to_string(vo.model);
     return d;
   }
   // the MPFI working precision is a process setting as far as this module knows: one MP proof at a
@@ -475,7 +494,7 @@ py::list enclosures(const std::vector<fr::IntervalD>& v) {
 }
 
 py::dict py_prove_periodic_orbit(const PyParams& P, int period, std::optional<std::vector<double>> guess, double w0,
-                                 int transient, int max_inflation) {
+                                 int transient, int max_inflation, const std::string& model) {
   check_rigorous_params(P.p);
   if (period < 1 || period > 64) throw ParamError("period", "[1, 64]", std::to_string(period));
   check_initial_velocity(w0, "w0");
@@ -493,10 +512,11 @@ py::dict py_prove_periodic_orbit(const PyParams& P, int period, std::optional<st
   }
   fr::OrbitOptions kopt;
   kopt.max_iterations = max_inflation;
+  kopt.step.model = step_model(model);
   fr::PeriodicOrbitProof<fr::IntervalD> r;
   {
     py::gil_scoped_release nogil;
-    if (!guess) g = proofs::periodic_guess(P.c, period, w0, transient, guess_note);
+    if (!guess) g = proofs::periodic_guess(P.c, period, w0, transient, guess_note, kopt.step.model);
     if (!g.empty()) {
       std::vector<fr::IntervalD> gi(g.begin(), g.end());
       r = fr::prove_periodic_orbit<fr::IntervalD>(P.p, gi, kopt);
@@ -524,6 +544,7 @@ py::dict py_prove_periodic_orbit(const PyParams& P, int period, std::optional<st
     // the certificate prove-periodic-orbit writes (no parameter box), for check-certificate / fog-check
     nlohmann::json cert = fr::periodic_orbit_certificate(P.p, r, g);
     cert["inputs"]["param_box"] = nlohmann::json::object();
+    if (kopt.step.model != StepModel::small_angle) cert["inputs"]["model"] = to_string(kopt.step.model);  // absent: "ip"
     d["certificate"] = cert.dump(2);
   }
   return d;
@@ -604,21 +625,22 @@ p.replace(**kw) returns a modified copy.)doc");
       .def_property_readonly("clock", [](const PyParams& s) { return to_string(s.p.clock); });
 
   m.def("step", &py_step, py::arg("p"), py::arg("w"), py::kw_only(), py::arg("t_max") = 30.0, py::arg("cell") = 0.02,
-        R"doc(
-step(p, w, *, t_max=30, cell=0.02) -> dict: one step of the map (double precision, exploration),
+        py::arg("model") = "ip", R"doc(
+step(p, w, *, t_max=30, cell=0.02, model='ip') -> dict: one step of the map (double precision, exploration),
 the contract of `fog step --json`: status 'step' with T, w_next, dT_dw, df_dw, or status 'freeze'
 with t_freeze, theta_freeze; also w and rigorous=False. w must be finite and < 0. RuntimeError if
-neither event happens within t_max.)doc");
+neither event happens within t_max. model='ip-nonlinear': the stance equation with sin(theta)
+(Eq. 10, Taylor integration; `fog step --model ip-nonlinear`), and the dict gets model='ip-nonlinear'.)doc");
   m.def("orbit", &py_orbit, py::arg("p"), py::arg("w0"), py::arg("n"), py::kw_only(), py::arg("t_max") = 30.0,
-        py::arg("cell") = 0.02, R"doc(
-orbit(p, w0, n) -> dict: iterate the map n steps from w0 (stops at a freeze), as `fog orbit --json`:
+        py::arg("cell") = 0.02, py::arg("model") = "ip", R"doc(
+orbit(p, w0, n, *, model='ip') -> dict: iterate the map n steps from w0 (stops at a freeze), as `fog orbit --json`:
 end ('completed' | 'freeze'), steps, w (numpy, w_0..w_steps), T and df_dw (numpy, one per step),
 walking_time, and t_freeze after a freeze.)doc");
   m.def("orbit_diagram", &py_orbit_diagram, py::arg("p"), py::arg("param"), py::arg("values"), py::kw_only(),
         py::arg("w0") = -0.433, py::arg("n") = 500, py::arg("keep") = 50, py::arg("max_period") = py::none(),
         py::arg("period_tol") = 1e-6, py::arg("lyap_steps") = py::none(), py::arg("threads") = 0,
-        py::arg("t_max") = 30.0, py::arg("cell") = 0.02, R"doc(
-orbit_diagram(p, param, values, *, w0=-0.433, n=500, keep=50, ...) -> dict of numpy arrays: the
+        py::arg("t_max") = 30.0, py::arg("cell") = 0.02, py::arg("model") = "ip", R"doc(
+orbit_diagram(p, param, values, *, w0=-0.433, n=500, keep=50, model='ip', ...) -> dict of numpy arrays: the
 attractor from w0 after n map iterations at every value of the axis `param` ('phi', 'tau_l',
 'tau_r', 'theta_reset', 'g', 'l', 'm', 'f1', 'f2' or 'w0'), the last `keep` points kept (Fig. 9:
 param='phi', n=500, keep=50). Runs on `threads` threads (0 = all cores) without the GIL; the
@@ -628,8 +650,9 @@ library code of `fog bifurcation`, whose CSV rows are the per-point arrays:
              freeze_step, lyapunov and residual (NaN where undefined: freezing orbits).
 max_period defaults to min(25, keep // 2), lyap_steps to min(250, n) (the CLI's defaults when they fit).)doc");
   m.def("lyapunov", &py_lyapunov, py::arg("p"), py::kw_only(), py::arg("w0") = -0.433, py::arg("n") = 500,
-        py::arg("lyap_steps") = py::none(), py::arg("t_max") = 30.0, py::arg("cell") = 0.02, R"doc(
-lyapunov(p, *, w0=-0.433, n=500, lyap_steps=min(250, n)) -> float or None: the Lyapunov exponent
+        py::arg("lyap_steps") = py::none(), py::arg("t_max") = 30.0, py::arg("cell") = 0.02, py::arg("model") = "ip",
+        R"doc(
+lyapunov(p, *, w0=-0.433, n=500, lyap_steps=min(250, n), model='ip') -> float or None: the Lyapunov exponent
 of the map, mean log|f'(w_i)| over the last lyap_steps of n iterations from w0 (the column of
 `fog bifurcation`); None if the orbit freezes.)doc");
   m.def("simulate", &py_simulate, py::arg("p"), py::kw_only(), py::arg("model") = "ip",
@@ -654,20 +677,22 @@ theta(0) = theta0, theta(T) = theta_T (`fog bvp --model ip`): status, omega0, om
 enclosures {status, reason, omega0, omegaT, speed_diff} as (lo, hi) of the exact boundary data.)doc");
   m.def("verified_step", &py_verified_step, py::arg("p"), py::arg("w_lo"), py::arg("w_hi") = py::none(),
         py::kw_only(), py::arg("precision") = 0u, py::arg("max_subdivisions") = fr::VerifiedStepOptions{}.max_subdivisions,
-        py::arg("t_max") = fr::VerifiedStepOptions{}.t_max, R"doc(
-verified_step(p, w_lo, w_hi=None, *, precision=0) -> dict: one step PROVEN for every w in
+        py::arg("t_max") = fr::VerifiedStepOptions{}.t_max, py::arg("model") = "ip", R"doc(
+verified_step(p, w_lo, w_hi=None, *, precision=0, model='ip') -> dict: one step PROVEN for every w in
 [w_lo, w_hi] (`prove-step`), in outward-rounded interval arithmetic (precision 0: binary64
 intervals; else MPFI at that many bits). w_lo, w_hi as floats (exact doubles) or str (exact
 decimals, enclosed). status 'verified' with enclosures T, f, df_dw, dT_dw as (lo, hi); 'freezes'
-with t_freeze_window; 'not_verified' / 'domain_error' with the reason.)doc");
+with t_freeze_window; 'not_verified' / 'domain_error' with the reason. model='ip-nonlinear': the
+validated interval Taylor integrator of the sin(theta) stance equation (binary64 intervals only).)doc");
   m.def("prove_periodic_orbit", &py_prove_periodic_orbit, py::arg("p"), py::arg("period"),
         py::arg("guess") = py::none(), py::kw_only(), py::arg("w0") = -0.433, py::arg("transient") = 500,
-        py::arg("max_inflation") = fr::OrbitOptions{}.max_iterations, R"doc(
-prove_periodic_orbit(p, period, guess=None) -> dict: existence and uniqueness of a period-p orbit
+        py::arg("max_inflation") = fr::OrbitOptions{}.max_iterations, py::arg("model") = "ip", R"doc(
+prove_periodic_orbit(p, period, guess=None, *, model='ip') -> dict: existence and uniqueness of a period-p orbit
 near the (untrusted) guess by the Krawczyk operator (`prove-periodic-orbit`, IntervalD). Without a
 guess, the proofs' double search (transient steps from w0). Keys: status ('verified' |
 'not_verified' | 'domain_error'), reason, proven (existence + uniqueness + minimal period), and
 when verified: box (verification boxes) and enclosure (orbit points) as lists of (lo, hi),
 minimal_period, period_reason, multiplier (lo, hi), stability; certificate: the JSON text that
-`prove-periodic-orbit --certificate` writes (check it with check-certificate or fog-check).)doc");
+`prove-periodic-orbit --certificate` writes (check it with check-certificate or fog-check).
+model='ip-nonlinear': the sin(theta) model (`prove-periodic-orbit --model ip-nonlinear`).)doc");
 }

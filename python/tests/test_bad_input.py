@@ -57,6 +57,11 @@ P = fog.Params()
         (lambda: fog.prove_periodic_orbit(P, 0), ["period", "[1, 64]"]),
         (lambda: fog.prove_periodic_orbit(P, 3, [-0.4, -0.41]), ["guess", "3 values"]),
         (lambda: fog.prove_periodic_orbit(P, 2, [-0.4, 0.41]), ["guess", "< 0"]),
+        (lambda: fog.step(P, -0.4, model="ip-cubic"), ["model", "ip-nonlinear"]),
+        (lambda: fog.orbit_diagram(P, "phi", [1.0], model=""), ["model", "ip-nonlinear"]),
+        (lambda: fog.verified_step(P, -0.4, model="nonlinear"), ["model", "ip-nonlinear"]),
+        (lambda: fog.verified_step(P, -0.4, precision=128, model="ip-nonlinear"), ["precision", "0 for model"]),
+        (lambda: fog.prove_periodic_orbit(P, 3, model="biped"), ["model", "ip-nonlinear"]),
     ],
 )
 def test_bad_input_raises_value_error_naming_the_parameter(call, words):

@@ -209,3 +209,61 @@ def test_orbit_diagram_releases_the_gil():
     t.join()
     assert len(out["d"]["values"]) == 1500
     assert count > 1000, count
+
+
+# ---- the nonlinear stance equation (model='ip-nonlinear', the CLI's --model ip-nonlinear) -------
+
+NL = ["--model", "ip-nonlinear"]
+
+
+@pytest.mark.parametrize("w", [-0.42, -0.6, -0.3])
+def test_nonlinear_step_matches_fog_step_json(bin_dir, w):
+    cli = json.loads(run(bin_dir, "step", "--json", "--w", repr(w), "--tau-l", 5, "--tau-r", 35, *NL))
+    py = fog.step(fog.Params(**FIG9), w, model="ip-nonlinear")
+    cli.pop("params")
+    assert set(py) == set(cli) and py["model"] == "ip-nonlinear"
+    for k, v in cli.items():
+        assert py[k] == v, k
+    small = fog.step(fog.Params(**FIG9), w)  # a different equation: not the small-angle numbers
+    if py["status"] == "step":
+        assert py["w_next"] != small["w_next"]
+
+
+def test_nonlinear_orbit_and_diagram_match_the_cli(bin_dir):
+    cli = json.loads(run(bin_dir, "orbit", "--json", "--w0", -0.433, "--steps", 12, "--tau-l", 5, "--tau-r", 35, *NL))
+    py = fog.orbit(fog.Params(**FIG9), -0.433, 12, model="ip-nonlinear")
+    assert py["end"] == cli["end"] and np.array_equal(py["w"], np.array(cli["w"]))
+    out = run(bin_dir, "bifurcation", "--param", "phi", "--from", "-2", "--to", "-1", "--steps", 5,
+              "--iterations", 60, "--keep", 10, "--max-period", 5, "--lyap-steps", 40, "-q", *NL)
+    rows = parse_bifurcation(out)
+    values = sorted({float(r["phi"]) for r in rows})
+    d = fog.orbit_diagram(fog.Params(**FIG9), "phi", values, n=60, keep=10, max_period=5, lyap_steps=40,
+                          model="ip-nonlinear")
+    assert np.array_equal(d["w"], np.array([float(r["w"]) for r in rows]))
+
+
+def test_nonlinear_verified_step_and_orbit_proof_match_the_provers(bin_dir, tmp_path):
+    p = fog.Params(**FIG9, phi="-pi/2")
+    v = fog.verified_step(p, -0.42, model="ip-nonlinear")
+    assert v["status"] == "verified" and v["model"] == "ip-nonlinear"
+    # the non-rigorous nonlinear step lies in the proven enclosure; the small-angle one does not
+    w_next = fog.step(p, -0.42, model="ip-nonlinear")["w_next"]
+    assert v["f"][0] <= w_next <= v["f"][1]
+    assert not (v["f"][0] <= fog.step(p, -0.42)["w_next"] <= v["f"][1])
+    r = fog.prove_periodic_orbit(p, 3, model="ip-nonlinear")
+    assert r["proven"] and r["minimal_period"] == 3 and r["stability"] == "attracting"
+    assert json.loads(r["certificate"])["inputs"]["model"] == "ip-nonlinear"
+    # the prover, given the same guess, proves the same enclosures
+    g = ",".join(repr(x) for x in r["guess"])
+    out = tmp_path / "nl.json"
+    e = subprocess.run([str(bin_dir / "prove-periodic-orbit"), "--period", "3", "--guess", g, "--certificate", str(out),
+                        "--tau-l", "5", "--tau-r", "35", *NL], capture_output=True, text=True, timeout=300)
+    assert e.returncode == 0, e.stdout + e.stderr
+    c = json.loads(out.read_text())
+    py_c = json.loads(r["certificate"])
+    assert c["results"] == py_c["results"]
+    # and the same-code re-check accepts the module's certificate
+    mine = tmp_path / "py_nl.json"
+    mine.write_text(r["certificate"])
+    k = subprocess.run([str(bin_dir / "check-certificate"), str(mine)], capture_output=True, text=True, timeout=300)
+    assert k.returncode == 0, k.stdout + k.stderr
