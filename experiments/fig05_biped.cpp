@@ -17,12 +17,15 @@
 #include <sys/stat.h>
 
 #include "common/walk_run.hpp"
+#include "fog/cli_flags.hpp"
 #include "fog/io.hpp"
 #include "fog/simulate.hpp"
 
 using namespace fog;
 
 namespace {
+StepModel g_stance = StepModel::small_angle;  // --stance-model
+
 BipedParams fig5_params(SwingAngle sw, HipAngleRule hr, ForcingClock ck) {
   BipedParams p;
   p.ip.tau_l = "2.3";
@@ -33,6 +36,7 @@ BipedParams fig5_params(SwingAngle sw, HipAngleRule hr, ForcingClock ck) {
   p.ip.clock = ck;
   p.omega2_0 = "2";
   p.swing = sw;
+  p.stance = g_stance;
   p.validate();
   return p;
 }
@@ -49,6 +53,7 @@ int main(int argc, char** argv) {
   app.add_option("--reset-factor", rf, "[reading]")->capture_default_str()->check(CLI::IsMember({"hip_angle", "strike_angle"}));
   app.add_option("--t-end", t_end, "simulation end, s")->capture_default_str();
   app.add_option("--dt", dt, "sample spacing, s")->capture_default_str();
+  flags::add_stance_model_flag(app, g_stance);
   CLI11_PARSE(app, argc, argv);
   return experiments::run_experiment("fig05_biped", [&] {
     ::mkdir(out.c_str(), 0755);

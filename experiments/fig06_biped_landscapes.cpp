@@ -16,6 +16,7 @@
 
 #include "common/landscape_run.hpp"
 #include "fog/bvp.hpp"
+#include "fog/cli_flags.hpp"
 #include "fog/io.hpp"
 #include "fog/sweep.hpp"
 
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"inertial", "relative"}));
   app.add_flag("-q,--quiet", quiet, "no progress on stderr");
+  flags::add_stance_model_flag(app, job.p.stance);
   CLI11_PARSE(app, argc, argv);
   return experiments::run_experiment("fig06_biped_landscapes", [&] {
     ::mkdir(out.c_str(), 0755);

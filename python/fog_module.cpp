@@ -306,7 +306,8 @@ py::object py_lyapunov(const PyParams& P, double w0, long n, std::optional<long>
 py::dict py_simulate(const PyParams& P, const std::string& model, std::optional<double> theta0, double omega0,
                      std::optional<std::vector<double>> x0, const py::object& omega2_0, const std::string& swing_angle,
                      double t_end, double dt, std::optional<std::string> method, double rtol, double atol,
-                     int max_events, const std::string& reset_factor, bool stop_at_freeze) {
+                     int max_events, const std::string& reset_factor, bool stop_at_freeze,
+                     const std::string& stance_model) {
   SimOptions so;
   so.t_end = t_end;
   so.sample_dt = dt;
@@ -315,6 +316,11 @@ py::dict py_simulate(const PyParams& P, const std::string& model, std::optional<
   so.max_events = max_events;
   so.stop_at_freeze = stop_at_freeze;
   so.reset_factor = parse_reset_factor(reset_factor);
+  try {
+    so.stance = step_model(stance_model);
+  } catch (const ParamError&) {
+    throw ParamError("stance_model", "ip or ip-nonlinear", stance_model);
+  }
   validate(so);
   if (model != "ip" && model != "biped") throw ParamError("model", "ip or biped", model);
   const bool biped = model == "biped";
@@ -323,12 +329,15 @@ py::dict py_simulate(const PyParams& P, const std::string& model, std::optional<
     if (ch == '-') ch = '_';
   if (m != "closed_form" && m != "integrator") throw ParamError("method", "closed_form or integrator", m);
   if (biped && m == "closed_form") throw ParamError("method", "integrator for model='biped' (closed_form is IP only)", m);
+  if (so.stance != StepModel::small_angle && m == "closed_form")
+    throw ParamError("method", "integrator for stance_model='ip-nonlinear' (it has no closed form)", m);
   SimResult r;
   if (biped) {
     BipedParams bp;
     bp.ip = P.p;
     bp.omega2_0 = to_value(omega2_0, "omega2_0");
     bp.swing = parse_swing_angle(swing_angle);
+    bp.stance = so.stance;
     bp.validate();
     const std::vector<double> s = x0 ? *x0 : std::vector<double>{0.1, -0.1, -0.6};  // fog simulate's defaults
     if (s.size() != 3) throw ParamError("x0", "(theta1, theta2, omega1): 3 numbers", std::to_string(s.size()) + " numbers");
@@ -367,6 +376,7 @@ py::dict py_simulate(const PyParams& P, const std::string& model, std::optional<
   d["x_final"] = array(r.x_final);
   d["model"] = model;
   d["method"] = m;
+  d["stance_model"] = to_string(so.stance);
   d["rigorous"] = false;
   return d;
 }
@@ -660,7 +670,7 @@ of the map, mean log|f'(w_i)| over the last lyap_steps of n iterations from w0 (
         py::arg("omega2_0") = "1", py::arg("swing_angle") = "inertial", py::arg("t_end") = 10.0,
         py::arg("dt") = 0.01, py::arg("method") = py::none(), py::arg("rtol") = 1e-10, py::arg("atol") = 1e-12,
         py::arg("max_events") = 100000, py::arg("reset_factor") = "hip_angle", py::arg("stop_at_freeze") = true,
-        R"doc(
+        py::arg("stance_model") = "ip", R"doc(
 simulate(p, *, model='ip', theta0=-theta_reset, omega0=-1, t_end=10, dt=0.01, method='integrator' |
 'closed_form', ...) -> dict: hybrid time-domain simulation (`fog simulate`): t (N,), x (N, 2) =
 (theta, omega) samples (heel strikes twice: before and after the reset), events (list of dicts t,
@@ -668,7 +678,8 @@ kind, before, after), end, walking_time, heel_strikes, t_final, x_final.
 model='biped': x0=(theta1, theta2, omega1) (default (0.1, -0.1, -0.6)), omega2_0 (the swing velocity
 at t = 0 and restored at every heel strike, default 1), swing_angle='inertial' | 'relative';
 x is (N, 4) = (theta1, theta2, omega1, omega2); method 'integrator' only.
-The forcing clock follows p.clock.)doc");
+The forcing clock follows p.clock. stance_model='ip-nonlinear': the stance equation with
+sin(theta) (of the IP, or of the biped's stance leg; `fog simulate --stance-model ip-nonlinear`).)doc");
   m.def("bvp", &py_bvp, py::arg("p"), py::kw_only(), py::arg("theta0") = "0", py::arg("theta_T") = "-0.1",
         py::arg("T") = "0.5", py::arg("verified") = false, R"doc(
 bvp(p, *, theta0=0, theta_T=-0.1, T=0.5, verified=False) -> dict: the IP boundary value problem

@@ -179,3 +179,55 @@ TEST(Biped, HeelStrikeEventsOnSurface) {
     EXPECT_NEAR(r.x_final[2], 0.0, 1e-10);
   }
 }
+
+// The sin(theta1) stance equation (BipedParams::stance = nonlinear): on every segment the
+// simulated stance leg follows an independent fixed-step RK4 in long double (step <= 1e-4 s) of
+// theta1'' = (g/l) sin(theta1) + A (sin(W t + phi) + 1) - B (sin(W t) + 1), with A, B written out
+// from docs/MODEL.md (A = tau_l / (m l^2), B = tau_r sin(theta_h) / (m l), theta_h = 2 |theta_reset|,
+// f1 = f2 = 1 Hz), the clock restarted at each heel strike. The small-angle run differs from it.
+TEST(Biped, NonlinearStanceFollowsIndependentRK4) {
+  BipedParams p = fig5();
+  p.stance = StepModel::nonlinear;
+  SimOptions o;
+  o.t_end = 6;
+  o.sample_dt = 0.01;
+  o.rtol = 1e-12;
+  o.atol = 1e-14;
+  SimResult r = simulate_biped(p, {0.1, -0.1, -0.6, 2.0}, o);
+  ASSERT_GE(r.heel_strikes(), 3);
+  using LD = long double;
+  const LD g = 9.8L, l = 0.6L, m = 70.0L, tau_l = 2.3L, tau_r = 15.74L, th_h = 0.2L;
+  const LD W = 2 * 3.141592653589793238462643383279502884L, phi = -W / 4;
+  const LD A = tau_l / (m * l * l), B = tau_r * std::sin(th_h) / (m * l);
+  auto acc = [&](LD t, LD th) { return g / l * std::sin(th) + A * (std::sin(W * t + phi) + 1) - B * (std::sin(W * t) + 1); };
+  LD th = 0.1L, om = -0.6L, t_seg = 0, t_prev = 0;
+  double worst = 0;
+  for (size_t i = 0; i < r.t.size(); ++i) {
+    LD t_to = static_cast<LD>(r.t[i]) - t_seg;
+    int n = static_cast<int>(std::ceil((t_to - t_prev) / 1e-4L));
+    LD h = n > 0 ? (t_to - t_prev) / n : 0;
+    for (int k = 0; k < n; ++k) {  // classical RK4 on (theta, omega)
+      LD t = t_prev + k * h;
+      LD k1t = om, k1o = acc(t, th);
+      LD k2t = om + h / 2 * k1o, k2o = acc(t + h / 2, th + h / 2 * k1t);
+      LD k3t = om + h / 2 * k2o, k3o = acc(t + h / 2, th + h / 2 * k2t);
+      LD k4t = om + h * k3o, k4o = acc(t + h, th + h * k3t);
+      th += h / 6 * (k1t + 2 * k2t + 2 * k3t + k4t);
+      om += h / 6 * (k1o + 2 * k2o + 2 * k3o + k4o);
+    }
+    t_prev = t_to;
+    worst = std::max({worst, static_cast<double>(std::fabs(th - r.x[i][0])), static_cast<double>(std::fabs(om - r.x[i][2]))});
+    if (i + 1 < r.t.size() && r.t[i + 1] == r.t[i]) {  // heel strike: restart from the reset state
+      t_seg = r.t[i];
+      t_prev = 0;
+      th = r.x[i + 1][0];
+      om = r.x[i + 1][2];
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
+  // and the flag acts: the small-angle biped's first heel strike is elsewhere
+  BipedParams q = fig5();
+  SimResult s = simulate_biped(q, {0.1, -0.1, -0.6, 2.0}, o);
+  ASSERT_GE(s.heel_strikes(), 1);
+  EXPECT_GT(std::fabs(s.events[0].t - r.events[0].t), 1e-6);
+}

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "fog/cli_flags.hpp"
 #include "fog/simulate.hpp"
 
 namespace fog::cli {
@@ -57,6 +58,7 @@ int run(SimOpts& oo) {
         validate(o->so);
         if (biped && o->method == "closed-form")
           throw ParamError("method", "integrator for --model biped (closed-form is IP only)", o->method);
+        o->so.stance = o->p.stance;  // --stance-model: the biped's stance leg, or the IP itself
         SimResult r;
         ParamList pl = biped ? param_list(o->p) : param_list(o->p.ip);
         std::vector<std::string> cols;
@@ -71,6 +73,7 @@ int run(SimOpts& oo) {
         } else {
           r = o->method == "closed-form" ? simulate_ip_closed_form(o->p.ip, o->theta0, o->omega0, o->so)
                                          : simulate_ip(o->p.ip, o->theta0, o->omega0, o->so);
+          if (o->so.stance != StepModel::small_angle) pl.push_back({"stance_model", to_string(o->so.stance)});
           pl.push_back({"theta0", fmt_double(o->theta0)});
           pl.push_back({"omega0", fmt_double(o->omega0)});
           cols = {"theta", "omega"};
@@ -135,6 +138,7 @@ Registrar simulate_reg(
           ->capture_default_str()
           ->check(CLI::IsMember({"ip", "biped"}));
       add_biped_params(sub, o->p);
+      flags::add_stance_model_flag(sub, o->p.stance);
       add_finite(sub, "--theta0", o->theta0, "IP initial angle theta(0), rad");
       add_finite(sub, "--omega0", o->omega0, "IP initial angular velocity omega(0), rad/s");
       add_finite(sub, "--theta1-0", o->theta1_0, "biped initial stance angle theta1(0), rad");

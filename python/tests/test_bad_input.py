@@ -58,6 +58,8 @@ P = fog.Params()
         (lambda: fog.prove_periodic_orbit(P, 3, [-0.4, -0.41]), ["guess", "3 values"]),
         (lambda: fog.prove_periodic_orbit(P, 2, [-0.4, 0.41]), ["guess", "< 0"]),
         (lambda: fog.step(P, -0.4, model="ip-cubic"), ["model", "ip-nonlinear"]),
+        (lambda: fog.simulate(P, stance_model="sin"), ["stance_model", "ip-nonlinear"]),
+        (lambda: fog.simulate(P, method="closed_form", stance_model="ip-nonlinear"), ["method", "no closed form"]),
         (lambda: fog.orbit_diagram(P, "phi", [1.0], model=""), ["model", "ip-nonlinear"]),
         (lambda: fog.verified_step(P, -0.4, model="nonlinear"), ["model", "ip-nonlinear"]),
         (lambda: fog.verified_step(P, -0.4, precision=128, model="ip-nonlinear"), ["precision", "0 for model"]),

@@ -164,6 +164,21 @@ def test_simulate_biped_matches_fog_simulate_json(bin_dir):
     assert [list(e["before"]) for e in py["events"]] == [e["before"] for e in cli["events"]]
 
 
+@pytest.mark.parametrize("model, flags, kw", [
+    ("ip", ["--tau-l", 2, "--tau-r", 11, "--theta0", "0.1"], dict(theta0=0.1)),
+    ("biped", ["--tau-l", "2.3", "--tau-r", "15.74", "--omega2-0", 2], dict(omega2_0=2)),
+])
+def test_simulate_nonlinear_stance_matches_fog_simulate_json(bin_dir, model, flags, kw):
+    cli = json.loads(run(bin_dir, "simulate", "--model", model, "--json", "--t-end", 3, "--stance-model", "ip-nonlinear",
+                         *flags))
+    p = fog.Params(**{k: v for k, v in zip(["tau_l", "tau_r"], flags[1:4:2])})
+    py = fog.simulate(p, model=model, t_end=3, stance_model="ip-nonlinear", **kw)
+    small = fog.simulate(p, model=model, t_end=3, **kw)
+    assert py["stance_model"] == "ip-nonlinear" and cli["params"]["stance_model"] == "ip-nonlinear"
+    assert np.array_equal(py["t"], np.array(cli["t"])) and np.array_equal(py["x"], np.array(cli["x"]))
+    assert not np.array_equal(py["x"][-1], small["x"][-1])  # a different equation
+
+
 def test_verified_step_matches_prove_step(bin_dir, tmp_path):
     cert = tmp_path / "step.json"
     r = subprocess.run([str(bin_dir / "prove-step"), "--w", "-0.42", "--w-hi", "-0.419", "--certificate", str(cert)],

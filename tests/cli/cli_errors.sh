@@ -68,6 +68,8 @@ expect_error dt simulate --dt -0.01
 expect_error dt simulate --t-end 1 --dt 2
 expect_error model simulate --model quadruped
 expect_error method simulate --method euler
+expect_error stance-model simulate --stance-model sin
+expect_error method simulate --method closed-form --stance-model ip-nonlinear
 expect_error method simulate --model biped --method closed-form
 expect_error theta0 simulate --theta0 nan
 expect_error omega0 simulate --omega0 inf

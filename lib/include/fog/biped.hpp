@@ -2,7 +2,8 @@
 //
 // State x = (theta1, theta2, omega1, omega2); massless swing leg (m2 -> 0), small angles:
 //   theta1' = omega1,  theta2' = omega2
-//   omega1' = (g/l) theta1 + Gamma(t)                     (the IP stance equation)
+//   omega1' = (g/l) theta1 + Gamma(t)                     (the IP stance equation; with
+//             stance = StepModel::nonlinear (g/l) sin(theta1) + Gamma(t), as the IP's Eq. 10)
 //   omega2' = -(g - l omega1^2) psi / l                   psi = swing angle w.r.t. the vertical
 //   heel strike: g_reset(x) = 0 with theta1 < 0, reached from g_reset > 0
 //   Delta(x) = (-theta1, -theta2, omega1 cos(theta_h), omega2^0)
@@ -30,6 +31,7 @@ struct BipedConstants {
   S omega2_0;
   SwingAngle swing = SwingAngle::inertial;
   HipAngleRule hip_rule = HipAngleRule::twice_step;
+  StepModel stance = StepModel::small_angle;
 };
 
 template <class S>
@@ -42,10 +44,11 @@ BipedConstants<S> biped_constants(const BipedParams& p) {
   c.omega2_0 = Math<S>::from_value(p.omega2_0);
   c.swing = p.swing;
   c.hip_rule = p.ip.hip_rule;
+  c.stance = p.stance;
   return c;
 }
 
-static_assert(sizeof(BipedConstants<double>) == sizeof(IPConstants<double>) + 3 * sizeof(double) + 2 * sizeof(int),
+static_assert(sizeof(BipedConstants<double>) == sizeof(IPConstants<double>) + 3 * sizeof(double) + 4 * sizeof(int),
               "BipedConstants gained a field: extend map_biped_constants");
 
 /// BipedConstants<T> with every scalar field fn(field) (the one place listing the fields).
@@ -58,6 +61,7 @@ auto map_biped_constants(const BipedConstants<S>& c, Fn fn) -> BipedConstants<de
   d.omega2_0 = fn(c.omega2_0);
   d.swing = c.swing;
   d.hip_rule = c.hip_rule;
+  d.stance = c.stance;
   return d;
 }
 
@@ -72,7 +76,7 @@ template <class S>
 BipedState<S> biped_field_forced(const BipedConstants<S>& c, const S& Gamma, const BipedState<S>& x) {
   S psi = biped_swing_inertial(c, x);
   S psi_dd = -(c.g - c.l * x[2] * x[2]) * psi / c.l;
-  S om1_d = c.ip.k2 * x[0] + Gamma;
+  S om1_d = c.ip.k2 * (c.stance == StepModel::nonlinear ? Math<S>::sin(x[0]) : x[0]) + Gamma;
   BipedState<S> d;
   d[0] = x[2];
   d[1] = x[3];

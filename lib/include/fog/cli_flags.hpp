@@ -84,4 +84,15 @@ inline void add_model_flag(CLI::App& app, StepModel& m) {
       ->check(CLI::IsMember({"ip", "ip-nonlinear"}));
 }
 
+/// --stance-model for the biped (whose --model, where there is one, names the biped itself): the
+/// stance leg's equation, ip (the paper's small-angle Eq. 15) or ip-nonlinear (sin theta1).
+inline void add_stance_model_flag(CLI::App& app, StepModel& m) {
+  app.add_option_function<std::string>(
+         "--stance-model", [&m](const std::string& s) { m = parse_step_model(s); },
+         "biped stance equation: ip (omega1' = (g/l) theta1 + Gamma, Eq. 15 as printed) or ip-nonlinear "
+         "((g/l) sin theta1 + Gamma); the swing equation is the printed one in both")
+      ->default_str(to_string(m))
+      ->check(CLI::IsMember({"ip", "ip-nonlinear"}));
+}
+
 }  // namespace fog::flags

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "fog/step_model.hpp"
 #include "fog/value.hpp"
 
 namespace fog {
@@ -64,6 +65,10 @@ struct BipedParams {
   IPParams ip;                     ///< stance leg: g, l, m, forcing, theta_reset (push-off geometry)
   Value omega2_0 = "1";            ///< swing-leg angular velocity restored at every heel strike, rad/s
   SwingAngle swing = SwingAngle::inertial;
+  /// Stance equation: small_angle = the paper's omega1' = (g/l) theta1 + Gamma (Eq. 15 as
+  /// printed); nonlinear = (g/l) sin(theta1) + Gamma (the IP's Eq. 10; the swing equation stays
+  /// as printed).
+  StepModel stance = StepModel::small_angle;
   void validate() const;
 };
 

@@ -65,6 +65,9 @@ struct SimOptions {
   bool store_samples = true;     ///< false: only events and the final state are stored
   double closed_form_cell = 0.01;  ///< cell width of the closed-form event search, s
   ResetFactor reset_factor = ResetFactor::hip_angle;  ///< [reading] see ResetFactor
+  /// Stance equation of simulate_ip: small_angle (Eq. 11) or nonlinear ((g/l) sin(theta), Eq. 10;
+  /// integrator method only). The biped's is BipedParams::stance.
+  StepModel stance = StepModel::small_angle;
 };
 
 enum class SimEnd {

@@ -291,9 +291,10 @@ struct IPModel {
   IPConstants<double> c;
   ForcingClock clock;
   ResetFactor rf;
+  StepModel stance;
   void field(double tc, const std::array<double, 2>& x, std::array<double, 2>& d) const {
     d[0] = x[1];
-    d[1] = c.k2 * x[0] + ip_forcing(c, tc);
+    d[1] = c.k2 * (stance == StepModel::nonlinear ? std::sin(x[0]) : x[0]) + ip_forcing(c, tc);
   }
   double strike(const std::array<double, 2>& x) const { return x[0] - c.theta_reset; }
   bool strike_ok(const std::array<double, 2>&) const { return true; }
@@ -324,7 +325,7 @@ SimResult simulate_ip(const IPParams& p, double theta0, double omega0, const Sim
   p.validate();
   if (!std::isfinite(theta0)) throw ParamError("theta0", "finite", "non-finite");
   if (!std::isfinite(omega0)) throw ParamError("omega0", "finite", "non-finite");
-  IPModel m{ip_constants<double>(p), p.clock, o.reset_factor};
+  IPModel m{ip_constants<double>(p), p.clock, o.reset_factor, o.stance};
   return run_integrator<2>(m, {theta0, omega0}, o);
 }
 
@@ -342,6 +343,8 @@ SimResult simulate_biped(const BipedParams& p, const BipedState<double>& x0, con
 SimResult simulate_ip_closed_form(const IPParams& p, double theta0, double omega0, const SimOptions& o) {
   p.validate();
   validate(o);
+  if (o.stance != StepModel::small_angle)
+    throw ParamError("method", "integrator for the ip-nonlinear stance equation (it has no closed form)", "closed-form");
   if (!std::isfinite(theta0)) throw ParamError("theta0", "finite", "non-finite");
   if (!std::isfinite(omega0)) throw ParamError("omega0", "finite", "non-finite");
   const IPConstants<double> c = ip_constants<double>(p);

@@ -70,6 +70,7 @@ ParamList param_list(const BipedParams& p) {
   l[0].second = "biped";
   l.push_back({"omega2_0", p.omega2_0.text()});
   l.push_back({"swing_angle", to_string(p.swing)});
+  if (p.stance != StepModel::small_angle) l.push_back({"stance_model", to_string(p.stance)});  // absent: ip
   return l;
 }
 
