@@ -147,6 +147,43 @@ TEST(Simulate, ClosedFormPerStepReproducesStepMap) {
   EXPECT_GT(freezes, 0);
 }
 
+// The sin(theta) stance equation: the odeint simulation (dopri5 + event location) against the
+// nonlinear step map (a Taylor method with its own crossing search, fog::step with
+// StepModel::nonlinear): the same step times and speeds, two different integrators.
+TEST(Simulate, NonlinearStanceReproducesNonlinearStepMap) {
+  std::mt19937_64 rng(78);
+  std::uniform_real_distribution<double> wd(-1.2, -0.3);
+  StepOptions so;
+  so.model = StepModel::nonlinear;
+  int n = 10 * multiplier(), compared = 0, differ = 0;
+  for (int i = 0; i < n; ++i) {
+    IPParams p = random_ip(rng, ForcingClock::per_step);
+    double w0 = wd(rng);
+    auto c = ip_constants<double>(p);
+    Orbit orb = iterate(c, w0, 8, so);
+    if (orb.end == OrbitEnd::no_event) continue;
+    SimOptions o;
+    o.t_end = orb.walking_time() + (orb.end == OrbitEnd::freeze ? orb.t_freeze : 0.0) + 1.0;
+    o.max_events = 8;
+    o.store_samples = false;
+    o.rtol = 1e-12;
+    o.atol = 1e-14;
+    o.stance = StepModel::nonlinear;
+    SimResult r = simulate_ip(p, -c.theta_reset, w0, o);
+    ASSERT_EQ(size_t(r.heel_strikes()), orb.T.size()) << "case " << i;
+    double t_prev = 0;
+    for (size_t k = 0; k < orb.T.size(); ++k, ++compared) {
+      EXPECT_NEAR(r.events[k].t - t_prev, orb.T[k], 1e-8 * (1 + r.events[k].t)) << "case " << i << " step " << k;
+      EXPECT_NEAR(r.events[k].after[1], orb.w[k + 1], 1e-8) << "case " << i << " step " << k;
+      t_prev = r.events[k].t;
+    }
+    Orbit lin = iterate(c, w0, 8);
+    if (!orb.T.empty() && !lin.T.empty() && std::fabs(lin.T[0] - orb.T[0]) > 1e-6) ++differ;
+  }
+  EXPECT_GT(compared, 10);
+  EXPECT_GT(differ, 0);  // the two stance equations are not the same map
+}
+
 TEST(Simulate, SamplesEventsAndEndReasons) {
   IPParams p;  // defaults: tau_l = 5, tau_r = 35, phi = -pi/2
   SimOptions o;
