@@ -30,6 +30,15 @@ BipedParams fig5(SwingAngle sw = SwingAngle::inertial) {
   p.swing = sw;
   return p;
 }
+/// Fig. 5's run from (0.1, -0.1, -0.6, 2) for 6 s, sampled every 0.01 s, tight tolerances.
+SimResult fig5_run(const BipedParams& p) {
+  SimOptions o;
+  o.t_end = 6;
+  o.sample_dt = 0.01;
+  o.rtol = 1e-12;
+  o.atol = 1e-14;
+  return simulate_biped(p, {0.1, -0.1, -0.6, 2.0}, o);
+}
 }  // namespace
 
 // tau_l = tau_r = 0: the stance leg is a free inverted pendulum, omega1^2 - k^2 theta1^2 is
@@ -134,12 +143,7 @@ TEST(Biped, StanceLegFollowsIPClosedForm) {
     BipedParams p = fig5();
     p.ip.clock = ck;
     auto c = ip_constants<double>(p.ip);
-    SimOptions o;
-    o.t_end = 6;
-    o.sample_dt = 0.01;
-    o.rtol = 1e-12;
-    o.atol = 1e-14;
-    SimResult r = simulate_biped(p, {0.1, -0.1, -0.6, 2.0}, o);
+    SimResult r = fig5_run(p);
     ASSERT_GE(r.heel_strikes(), 3) << to_string(ck);
     double t_seg = 0, worst = 0;
     std::vector<double> x0 = {0.1, -0.1, -0.6, 2.0};
@@ -188,12 +192,7 @@ TEST(Biped, HeelStrikeEventsOnSurface) {
 TEST(Biped, NonlinearStanceFollowsIndependentRK4) {
   BipedParams p = fig5();
   p.stance = StepModel::nonlinear;
-  SimOptions o;
-  o.t_end = 6;
-  o.sample_dt = 0.01;
-  o.rtol = 1e-12;
-  o.atol = 1e-14;
-  SimResult r = simulate_biped(p, {0.1, -0.1, -0.6, 2.0}, o);
+  SimResult r = fig5_run(p);
   ASSERT_GE(r.heel_strikes(), 3);
   using LD = long double;
   const LD g = 9.8L, l = 0.6L, m = 70.0L, tau_l = 2.3L, tau_r = 15.74L, th_h = 0.2L;
@@ -227,7 +226,7 @@ TEST(Biped, NonlinearStanceFollowsIndependentRK4) {
   EXPECT_LT(worst, 1e-9);
   // and the flag acts: the small-angle biped's first heel strike is elsewhere
   BipedParams q = fig5();
-  SimResult s = simulate_biped(q, {0.1, -0.1, -0.6, 2.0}, o);
+  SimResult s = fig5_run(q);
   ASSERT_GE(s.heel_strikes(), 1);
   EXPECT_GT(std::fabs(s.events[0].t - r.events[0].t), 1e-6);
 }
