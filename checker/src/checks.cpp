@@ -8,6 +8,7 @@
 #include <set>
 
 #include "model.hpp"
+#include "nonlinear.hpp"
 #include "orbit.hpp"
 #include "report.hpp"
 
@@ -241,6 +242,7 @@ void check_step(const json& j, Report& r) {
 void check_periodic_orbit(const json& j, Report& r) {
   const json& in = field(j, "inputs", "certificate");
   Params P = params_from_json(merged_params(in, "inputs"), true, "inputs.params");
+  P.model = model_of_inputs(in, "inputs");
   const json& cl = field(j, "claims", "certificate");
   const int p = static_cast<int>(int_field(cl, "period", "claims", 1, 64));
   const json& bx = field(j, "boxes", "certificate");
@@ -399,6 +401,7 @@ void necklaces(const std::vector<std::vector<int>>& A, int n, fmpz_t out) {
 void check_covering(const json& j, Report& r) {
   const json& in = field(j, "inputs", "certificate");
   Params P = params_from_json(merged_params(in, "inputs"), true, "inputs.params");
+  P.model = model_of_inputs(in, "inputs");
   Consts c = make_consts(P);
   std::vector<Interval> I = intervals_of(field(j, "intervals", "certificate"), "intervals");
   const size_t k = I.size();

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model.hpp"
+#include "nonlinear.hpp"
 #include "parallel.hpp"
 #include "report.hpp"
 
@@ -148,9 +149,12 @@ int main(int argc, char** argv) {
                "Exit 0: everything confirmed; 1: something not confirmed; 2: malformed input."};
   std::vector<std::string> files;
   long bits = 128;
-  bool selftest = false;
+  bool selftest = false, selftest_nl = false;
   app.add_option("certificates", files, "certificate files (JSON; prove-regions CSV)");
   app.add_flag("--self-test", selftest, "check the closed-form flow against the ODE (Arb) and an RK4 integration, then exit");
+  app.add_flag("--self-test-nonlinear", selftest_nl,
+               "check the validated Taylor integrator (Eq. 10): on the small-angle field against the closed form, on the "
+               "sine field against a 40-digit reference; then exit");
   app.add_option("--precision", bits, "Arb working precision in bits, 64..1024")->capture_default_str();
   long nthreads = static_cast<long>(threads());
   app.add_option("--threads", nthreads, "threads for the independent items (region rows, Cantor pieces), 1..256; the output does not depend on it")
@@ -174,6 +178,7 @@ int main(int argc, char** argv) {
   threads() = static_cast<unsigned>(nthreads);
   prec() = bits;
   if (selftest) return self_test();
+  if (selftest_nl) return nl_self_test();
   if (files.empty()) {
     std::fprintf(stderr, "fog-check: error: no certificate given (see --help)\n");
     return 2;

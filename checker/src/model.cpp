@@ -1,6 +1,8 @@
 // checker/src/model.cpp -- see model.hpp.
 #include "model.hpp"
 
+#include "nonlinear.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -90,6 +92,7 @@ Params params_from_json(const json& j, bool phi_required, const std::string& fie
 
 Consts make_consts(const Params& p) {
   Consts c;
+  c.model = p.model;
   c.k2 = p.g / p.l;
   c.k = sqrt(c.k2);
   Ball sth, cth;
@@ -262,6 +265,11 @@ Ball theta_cell(const Consts& c, const Ball& W, const Ball& cell, const Ball& om
 }  // namespace
 
 StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
+  if (c.model == Model::ip_nonlinear) {
+    NlOptions o;
+    o.t_max = t_max;
+    return nl_prove_step(c, W, o);
+  }
   StepProof r;
   if (!W.finite()) {
     r.why = "w is not finite";
@@ -440,6 +448,7 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
 }
 
 Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, int dir) {
+  if (c.model == Model::ip_nonlinear) return nl_step_jet(c, W, n, dir);
   Ser w(W, n), ph(c.phi, n);
   if (dir == 1) ph.set_coeff(1, Ball(1));
   else if (dir == 0) w.set_coeff(1, Ball(1));
@@ -466,6 +475,7 @@ Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, int d
 }
 
 StepProof refine_point(const Consts& c, const Ball& m, const StepProof& sp) {
+  if (c.model == Model::ip_nonlinear) return nl_prove_step(c, m);
   StepProof r;
   Ball T = sp.T;
   for (int it = 0; it < 80; ++it) {
@@ -494,6 +504,7 @@ StepProof refine_point(const Consts& c, const Ball& m, const StepProof& sp) {
 }
 
 StepBox step_box(const Consts& c, const Ball& W, bool tight, bool derivs) {
+  if (c.model == Model::ip_nonlinear) return nl_step_box(c, W);  // always tight, always with derivatives
   StepBox b;
   StepProof sp = prove_step(c, W);
   b.status = sp.status;
@@ -533,6 +544,7 @@ StepBox step_box(const Consts& c, const Ball& W, bool tight, bool derivs) {
 }
 
 bool omega_negative_on(const Consts& c, const Ball& W, double a, double b) {
+  if (c.model == Model::ip_nonlinear) return false;  // closed form only: nothing is claimed
   double t = a, h = std::min(1.0 / 64, b - a);
   long cells = 0;
   while (t < b) {
@@ -551,6 +563,10 @@ bool omega_negative_on(const Consts& c, const Ball& W, double a, double b) {
 
 StraddleBox straddle_box(const Consts& c, const Ball& W, double t_max) {
   StraddleBox sb;
+  if (c.model == Model::ip_nonlinear) {
+    sb.why = "straddle_box: closed-form (small-angle) model only";
+    return sb;
+  }
   if (!W.neg()) {
     sb.why = "w not certainly < 0";
     return sb;

@@ -29,8 +29,14 @@
 
 namespace fogcheck {
 
+/// The stance equation: ip = small angles (Eq. 11, the closed form below), ip_nonlinear = with
+/// sin(theta) (Eq. 10, the validated integrator of nonlinear.hpp). prove_step, step_box and
+/// step_jet dispatch on Consts::model.
+enum class Model { ip, ip_nonlinear };
+
 /// The model's parameters as balls (a parameter box is the ball hull of its two ends).
 struct Params {
+  Model model = Model::ip;
   Ball g, l, m, theta_reset, theta_h, f1, f2, tau_l, tau_r, phi;
   bool has_phi = false;
   std::string text;  ///< short description for messages
@@ -45,6 +51,7 @@ Ball cell_ball(double a, double b);
 
 /// Derived constants.
 struct Consts {
+  Model model = Model::ip;
   Ball k, k2, A, B, a1, b2, W1, W2, phi, theta_reset, theta0, cos_th, c_over_k2;
   Ball a_hom, dp0;  ///< a = theta0 - p(0) and p'(0) (depend on phi only)
   Ball D1, D2, dA, dB;  ///< k^2 + W_i^2; dA/dtau_l = 1/(m l^2), dB/dtau_r = sin(theta_h)/(m l)

@@ -55,6 +55,22 @@ bool derivs(const Params& P, const Ball& x, const Ball& phase, bool with_phi, Po
   Params Q = P;
   Q.phi = phase;
   Consts c = make_consts(Q);
+  if (c.model == Model::ip_nonlinear) {
+    // the validated integrator gives f and f' (no f'', no phase derivatives)
+    if (with_phi) {
+      why = "the nonlinear model has no phase derivatives in fog-check (extended system not supported)";
+      return false;
+    }
+    StepBox s = step_box(c, x, true, true);
+    if (s.status != StepStatus::step) {
+      why = "step from " + x.str(10) + " not verified (" + to_string(s.status) + ": " + s.why + ")";
+      return false;
+    }
+    d.f = s.f;
+    d.fx = d.fp = s.df;
+    arb_zero_pm_inf(d.fxx.get());
+    return true;
+  }
   StepProof sp = prove_step(c, x);
   if (sp.status != StepStatus::step) {
     why = "step from " + x.str(10) + " not verified (" + to_string(sp.status) + ": " + sp.why + ")";
@@ -79,6 +95,17 @@ bool derivs(const Params& P, const Ball& x, const Ball& phase, bool with_phi, Po
 /// f(x; q) over the parameter box Q of P (point x) by the mean-value form around the box centre:
 /// f(x; q_c) + sum_k df/dq_k(x; Q) (Q_k - q_c,k), intersected with the naive enclosure f(x; Q).
 bool f_param_mv(const Params& P, const Ball& x, Ball& out, Ball& fx_out, std::string& why) {
+  if (P.model == Model::ip_nonlinear) {
+    // no parameter derivatives here: f(x; Q) directly over the parameter balls (valid, loose for wide boxes)
+    StepBox s = step_box(make_consts(P), x, true, true);
+    if (s.status != StepStatus::step) {
+      why = "step from " + x.str(10) + " not verified over the parameter box (" + to_string(s.status) + ": " + s.why + ")";
+      return false;
+    }
+    out = s.f;
+    fx_out = s.df;
+    return true;
+  }
   const bool bp = P.phi.rad_d() > 0, bl = P.tau_l.rad_d() > 0, br = P.tau_r.rad_d() > 0;
   Params Pc = P;
   Pc.phi = P.phi.mid();
@@ -159,6 +186,7 @@ KrawczykResult krawczyk(const Params& P, const std::vector<Ball>& X, bool extend
   // centred form of the Jacobian's diagonal: f'(X) in f'(m) + f''(X) (X - m)
   if (!extended)
     for (size_t i = 0; i < p; ++i) {
+      if (!dX[i].fxx.finite()) continue;  // no f'' (nonlinear model): the direct f'(X)
       Ball cf = fx_m[i] + dX[i].fxx * (X[i] - m[i]), t;
       if (intersect(cf, dX[i].fx, t)) dX[i].fx = dX[i].fp = t;
     }

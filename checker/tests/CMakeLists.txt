@@ -22,3 +22,8 @@ set_tests_properties(fogcheck_faults PROPERTIES LABELS "proof;fault" TIMEOUT 150
 #   fog-check confirms its certificate and rejects tampered copies; bad input exits 2.
 add_test(NAME fogcheck_cantor COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cantor.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(fogcheck_cantor PROPERTIES LABELS proof TIMEOUT 300)
+# fogcheck_nonlinear_self_test (unit, < 1 s): fog-check's validated Taylor integrator (nonlinear.cpp)
+#   on the small-angle field against its closed-form step (enclosures intersect and are tight), and
+#   on the sine field (Eq. 10) at w = -0.42 against a 40-digit mpmath integration (nonlinear_ref.py).
+add_test(NAME fogcheck_nonlinear_self_test COMMAND ${CMAKE_BINARY_DIR}/bin/fog-check --self-test-nonlinear)
+set_tests_properties(fogcheck_nonlinear_self_test PROPERTIES LABELS unit)
