@@ -2,6 +2,7 @@
 #   fogcheck_independence (unit): no fog/ include under checker/, no fog_* link, no fog:: symbol.
 #   fogcheck_tamper (proof): certificates made by the prove-* executables at test time are
 #     confirmed; 50+ tampered copies are rejected; malformed input exits 2.
+#   fogcheck_nonlinear (proof): nonlinear (Eq. 10) certificates confirmed, tampered copies rejected.
 #   fogcheck_faults (fault): provers built with a deliberate fault (FOG_FAULT=ALL, selected at run
 #     time by the env var FOG_FAULT) certify false facts; fog-check rejects them (tests/faults.sh).
 add_test(NAME fogcheck_independence
@@ -27,3 +28,8 @@ set_tests_properties(fogcheck_cantor PROPERTIES LABELS proof TIMEOUT 300)
 #   on the sine field (Eq. 10) at w = -0.42 against a 40-digit mpmath integration (nonlinear_ref.py).
 add_test(NAME fogcheck_nonlinear_self_test COMMAND ${CMAKE_BINARY_DIR}/bin/fog-check --self-test-nonlinear)
 set_tests_properties(fogcheck_nonlinear_self_test PROPERTIES LABELS unit)
+# fogcheck_nonlinear (proof, ~6 s CPU): nonlinear period-3 and horseshoe certificates made by the
+#   provers (--model ip-nonlinear) are CONFIRMED; 13 tampered copies (orbit end moved inward past the
+#   orbit point, multiplier narrowed, model switched to "ip" or dropped, entropy changed, ...) rejected.
+add_test(NAME fogcheck_nonlinear COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nonlinear.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(fogcheck_nonlinear PROPERTIES LABELS proof TIMEOUT 300)
