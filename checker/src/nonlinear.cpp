@@ -356,7 +356,10 @@ StepBox nl_step_box(const Consts& c, const Ball& W, const NlOptions& o) {
     return b;
   }
   March r;
-  if (W.rad_d() > 0) {
+  // the mean-value form needs a second march (from the midpoint); for a ball narrower than 2^-30 the
+  // direct box enclosure wraps little (and f' over the box, what the orbit checks use, comes from the
+  // box march alone)
+  if (W.rad_d() > 0x1p-30) {
     const Ball wm = W.mid();
     March m = march(c, o, wm, nullptr, wm);
     r = march(c, o, W, &m, wm);
