@@ -29,7 +29,7 @@ set_tests_properties(fogcheck_cantor PROPERTIES LABELS proof TIMEOUT 300)
 add_test(NAME fogcheck_nonlinear_self_test COMMAND ${CMAKE_BINARY_DIR}/bin/fog-check --self-test-nonlinear)
 set_tests_properties(fogcheck_nonlinear_self_test PROPERTIES LABELS unit)
 # fogcheck_nonlinear (proof, ~6 s CPU): nonlinear period-3 and horseshoe certificates made by the
-#   provers (--model ip-nonlinear) are CONFIRMED; 13 tampered copies (orbit end moved inward past the
+#   provers (--model ip-nonlinear) are CONFIRMED; 14 tampered copies (orbit end moved inward past the
 #   orbit point, multiplier narrowed, model switched to "ip" or dropped, entropy changed, ...) rejected.
 add_test(NAME fogcheck_nonlinear COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nonlinear.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(fogcheck_nonlinear PROPERTIES LABELS proof TIMEOUT 300)

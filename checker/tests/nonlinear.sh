@@ -18,6 +18,8 @@ gen np3 "$BIN/prove-periodic-orbit" --period 3 --model ip-nonlinear --certificat
 gen nhs "$BIN/prove-horseshoe" --model ip-nonlinear \
   --intervals=-0x1.b4aa5ac3f82b2p-2:-0x1.9ecc37927179ep-2,-0x1.9ecc37927179ep-2:-0x1.8977ff38f51fep-2 \
   --certificate "$T/nhs.json"
+# a small-angle step certificate, for the model switch on a kind fog-check checks only as small-angle
+gen step "$BIN/prove-step" --w -0.42 --certificate "$T/step.json"
 
 for f in np3 nhs; do
   grep -q '"model": "ip-nonlinear"' "$T/$f.json" || fail "$f.json is not a nonlinear certificate"
@@ -67,4 +69,5 @@ tamper nhs_entropy_ulp     "$T/nhs.json" 1 'j["claims"]["log_entropy_lower"] = u
 tamper nhs_model_ip        "$T/nhs.json" 1 'j["inputs"]["model"] = "ip"'
 tamper nhs_f_lo_point      "$T/nhs.json" 1 'e = j["results"]["interval_info"][0]["f_lo"]; j["results"]["interval_info"][0]["f_lo"] = [e[1], e[1]]'
 tamper nhs_false_covering  "$T/nhs.json" 1 'j["claims"]["edges"] = [[1, 1], [1, 1]]'
+tamper step_model_nonlinear "$T/step.json" 1 'j["inputs"]["model"] = "ip-nonlinear"   # fog-check has no nonlinear step check'
 echo "nonlinear: 2 certificates confirmed, $n_rej tampered copies rejected"
