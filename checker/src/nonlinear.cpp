@@ -66,6 +66,12 @@ class Engine {
     Ball s = o_.field == NlField::sine ? s_reset_ : c_.theta_reset;
     return c_.k2 * s + forcing(T);
   }
+  /// omega' = k^2 sin(theta) + G(t) over balls theta, t.
+  Ball domega(const Ball& th, const Ball& t) const {
+    Ball s = th, co;
+    if (o_.field == NlField::sine) sin_cos(th, s, co);
+    return c_.k2 * s + forcing(t);
+  }
   /// The field F(t, X) (4 components) over balls.
   void field(const Ball& t, const Ball* X, Ball* F) const {
     Ball s, co;
@@ -266,6 +272,28 @@ March march(const Consts& c, const NlOptions& o, const Ball& W, const March* mid
       if (st.X1[1].pos()) {  // omega > 0 for every w, theta > theta_reset all along: a freeze
         r.status = StepStatus::freeze;
         r.t_freeze = union_of(t_zero, t1);
+        if (jzero == j) {
+          // omega < 0 at t_j, > 0 at t_j + h: with omega' = k^2 sin(theta) + G > 0 on the step the
+          // zero is unique; interval Newton on the step's Taylor model of omega narrows it
+          Ball S = st.H;
+          for (int it = 0; it < 60; ++it) {
+            Ball m = S.mid();
+            Ball g = eng.eval(st, 1, m);
+            Ball d = eng.domega(eng.eval(st, 0, S), t + S);
+            if (!d.pos()) break;
+            Ball Nw = m - g / d, Sn;
+            if (!intersect(Nw, S, Sn)) {
+              r.status = StepStatus::undecided;
+              r.why = "internal: interval Newton image (zero of omega) disjoint from the step";
+              return r;
+            }
+            const bool stalled = !(Sn.rad_d() < 0.95 * S.rad_d());
+            S = Sn;
+            if (stalled) break;
+          }
+          Ball tz = t + S, tmp;
+          if (intersect(tz, r.t_freeze, tmp)) r.t_freeze = tmp;
+        }
         r.why = "omega reaches 0 while theta > theta_reset";
         return r;
       }
@@ -447,7 +475,7 @@ int nl_self_test() {
         continue;
       }
       if (a.status == StepStatus::freeze) {
-        report(a.t_freeze.overlaps(b.t_freeze), tag + ": both freeze, windows " + a.t_freeze.str(10) + " / " + b.t_freeze.str(10));
+        report(a.t_freeze.overlaps(b.t_freeze) && (W.rad_d() > 0 || b.t_freeze.rad_d() < 1e-18), tag + ": both freeze, windows " + a.t_freeze.str(10) + " / " + b.t_freeze.str(10));
         continue;
       }
       if (a.status != StepStatus::step) {
@@ -500,6 +528,20 @@ int nl_self_test() {
         std::snprintf(buf, sizeof buf, " (radius %.2g)", x.mine->rad_d());
         report(ok, std::string("sine field, w = -0.42: ") + x.name + " " + x.mine->str(17) + buf + " contains mpmath's " + x.val);
       }
+  }
+  // (c) a freeze on the sine field: from w = -0.1 the first zero of omega (mpmath, same script)
+  {
+    pj["phi"] = "-pi/2";
+    Params P = params_from_json(pj, true);
+    Consts c = make_consts(P);
+    StepBox b = nl_step_box(c, parse_value("-0.1", "w"));
+    Ball v = parse_value("0.0715988004651494853420239655163272933045047", "reference");
+    arb_add_error_2exp_si(v.get(), -125);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " (radius %.2g)", b.t_freeze.rad_d());
+    report(b.status == StepStatus::freeze && b.t_freeze.overlaps(v) && b.t_freeze.rad_d() < 1e-18,
+           "sine field, w = -0.1: " + to_string(b.status) + ", first zero of omega in " + b.t_freeze.str(17) + buf +
+               " contains mpmath's 0.0715988004651494853420239655163272933045047");
   }
   std::printf("self-test-nonlinear: %s (%d failure(s))\n", bad ? "FAILED" : "passed", bad);
   return bad ? 1 : 0;

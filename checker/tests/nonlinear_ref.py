@@ -20,3 +20,8 @@ for w in [mpf('-0.42')]:
     fp = cos(thh)*(omw + (k2*sin(thr) + G)*dT)
     for name, v in [('T', T), ('f', f), ('fp', fp), ('dT', dT)]:
         print(name, mp.nstr(v, 42))
+# a freeze: from w = -0.1 omega reaches 0 while theta > theta_reset; its first zero
+w = mpf('-0.1')
+sol = odefun(F, 0, [-thr, w, mpf(0), mpf(1)])
+tz = findroot(lambda t: sol(t)[1], mpf('0.1'))
+print('t_freeze', mp.nstr(tz, 42), 'theta', mp.nstr(sol(tz)[0], 20))
