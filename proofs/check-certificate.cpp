@@ -381,10 +381,14 @@ void check_covering(const json& j) {
   pass("periods", std::to_string(per.size()) + " primitive loops and orbit counts: periodic orbits of these minimal periods");
 }
 
-/// prove-step certificates: re-run the verified step in IntervalMP on the stored inputs (exact
-/// parameter text, the w box) and accept each claimed enclosure only if the 128-bit enclosure,
-/// itself proven, lies inside it (so the claim holds); the verdict must be reproduced.
-void check_step(const json& j) {
+/// The parameters and parameter box of a prove-step certificate (inputs.params, "_hi" keys: box ends).
+struct StepInputs {
+  IPParams p;
+  proofs::IPBox box;
+  VerifiedStepOptions vo;
+  std::string model = "ip";
+};
+StepInputs step_inputs(const json& j) {
   const json& in = field(j, "inputs");
   json pj = field(in, "params");
   if (!pj.is_object()) reject("parameters", "inputs.params is not an object");
@@ -396,40 +400,57 @@ void check_step(const json& j) {
   }
   if (!plain.contains("model")) plain["model"] = "inverted_pendulum";
   if (!plain.contains("theta_h")) plain["theta_h"] = "0.2";  // unused unless hip_rule == fixed (then stored)
-  IPParams p;
-  proofs::IPBox box;
+  StepInputs s;
   try {
-    p = params_from_json(plain);
-    box = proofs::param_box_from_json(hi);
-    box.validate(p);
+    s.p = params_from_json(plain);
+    s.box = proofs::param_box_from_json(hi);
+    s.box.validate(s.p);
   } catch (const std::exception& e) {
     reject("parameters", e.what());
   }
-  if (p.clock != ForcingClock::per_step) reject("parameters", "the step map needs clock per_step");
-  MP w;
+  if (s.p.clock != ForcingClock::per_step) reject("parameters", "the step map needs clock per_step");
+  if (in.contains("max_subdivisions")) s.vo.max_subdivisions = in["max_subdivisions"].get<int>();
+  if (in.contains("t_max")) s.vo.t_max = in["t_max"].get<double>();
+  s.model = in.value("model", std::string("ip"));
+  if (s.model == "ip-nonlinear") {
+    s.vo.model = StepModel::nonlinear;
+    pass("model", "ip-nonlinear: re-run in IntervalD with the validated Taylor integrator (it has no IntervalMP "
+                  "instantiation)");
+  } else if (s.model != "ip") {
+    reject("model", "unknown model '" + s.model + "' (ip, ip-nonlinear)");
+  }
+  return s;
+}
+
+/// prove-step certificates: re-run the verified step on the stored inputs (exact parameter text,
+/// the w box; IntervalMP for the closed-form model, IntervalD for the nonlinear one) and accept each
+/// claimed enclosure only if the re-computed enclosure, itself proven, lies inside it (so the claim
+/// holds); the verdict must be reproduced.
+template <class I>
+void check_step_in(const json& j, const StepInputs& s) {
+  using W = IV<I>;
+  const json& in = field(j, "inputs");
+  I w;
   try {
-    w = Math<MP>::from_value(Value(field(in, "w").get<std::string>()));
+    w = Math<I>::from_value(Value(field(in, "w").get<std::string>()));
     if (in.contains("w_hi") && !in["w_hi"].is_null())
-      w = V::hull(w, Math<MP>::from_value(Value(in["w_hi"].get<std::string>())));
+      w = W::hull(w, Math<I>::from_value(Value(in["w_hi"].get<std::string>())));
   } catch (const std::exception& e) {
     reject("inputs", std::string("w box: ") + e.what());
   }
-  IPConstants<MP> c = ip_constants(boxed_raw<MP>(p, proofs::param_box(p, box)));
-  VerifiedStepOptions vo;
-  if (in.contains("max_subdivisions")) vo.max_subdivisions = in["max_subdivisions"].get<int>();
-  if (in.contains("t_max")) vo.t_max = in["t_max"].get<double>();
-  VerifiedStep<MP> r = verified_step<MP>(c, w, vo);
+  IPConstants<I> c = ip_constants(boxed_raw<I>(s.p, proofs::param_box(s.p, s.box)));
+  VerifiedStep<I> r = verified_step<I>(c, w, s.vo);
   std::string verdict = field(j, "verdict").get<std::string>();
   if (verdict == "verified") {
     if (r.status != VStatus::verified)
       reject("step", "claimed a verified step, the re-check gives " + to_string(r.status) + ": " + r.reason);
-    pass("step", "omega < 0 on [0, T(w)] and a unique first crossing, re-proven for every w in " + V::str(w));
+    pass("step", "omega < 0 on [0, T(w)] and a unique first crossing, re-proven for every w in " + W::str(w));
     const json& enc = field(j, "enclosures");
-    auto check_enc = [&](const char* name, const MP& x) {
-      MP claimed = box_mp(field(enc, name));
-      if (!V::subset(x, claimed))
-        reject(name, std::string("the re-computed enclosure ") + V::str(x) + " is not inside the claimed " + V::str(claimed));
-      pass(name, "claimed enclosure contains the re-computed " + V::str(x));
+    auto check_enc = [&](const char* name, const I& x) {
+      I claimed = to_i<I>(box_mp(field(enc, name)));
+      if (!W::subset(x, claimed))
+        reject(name, std::string("the re-computed enclosure ") + W::str(x) + " is not inside the claimed " + W::str(claimed));
+      pass(name, "claimed enclosure contains the re-computed " + W::str(x));
     };
     check_enc("T", r.T);
     check_enc("f", r.f);
@@ -438,10 +459,49 @@ void check_step(const json& j) {
   } else if (verdict == "freezes") {
     if (r.status != VStatus::freezes)
       reject("freeze", "claimed a freeze, the re-check gives " + to_string(r.status) + ": " + r.reason);
-    pass("freeze", "every w in " + V::str(w) + " freezes (omega reaches 0 while theta > theta_reset), re-proven");
+    pass("freeze", "every w in " + W::str(w) + " freezes (omega reaches 0 while theta > theta_reset), re-proven");
   } else {
     reject("claims", "the certificate does not claim a proof (verdict '" + verdict + "')");
   }
+}
+void check_step(const json& j) {
+  const StepInputs s = step_inputs(j);
+  if (s.vo.model == StepModel::nonlinear) check_step_in<IntervalD>(j, s);
+  else check_step_in<MP>(j, s);
+}
+
+/// prove-step --freezing-boundary certificates: the two point steps at the bracket ends a < b are
+/// re-proven with the claimed, different outcomes (one verified step, one freeze).
+template <class I>
+void check_boundary_in(const json& j, const StepInputs& s) {
+  using W = IV<I>;
+  if (field(j, "verdict") != "freezing_boundary") reject("claims", "the certificate does not claim a bracket");
+  const json& b = field(j, "boundary");
+  if (!b.is_array() || b.size() != 2 || !b[0].is_string() || !b[1].is_string())
+    reject("format", "boundary must be [a, b] (hex floats)");
+  double a = 0, bb = 0;
+  try {
+    a = parse_hex(b[0].get<std::string>());
+    bb = parse_hex(b[1].get<std::string>());
+  } catch (const std::exception& e) {
+    reject("format", std::string("boundary: ") + e.what());
+  }
+  if (!(std::isfinite(a) && std::isfinite(bb) && a < bb && bb < 0)) reject("boundary", "need finite a < b < 0");
+  IPConstants<I> c = ip_constants(boxed_raw<I>(s.p, proofs::param_box(s.p, s.box)));
+  const VStatus sa = verified_step<I>(c, W::make_point(a), s.vo).status;
+  const VStatus sb = verified_step<I>(c, W::make_point(bb), s.vo).status;
+  const std::string ca = field(j, "outcome_a").get<std::string>(), cb = field(j, "outcome_b").get<std::string>();
+  auto decided = [](VStatus st) { return st == VStatus::verified || st == VStatus::freezes; };
+  if (!decided(sa) || to_string(sa) != ca) reject("outcome_a", "claimed " + ca + " at a, the re-check gives " + to_string(sa));
+  if (!decided(sb) || to_string(sb) != cb) reject("outcome_b", "claimed " + cb + " at b, the re-check gives " + to_string(sb));
+  if (sa == sb) reject("boundary", "the same outcome at both ends: no boundary proven in between");
+  pass("boundary", "re-proven: " + ca + " at a = " + b[0].get<std::string>() + ", " + cb + " at b = " +
+                       b[1].get<std::string>() + ": the freezing boundary lies in [a, b]");
+}
+void check_boundary(const json& j) {
+  const StepInputs s = step_inputs(j);
+  if (s.vo.model == StepModel::nonlinear) check_boundary_in<IntervalD>(j, s);
+  else check_boundary_in<MP>(j, s);
 }
 
 }  // namespace
@@ -481,6 +541,8 @@ int main(int argc, char** argv) {
                 bits, j.value("arithmetic", std::string("?")).c_str(), j.value("git_hash", std::string("?")).c_str());
     if (kind == "step") {
       check_step(j);
+    } else if (kind == "freezing_boundary") {
+      check_boundary(j);
     } else if (kind == "cascade") {
       proofs::cascade_check::Result r = proofs::cascade_check::check_cascade_certificate(j);
       n_checks += r.passes;
@@ -499,7 +561,7 @@ int main(int argc, char** argv) {
       if (kind == "periodic_orbit") check_periodic(j);
       else check_covering(j);
     } else {
-      reject("format", "unknown kind '" + kind + "' (step, periodic_orbit, covering, cascade)");
+      reject("format", "unknown kind '" + kind + "' (step, freezing_boundary, periodic_orbit, covering, cascade)");
     }
   } catch (const Rejected& e) {
     std::printf("REJECTED: %s\n", e.what());

@@ -2,11 +2,18 @@
 //
 //   prove-step --w -0.42 [--w-hi -0.41] [--tau-l 5 --tau-r 35 --phi -pi/2 --theta-reset -0.1 ...]
 //              [--tau-l-hi ... (parameter boxes)] [--precision BITS] [--certificate FILE]
+//              [--model ip|ip-nonlinear] [--freezing-boundary [--boundary-tol 1e-10]]
 //
 // Claim (verdict "verified"): for every w in [w, w_hi] and every parameter in the given boxes,
 // omega < 0 on [0, T(w)], theta(T(w)) = theta_reset has exactly one root there (the first heel
 // strike), and T(w), f(w) = omega(T) cos(theta_h), f'(w), T'(w) lie in the printed enclosures.
 // Verdict "freezes": for every w in the box, omega reaches 0 while theta > theta_reset.
+// Verdict "freezing_boundary" (with --freezing-boundary: [--w, --w-hi] is then a bracket, not a box):
+// point steps proven at two speeds a < b with different outcomes (a step at one, a freeze at the
+// other), b - a <= --boundary-tol: the boundary between stepping and freezing speeds lies in [a, b]
+// (verify_freezing_boundary, bisection of the bracket by proven point steps).
+// --model ip-nonlinear: the stance equation with sin(theta) (Eq. 10), proven by the validated
+// Taylor integrator (binary64 intervals only).
 // Arithmetic: IntervalD (binary64, outward rounding, MPFR transcendentals) by default, or MPFI at
 // --precision BITS. Exit codes: 0 proven (step or freeze), 1 not proven, 2 bad input, 3 internal.
 #include <mpfr.h>
@@ -14,10 +21,12 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
 #include "common/ip_flags.hpp"
+#include "fog/cli_flags.hpp"
 #include "fog/io.hpp"
 #include "fog/rigorous/certificate.hpp"
 #include "fog/rigorous/verified_step.hpp"
@@ -35,6 +44,10 @@ struct Opts {
   std::string certificate;
   int max_subdivisions = fr::VerifiedStepOptions{}.max_subdivisions;
   double t_max = fr::VerifiedStepOptions{}.t_max;
+  fog::StepModel model = fog::StepModel::small_angle;
+  bool boundary = false;   // --freezing-boundary: [w, w_hi] is a bracket of the freezing boundary
+  double boundary_tol = 1e-10;
+  int boundary_probes = 80;
 };
 
 template <class I>
@@ -53,6 +66,68 @@ std::string full_hex(const fr::IntervalMP& x, bool upper) {
   return out;
 }
 
+void print_model(const Opts& o) {
+  if (o.model != fog::StepModel::small_angle)
+    std::printf("model: %s (stance equation with sin(theta), Eq. 10: validated Taylor integration)\n",
+                fog::to_string(o.model).c_str());
+}
+
+/// --freezing-boundary: bisects the bracket [w, w_hi] by proven point steps (verify_freezing_boundary).
+int prove_boundary(const Opts& o, const fog::IPConstants<fr::IntervalD>& c, const fr::VerifiedStepOptions& vo,
+                   const std::string& arithmetic) {
+  const double lo = o.w.approx(), hi = o.w_hi->approx();
+  const fr::FreezingBoundary fb = fr::verify_freezing_boundary(c, lo, hi, o.boundary_tol, o.boundary_probes, vo);
+  std::printf("claim: the boundary between initial speeds w whose first step is proven (a first crossing of\n"
+              "       theta_reset with omega < 0 before it) and speeds proven to freeze (omega reaches 0 while\n"
+              "       theta > theta_reset) lies in [a, b]: the outcome is proven at the point boxes w = a and w = b\n"
+              "       and differs%s.\n",
+              o.box.any() ? ", for every parameter in the boxes" : "");
+  std::printf("parameters: g=%s l=%s m=%s theta_reset=%s f1=%s f2=%s tau_l=%s tau_r=%s phi=%s hip_rule=%s\n",
+              o.p.g.text().c_str(), o.p.l.text().c_str(), o.p.m.text().c_str(), o.p.theta_reset.text().c_str(),
+              o.p.f1.text().c_str(), o.p.f2.text().c_str(), o.p.tau_l.text().c_str(), o.p.tau_r.text().c_str(),
+              o.p.phi.text().c_str(), fog::to_string(o.p.hip_rule).c_str());
+  std::printf("arithmetic: %s\n", arithmetic.c_str());
+  print_model(o);
+  nlohmann::json cert = fr::certificate_header("freezing_boundary", arithmetic, 53);
+  cert["claim"] =
+      "the point step at w = a and the point step at w = b are proven (verified_step) with different outcomes (one "
+      "a verified first crossing, the other a verified freeze): the freezing boundary lies in [a, b]";
+  cert["inputs"] = {{"w", o.w.text()},
+                    {"w_hi", o.w_hi->text()},
+                    {"params", fog::proofs::ip_params_json(o.p, &o.box)},
+                    {"arithmetic", arithmetic},
+                    {"precision_bits", 53},
+                    {"max_subdivisions", o.max_subdivisions},
+                    {"t_max", o.t_max},
+                    {"tol", o.boundary_tol},
+                    {"max_probes", o.boundary_probes}};
+  if (o.model != fog::StepModel::small_angle) cert["inputs"]["model"] = fog::to_string(o.model);
+  const bool ok = fb.status == fr::VStatus::verified;
+  cert["verdict"] = ok ? "freezing_boundary" : "not_verified";
+  cert["reason"] = fb.reason;
+  cert["probes"] = fb.probes;
+  cert["checks"] = {{"bracket", ok ? "proven" : "not_proven"}};
+  if (ok) {
+    cert["boundary"] = {fr::hex(fb.a), fr::hex(fb.b)};
+    cert["boundary_decimal"] = {fog::fmt_double(fb.a), fog::fmt_double(fb.b)};
+    cert["outcome_a"] = fr::to_string(fb.status_a);
+    cert["outcome_b"] = fr::to_string(fb.status_b);
+    cert["width"] = fb.b - fb.a;
+    std::printf("verdict: proven: freezing boundary in [%s, %s] = [%.17g, %.17g] (width %.3g; %s at a, %s at b)\n",
+                fr::hex(fb.a).c_str(), fr::hex(fb.b).c_str(), fb.a, fb.b, fb.b - fb.a, fr::to_string(fb.status_a).c_str(),
+                fr::to_string(fb.status_b).c_str());
+  } else {
+    std::printf("verdict: not verified\n");
+  }
+  std::printf("reason: %s\n", fb.reason.c_str());
+  std::printf("probes: %d\n", fb.probes);
+  if (!o.certificate.empty()) {
+    fog::write_file_atomic(o.certificate, cert.dump(2) + "\n");
+    std::printf("certificate: %s\n", o.certificate.c_str());
+  }
+  return ok ? 0 : 1;
+}
+
 template <class I>
 int prove(const Opts& o, const std::string& arithmetic) {
   using V = fr::IV<I>;
@@ -63,6 +138,9 @@ int prove(const Opts& o, const std::string& arithmetic) {
   fr::VerifiedStepOptions vo;
   vo.max_subdivisions = o.max_subdivisions;
   vo.t_max = o.t_max;
+  vo.model = o.model;
+  if constexpr (std::is_same_v<I, fr::IntervalD>)
+    if (o.boundary) return prove_boundary(o, c, vo, arithmetic);
   fr::VerifiedStep<I> r = fr::verified_step<I>(c, w, vo);
 
   std::string wtxt = o.w_hi ? "[" + o.w.text() + ", " + o.w_hi->text() + "]" : o.w.text();
@@ -79,6 +157,7 @@ int prove(const Opts& o, const std::string& arithmetic) {
               o.p.f1.text().c_str(), o.p.f2.text().c_str(), o.p.tau_l.text().c_str(), o.p.tau_r.text().c_str(),
               o.p.phi.text().c_str(), fog::to_string(o.p.hip_rule).c_str());
   std::printf("arithmetic: %s\n", arithmetic.c_str());
+  print_model(o);
 
   nlohmann::json cert = fr::certificate_header("step", arithmetic, o.precision ? o.precision : 53);
   cert["claim"] =
@@ -92,6 +171,7 @@ int prove(const Opts& o, const std::string& arithmetic) {
                     {"precision_bits", o.precision ? o.precision : 53},
                     {"max_subdivisions", o.max_subdivisions},
                     {"t_max", o.t_max}};
+  if (o.model != fog::StepModel::small_angle) cert["inputs"]["model"] = fog::to_string(o.model);  // absent: "ip"
   cert["w_enclosure"] = {full_hex(w, false), full_hex(w, true)};  // exactly the box proven (hex at the working precision)
   cert["verdict"] = fr::to_string(r.status);
   cert["checks"] = {{"first_crossing", r.status == fr::VStatus::verified ? "proven" : "not_proven"},
@@ -149,6 +229,14 @@ int main(int argc, char** argv) {
   app.add_option("--max-subdivisions", o.max_subdivisions, "bound on time cells (1..10000000)")
       ->check(CLI::Range(1, 10000000));
   app.add_option("--t-max", o.t_max, "search horizon in s, (0, 1000]")->check(CLI::Range(1e-6, 1000.0));
+  fog::flags::add_model_flag(app, o.model);
+  app.add_flag("--freezing-boundary", o.boundary,
+               "prove a bracket [a, b] of the freezing boundary inside [--w, --w-hi] (one end must step, the other "
+               "freeze) instead of one step");
+  app.add_option("--boundary-tol", o.boundary_tol, "--freezing-boundary: target width b - a, rad/s, in [1e-15, 1]")
+      ->check(CLI::Range(1e-15, 1.0));
+  app.add_option("--boundary-probes", o.boundary_probes, "--freezing-boundary: bound on proven point steps, in [3, 1000]")
+      ->check(CLI::Range(3, 1000));
   return fog::proofs::run(app, argc, argv, [&]() -> int {
     o.p.validate();
     o.box.validate(o.p);
@@ -162,6 +250,15 @@ int main(int argc, char** argv) {
                             fog::to_string(o.p.clock));
     if (o.p.hip_rule == fog::HipAngleRule::actual_at_strike)
       throw fog::ParamError("hip-rule", "twice_step or fixed (actual_at_strike is a biped rule)", "actual_at_strike");
+    if (o.boundary && !o.w_hi)
+      throw fog::ParamError("w-hi", "given with --freezing-boundary (the bracket [--w, --w-hi])", "missing");
+    if (o.boundary && !(o.w_hi->approx() > o.w.approx()))
+      throw fog::ParamError("w-hi", "> --w with --freezing-boundary (a bracket of positive width)", o.w_hi->text());
+    if (o.boundary && o.precision != 0)
+      throw fog::ParamError("precision", "absent with --freezing-boundary (binary64 intervals)", std::to_string(o.precision));
+    if (o.model == fog::StepModel::nonlinear && o.precision != 0)
+      throw fog::ParamError("precision", "absent with --model ip-nonlinear (its integrator runs in binary64 intervals)",
+                            std::to_string(o.precision));
     // before the proof: an unwritable certificate is bad input, not an error after "proven"
     if (!o.certificate.empty()) fog::require_writable(o.certificate, "certificate (--certificate)");
     if (o.precision == 0)
