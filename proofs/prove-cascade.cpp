@@ -2,7 +2,7 @@
 // proven level by level.
 //
 //   prove-cascade [--guess proofs/data/cascade_guess.json] [--levels 6] [--mp-levels 0]
-//                 [--mp-bits 128] [--no-windows] [--out certificate.json]
+//                 [--mp-bits 128] [--no-windows] [--out certificate.json] [--model ip|ip-nonlinear]
 //   prove-cascade --check certificate.json
 //
 // For k = 1..levels (+ mp-levels with the multiprecision interval IntervalMP): Krawczyk on the
@@ -13,6 +13,10 @@
 // phase lying provably inside the window. The Feigenbaum ratios
 // delta_k = (phi_k - phi_{k-1}) / (phi_{k+1} - phi_k) are enclosed by interval arithmetic on the
 // proven phi_k. The accumulation point phi_inf is an ESTIMATE (geometric extrapolation).
+// --model ip-nonlinear: the same Krawczyk driver on the step map of Eq. (10) (sin theta), whose
+// jets (phase and second derivatives) come from the validated integrator on the phase-augmented
+// field (nonlinear_step_jet); IntervalD only, no chaos (the guess file's horseshoes are the
+// small-angle map's), the flip normal form is not claimed (it needs third derivatives).
 // Candidates come only from the guess file (experiments/cascade_search.cpp writes it).
 // Exit: 0 every listed level (and window) proven, 1 something not proven, 2 bad input.
 #include <CLI/CLI.hpp>
@@ -27,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "fog/cli_flags.hpp"
 #include "fog/io.hpp"
 #include "common/check_cascade.hpp"
 #include "fog/rigorous/certificate.hpp"
@@ -294,6 +299,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "write the certificate (JSON) here");
   app.add_option("--check", check, "re-verify a certificate instead of proving");
   app.add_flag("--quiet", quiet, "no progress on stderr");
+  StepModel model = StepModel::small_angle;
+  flags::add_model_flag(app, model);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -309,6 +316,9 @@ int main(int argc, char** argv) {
     if (regions_flag)
       throw ParamError("regions", "absent (withdrawn: the phi axis is classified by prove-regions --plane phi, whose CSV fog-check re-verifies)",
                        "given");
+    if (model != StepModel::small_angle && mp_levels > 0)
+      throw ParamError("mp-levels", "0 with --model ip-nonlinear (its integrator runs in binary64 intervals)",
+                       std::to_string(mp_levels));
     if (!check.empty()) return run_check(check);
     if (!out.empty()) require_writable(out, "out");  // bad input (exit 2) before the proof, not after it
 
@@ -322,6 +332,15 @@ int main(int argc, char** argv) {
                        std::to_string(total));
     set_mp_precision_bits(mp_bits);
     OrbitOptions opt;
+    opt.step.model = model;
+    if (model != StepModel::small_angle) {
+      std::printf("model: %s (stance equation with sin(theta), Eq. 10: validated Taylor integration; the flip normal "
+                  "form is not claimed)\n", to_string(model).c_str());
+      if (!no_chaos && g.contains("chaos")) {
+        std::printf("chaos: not tried (the guess file's horseshoe candidates are the small-angle map's)\n");
+        no_chaos = true;
+      }
+    }
     auto t_start = std::chrono::steady_clock::now();
 
     std::vector<LevelResult> res;
@@ -495,6 +514,7 @@ int main(int argc, char** argv) {
                                   mp_levels > 0 ? mp_bits : 53);
       c["inputs"] = {{"params", cascade_params_json(P)}, {"guess_file", guess}, {"levels", levels},
                      {"mp_levels", mp_levels}, {"mp_bits", mp_bits}};
+      if (model != StepModel::small_angle) c["inputs"]["model"] = to_string(model);  // absent: "ip"
       c["claims"] =
           "levels: K(box) in int(box) for the extended system (x_0..x_{p-1}, phi): unique zero with multiplier -1, "
           "phi_k in phi; windows: K(box) in int(box) at the exact phase, |multiplier| < 1";
@@ -516,6 +536,8 @@ int main(int argc, char** argv) {
                                 {"nondegenerate", r.nondegenerate}, {"supercritical", r.supercritical},
                                 {"box", "the level's box"}, {"reason", r.nf_reason},
                                 {"seconds", r.nf_seconds}};
+          else if (model != StepModel::small_angle)
+            L["normal_form"] = {{"claimed", false}, {"reason", r.nf_reason}};
         }
         lv.push_back(L);
       }

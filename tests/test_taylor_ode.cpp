@@ -16,6 +16,7 @@
 #include <string>
 
 #include "common/mp_math.hpp"
+#include "fog/io.hpp"
 #include "fog/rigorous/nonlinear_step.hpp"
 #include "fog/rigorous/taylor_ode.hpp"
 #include "fog/rigorous/verified_step.hpp"
@@ -327,3 +328,57 @@ TEST(NonlinearDoubleStep, AgreesWithTheIndependentReference) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------- the cascade jet of the integrator
+
+namespace jet_test {
+// Independent reference for the jet: the CLOSED-FORM jet of the small-angle map
+// (cascade::step_jet_stable, exact formulas of the linear flow, with the reset time's total
+// derivatives) against the integrator's jet on the LINEAR field (phase-augmented field and its
+// variational equation: no closed form involved). Both enclose the same true values: they must
+// meet, for point (w, phi) and for boxes in both.
+void expect_meet(const IntervalD& a, const IntervalD& b, const char* name, double max_width) {
+  IntervalD tmp;
+  EXPECT_TRUE(VD::intersect(a, b, tmp)) << name << ": " << VD::str(a) << " vs " << VD::str(b);
+  EXPECT_LE(VD::width(a), max_width) << name << ": " << VD::str(a);
+  EXPECT_TRUE(VD::is_finite(a)) << name;
+}
+}  // namespace jet_test
+
+TEST(NonlinearStepJet, LinearFieldAgreesWithTheClosedFormJet) {
+  fr::NonlinearStepOptions o;
+  o.field = fr::IPFieldKind::linear;
+  for (double phi : {-1.5707963267948966, -0.82}) {
+    for (double w : {-0.45, -0.42}) {
+      for (double width : {0.0, 1e-8}) {
+        fog::IPRaw<IntervalD> raw = fog::ip_raw<IntervalD>(fog::IPParams{});
+        raw.phi = VD::from_bounds(phi, phi + width);
+        const fog::cascade::JetConstants<IntervalD> jc(raw);
+        const IntervalD W = VD::from_bounds(w, w + width);
+        const auto cf = fr::verified_step<IntervalD>(jc.c, W);
+        ASSERT_EQ(cf.status, VStatus::verified);
+        const auto ref = fog::cascade::step_jet_stable(jc, W, cf.T);
+        const auto nj = fr::nonlinear_step_jet<IntervalD>(jc.c, W, o);
+        SCOPED_TRACE("phi = " + std::to_string(phi) + " w = " + std::to_string(w) + " width " + fog::fmt_double(width) +
+                     ": " + nj.step.reason);
+        ASSERT_EQ(nj.step.status, VStatus::verified);
+        // point inputs: near rounding level; boxes of width 1e-8 in w and phi: the interval
+        // Jacobian of the 7-D augmented set over the box (measured: T_w 1.6e-5 wide, f'_w 1.1e-2
+        // at phi = -0.82, w = -0.42, where |f'_w| ~ 90)
+        const double tol1 = width > 0 ? 1e-4 : 1e-9, tol2 = width > 0 ? 5e-2 : 1e-6;
+        jet_test::expect_meet(nj.jet.T, ref.T, "T", tol1);
+        jet_test::expect_meet(nj.jet.f, ref.f, "f", tol1);
+        jet_test::expect_meet(nj.jet.fx, ref.fx, "f_w", tol1);
+        jet_test::expect_meet(nj.jet.fphi, ref.fphi, "f_phi", tol1);
+        jet_test::expect_meet(nj.jet.d, ref.d, "f'", tol1);
+        jet_test::expect_meet(nj.jet.dx, ref.dx, "f'_w", tol2);
+        jet_test::expect_meet(nj.jet.dphi, ref.dphi, "f'_phi", tol2);
+        jet_test::expect_meet(nj.jet.T_x, ref.T_x, "T_w", tol1);
+        jet_test::expect_meet(nj.jet.T_phi, ref.T_phi, "T_phi", tol1);
+        // the step part agrees with the plain nonlinear step (same field)
+        const auto plain = fr::nonlinear_step<IntervalD>(jc.c, W, o);
+        if (width == 0) jet_test::expect_meet(nj.step.f, plain.f, "f (plain step)", tol1);
+      }
+    }
+  }
+}

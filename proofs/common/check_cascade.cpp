@@ -479,6 +479,15 @@ Result check_cascade_certificate(const json& j) {
                               ")");
   });
   if (!params_ok) return ck.res;
+  // a cascade of the nonlinear model (prove-cascade --model ip-nonlinear): this same-code re-check
+  // runs the closed-form step in IntervalMP, which is not that map; refused, not re-checked silently
+  // in the small-angle model
+  const bool nl_ok = ck.item("model", [&] {
+    const std::string model = j.contains("inputs") ? j["inputs"].value("model", std::string("ip")) : "ip";
+    if (model != "ip")
+      ck.fail("model", "'" + model + "': the cascade re-check exists for the closed-form model (ip) only");
+  });
+  if (!nl_ok) return ck.res;
   ck.item("all_proven", [&] {
     if (!j.contains("all_proven") || j["all_proven"] != true)
       ck.fail("all_proven", "the certificate does not claim all_proven = true (a partial proof is not accepted)");

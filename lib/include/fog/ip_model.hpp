@@ -352,13 +352,19 @@ struct IPVectorField {
   bool linear = false;
   template <class S>
   void operator()(const S& t, const std::array<S, 2>& x, std::array<S, 2>& dx) const {
-    using M = Math<S>;
     dx[0] = x[1];
-    const S s1 = M::sin(t * c.W1 + c.phi);
+    dx[1] = accel(t, x[0], c.phi);
+  }
+  /// theta'' at (t, theta) for the phase phi: the constant c.phi, or a state variable of type S
+  /// (the phase-augmented field of the rigorous cascade, nonlinear_step.cpp).
+  template <class S, class P>
+  S accel(const S& t, const S& theta, const P& phi) const {
+    using M = Math<S>;
+    const S s1 = M::sin(t * c.W1 + phi);
     const S s2 = M::sin(t * c.W2);
-    const S g = linear ? x[0] : M::sin(x[0]);
+    const S g = linear ? theta : M::sin(theta);
     // A (s1 + 1) - B (s2 + 1) = A s1 - B s2 + (A - B)
-    dx[1] = g * c.k2 + s1 * c.A - s2 * c.B + c.c;
+    return g * c.k2 + s1 * c.A - s2 * c.B + c.c;
   }
 };
 

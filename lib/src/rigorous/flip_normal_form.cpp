@@ -39,6 +39,10 @@ FlipNormalForm<I> flip_normal_form(const IPParams& P, const std::vector<I>& x, c
     return nf;
   };
   if (p == 0) return finish(ProofStatus::not_verified, "empty orbit");
+  if (so.model != StepModel::small_angle)
+    return finish(ProofStatus::not_verified,
+                  "not claimed for the nonlinear model: the normal form uses the closed-form Taylor jets of the "
+                  "small-angle step (the validated integrator provides the jet up to second order only)");
   try {
     IPRaw<I> raw = ip_raw<I>(P);
     raw.phi = phi;

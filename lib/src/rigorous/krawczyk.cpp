@@ -1,11 +1,13 @@
 // krawczyk.cpp -- the one orbit engine: Krawczyk proofs of periodic orbits and period-doubling
 // points of the IP step map (see fog/rigorous/krawczyk.hpp for the mathematics).
 #include "fog/rigorous/krawczyk.hpp"
+#include "fog/rigorous/nonlinear_step.hpp"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <chrono>
+#include <type_traits>
 #include <cmath>
 #include <limits>
 #include <exception>
@@ -289,14 +291,15 @@ Evaluation<I> evaluate(const IPRaw<I>& base, bool with_phi, const std::vector<I>
   Evaluation<I> ev;
   const std::size_t p = X.size() - (with_phi ? 1 : 0);
   if (so.model == StepModel::nonlinear) {
+    // the nonlinear jet has the phase derivatives (phase unknown or phase box), not those in the
+    // other parameters
     bool point_params = true;
-    for (const I* q : {&base.g, &base.l, &base.m, &base.theta_reset, &base.f1, &base.f2, &base.tau_l, &base.tau_r,
-                       &base.phi})
+    for (const I* q : {&base.g, &base.l, &base.m, &base.theta_reset, &base.f1, &base.f2, &base.tau_l, &base.tau_r})
       point_params = point_params && IV<I>::width(*q) <= std::ldexp(std::max(1.0, mag_d(*q)), -50);
-    if (with_phi || !point_params) {
+    if (!point_params) {
       ev.status = ProofStatus::not_verified;
-      ev.reason = "the nonlinear model supports orbits at fixed exact parameters only (no phase unknown, no "
-                  "parameter boxes: its step has no parameter derivatives yet)";
+      ev.reason = "the nonlinear model supports boxes in the phase only (its step has no derivatives in the other "
+                  "parameters yet)";
       return ev;
     }
   }
@@ -348,8 +351,8 @@ Evaluation<I> evaluate(const IPRaw<I>& base, bool with_phi, const std::vector<I>
       for (std::size_t i = 0; i < p; ++i) {
         const bool xbox = !VV::is_point(x[i]);
         if (!xbox && !parbox) continue;
-        // the nonlinear step has no f'' (jets[i].dx): its f is already tightened by the mean-value
-        // form inside the step, f' is the direct enclosure over the box
+        // the nonlinear jet's f, f' are already tightened by mean value forms in (w, phi) inside
+        // the step (no amplitude derivatives: amplitude boxes are refused above)
         if (so.model == StepModel::nonlinear) continue;
         I xm = VV::mid(x[i]);
         StepJet<I> jm = jets[i];
@@ -391,8 +394,6 @@ Evaluation<I> evaluate(const IPRaw<I>& base, bool with_phi, const std::vector<I>
         if (VV::intersect(jets[i].f, f, tmp)) jets[i].f = tmp;
       }
     }
-    if (so.model == StepModel::nonlinear)  // (with_phi is false here) the border row / column of the
-      for (auto& j : jets) j.fphi = j.dx = j.dphi = I(0);  // extended system is not used: no 0 * inf
     cascade::ExtendedSystem<I> E = cascade::extended_system(x, jets);
     ev.G.assign(E.G.begin(), E.G.begin() + static_cast<long>(p + (with_phi ? 1 : 0)));
     ev.J.p = p;
@@ -592,22 +593,25 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 template <class I>
 BoxJet<I> box_jet(const JetConstants<I>& jc, const I& w, const VerifiedStepOptions& opt) {
   BoxJet<I> out;
+  if constexpr (std::is_same_v<I, IntervalD>) {
+    if (opt.model == StepModel::nonlinear) {
+      // the whole jet from the validated integrator on the phase-augmented field (first crossing
+      // proven for every w and phase of the boxes)
+      NonlinearJet<I> nj = nonlinear_step_jet(jc.c, w, nonlinear_options(opt));
+      if (nj.step.status != VStatus::verified) {
+        out.status = (nj.step.status == VStatus::domain_error) ? ProofStatus::domain_error : ProofStatus::not_verified;
+        out.reason = "nonlinear step " + to_string(nj.step.status) + ": " + nj.step.reason;
+        return out;
+      }
+      out.jet = nj.jet;
+      out.status = ProofStatus::verified;
+      return out;
+    }
+  }
   VerifiedStep<I> vs = verified_step(jc.c, w, opt);
   if (vs.status != VStatus::verified) {
     out.status = (vs.status == VStatus::domain_error) ? ProofStatus::domain_error : ProofStatus::not_verified;
     out.reason = "verified_step " + to_string(vs.status) + ": " + vs.reason;
-    return out;
-  }
-  if (opt.model == StepModel::nonlinear) {
-    // the jet from the integrator's enclosures; the phase and second derivatives are not
-    // computed: enclosed by the whole line (evaluate() refuses every path that would use them)
-    const I all = IV<I>::from_bounds(-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
-    out.jet.T = vs.T;
-    out.jet.f = vs.f;
-    out.jet.fx = out.jet.d = vs.df_dw;
-    out.jet.T_x = vs.dT_dw;
-    out.jet.fphi = out.jet.dx = out.jet.dphi = out.jet.T_phi = all;
-    out.status = ProofStatus::verified;
     return out;
   }
   try {

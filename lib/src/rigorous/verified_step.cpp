@@ -522,10 +522,7 @@ template <class I>
 VerifiedStep<I> verified_step(const IPConstants<I>& c, const I& w, const VerifiedStepOptions& opt) {
   if (opt.model == StepModel::nonlinear) {
     if constexpr (std::is_same_v<I, IntervalD>) {
-      NonlinearStepOptions no;
-      no.t_max = opt.t_max;
-      no.max_steps = opt.max_subdivisions;
-      return nonlinear_step<I>(c, w, no);
+      return nonlinear_step<I>(c, w, nonlinear_options(opt));
     } else {
       VerifiedStep<I> r;
       r.status = VStatus::not_verified;

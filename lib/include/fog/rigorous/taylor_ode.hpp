@@ -248,8 +248,11 @@ OdeStatus taylor_step(const F& field, OdeSet<I, n, m>& set, double h_request, co
           found = true;
           B = B1;  // Y0 + [0,h] G(B1) is inside Y0 + [0,h] G(B): B1 is also an a-priori enclosure
         } else {
-          for (int i = 0; i < n; ++i)
-            B[ix(i)] = D(V::hull(B[ix(i)].v, B1[ix(i)].v), V::hull(B[ix(i)].d, B1[ix(i)].d));
+          // epsilon-inflation of the IMAGE (Rump): the next candidate is Y0 + [0,h] G(B), inflated.
+          // (Inflating hull(B, image) instead stalls for coupled components of different scales:
+          // with x' = y, an image [0,h] B_y that just fails to lie inside B_x is, after the same
+          // relative inflation of both, again exactly [0,h] B_y, on the boundary of B_x.)
+          for (int i = 0; i < n; ++i) B[ix(i)] = B1[ix(i)];
         }
       }
       if (!found) {
