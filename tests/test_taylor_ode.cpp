@@ -148,14 +148,15 @@ using mp = fog::test::MpFixed<40>;  // ~133 bits
 
 struct RefField {
   mp k2, A, B, W, phi;
-  RefField() {
+  RefField() : RefField(-fog::Math<mp>::pi() / 2) {}
+  explicit RefField(const mp& phase) {
     using M = fog::Math<mp>;
     const mp g("9.8"), l("0.6"), m("70"), tau_l("5"), tau_r("35");
     k2 = g / l;
     A = tau_l / (m * l * l);
     B = tau_r * boost::multiprecision::sin(mp("0.2")) / (m * l);  // theta_h = 2 |theta_reset|
     W = 2 * M::pi();
-    phi = -M::pi() / 2;
+    phi = phase;
   }
   void rhs(const mp& t, const mp& th, const mp& om, mp& dth, mp& dom) const {
     dth = om;
@@ -179,7 +180,7 @@ struct RefField {
   /// The same, memoised (the tests ask for the same points several times).
   Out step(const mp& w, int log2_steps = 14) const {
     static std::map<std::pair<std::string, int>, Out> memo;
-    const auto key = std::make_pair(w.str(0, std::ios_base::scientific), log2_steps);
+    const auto key = std::make_pair(w.str(0, std::ios_base::scientific) + " " + phi.str(0, std::ios_base::scientific), log2_steps);
     auto it = memo.find(key);
     if (it == memo.end()) it = memo.emplace(key, integrate(w, log2_steps)).first;
     return it->second;
@@ -381,4 +382,41 @@ TEST(NonlinearStepJet, LinearFieldAgreesWithTheClosedFormJet) {
       }
     }
   }
+}
+
+TEST(NonlinearStepJet, ContainsTheIndependentHighPrecisionDerivatives) {
+  // the NONLINEAR jet against the MPFR RK4 reference above (its own field, error ~3e-17) with the
+  // phase and second derivatives by central differences in (w, phi): first order with e = 1e-7
+  // (error ~1e-11), second order with e = 1e-5 (truncation ~1e-9, rounding 3e-17 / 1e-10 ~ 3e-7)
+  const double w = -0.42;
+  const mp pm = -fog::Math<mp>::pi() / 2, e1("1e-7"), e2("1e-5"), cos_th = boost::multiprecision::cos(mp("0.2"));
+  const auto c = fog::ip_constants<IntervalD>(fog::IPParams{});
+  const auto nj = fr::nonlinear_step_jet<IntervalD>(c, IntervalD(w));
+  ASSERT_EQ(nj.step.status, VStatus::verified) << nj.step.reason;
+  auto F = [&](const mp& dw, const mp& dp) {
+    const auto o = RefField(pm + dp).step(mp(w) + dw);
+    EXPECT_FALSE(o.frozen);
+    return std::make_pair(o.omegaT * cos_th, o.T);
+  };
+  const auto c0 = F(0, 0), wp = F(e2, 0), wm = F(-e2, 0), pp = F(0, e1), pn = F(0, -e1);
+  const auto a = F(e2, e2), b = F(e2, -e2), cc = F(-e2, e2), d = F(-e2, -e2);
+  const double fphi = static_cast<double>((pp.first - pn.first) / (2 * e1));
+  const double Tphi = static_cast<double>((pp.second - pn.second) / (2 * e1));
+  const double fww = static_cast<double>((wp.first - 2 * c0.first + wm.first) / (e2 * e2));
+  const double fwp = static_cast<double>((a.first - b.first - cc.first + d.first) / (4 * e2 * e2));
+  EXPECT_LE(dist(nj.jet.f, static_cast<double>(c0.first)), 1e-16) << VD::str(nj.jet.f);
+  EXPECT_LE(dist(nj.jet.T, static_cast<double>(c0.second)), 1e-16) << VD::str(nj.jet.T);
+  EXPECT_LE(dist(nj.jet.fphi, fphi), 1e-9) << VD::str(nj.jet.fphi) << " vs " << fphi;
+  EXPECT_LE(dist(nj.jet.T_phi, Tphi), 1e-9) << VD::str(nj.jet.T_phi) << " vs " << Tphi;
+  EXPECT_LE(dist(nj.jet.dx, fww), 1e-5) << VD::str(nj.jet.dx) << " vs " << fww;
+  EXPECT_LE(dist(nj.jet.dphi, fwp), 1e-5) << VD::str(nj.jet.dphi) << " vs " << fwp;
+  // and they are tight: the reference's error, not the enclosure, limits the comparison
+  EXPECT_LT(VD::width(nj.jet.fphi), 1e-10);
+  EXPECT_LT(VD::width(nj.jet.dx), 1e-7);
+  EXPECT_LT(VD::width(nj.jet.dphi), 1e-7);
+  // the plain nonlinear step gives the same f', T' (its own 2-D integration)
+  const auto plain = fr::nonlinear_step<IntervalD>(c, IntervalD(w));
+  IntervalD tmp;
+  EXPECT_TRUE(VD::intersect(plain.df_dw, nj.jet.d, tmp));
+  EXPECT_TRUE(VD::intersect(plain.dT_dw, nj.jet.T_x, tmp));
 }

@@ -39,4 +39,31 @@ grep -q "verdict: PROVEN: topological entropy >= 0.4812118250596" "$T/hs" || fai
 grep -q '"model": "ip-nonlinear"' "$T/hs.json" || fail "covering certificate does not record the model"
 "$BIN/check-certificate" "$T/hs.json" > "$T/hschk" 2>&1; rc=$?
 [ $rc -eq 1 ] && grep -q "model: 'ip-nonlinear'" "$T/hschk" || fail "check-certificate on a nonlinear covering: exit $rc"
+# the cascade of the nonlinear map (prove-cascade --model ip-nonlinear, the same Krawczyk driver):
+# phi_1 and phi_2 proven with transversality; they lie near, but provably not at, the small-angle
+# phi_k (the small-angle enclosures from the same program without --model); the certificate records
+# the model, the normal form is marked not claimed, and the same-code re-check refuses it
+"$BIN/prove-cascade" --model ip-nonlinear --levels 2 --no-windows --quiet --out "$T/nlc.json" > "$T/nlc" || { cat "$T/nlc"; fail "nonlinear cascade"; }
+"$BIN/prove-cascade" --levels 2 --no-windows --no-chaos --quiet --out "$T/lc.json" > /dev/null || fail "small-angle cascade"
+python3 - "$T/nlc.json" "$T/lc.json" <<'PY' || exit 1
+import json, sys
+nl, lin = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert nl["inputs"]["model"] == "ip-nonlinear" and "model" not in lin["inputs"], nl["inputs"]
+assert nl["all_proven"] is True
+for a, b in zip(nl["levels"], lin["levels"]):
+    assert a["proven"] and a["transversal"] and a["minimal_period"], a
+    lo, hi = (float.fromhex(x) for x in a["phi"])
+    llo, lhi = (float.fromhex(x) for x in b["phi"])
+    assert hi - lo < 1e-9 and (hi < llo or lo > lhi), (a["phi"], b["phi"])
+    assert abs(lo - llo) < 0.01, ("near the small-angle phi_k", lo, llo)
+    s_lo, s_hi = (float.fromhex(x) for x in a["slope"])
+    assert s_lo > 0 or s_hi < 0, a["slope"]
+    assert a["normal_form"]["claimed"] is False, a
+PY
+"$BIN/check-certificate" "$T/nlc.json" > "$T/nlcchk" 2>&1; rc=$?
+[ $rc -eq 1 ] && grep -q "model: 'ip-nonlinear'" "$T/nlcchk" || fail "check-certificate on a nonlinear cascade: exit $rc"
+"$BIN/prove-cascade" --model ip-nonlinear --mp-levels 1 > /dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] || fail "prove-cascade --model ip-nonlinear --mp-levels 1: exit $rc, expected 2"
+"$BIN/prove-cascade" --model bogus > /dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] || fail "prove-cascade --model bogus: exit $rc, expected 2"
 echo "nonlinear_model: ok"
