@@ -605,6 +605,84 @@ def expected(D):
                 E["sens.fig07.m%g.%s_%s" % (m, c["clock"][k], c["reset_factor"][k])] = float(c["t_final"][k]) if c["end"][k] == "freeze" else None
     clinical_expected(D, E)
     E.update(noise_expected(D))
+    E.update(nonlinear_expected(D))
+    return E
+
+
+def nonlinear_expected(D):
+    """Linear against nonlinear (DIR/nonlinear): the same quantities per model, re-derived here."""
+    E = {}
+    d = os.path.join(D, "nonlinear")
+    if not os.path.isdir(d):
+        return E
+    per = {}
+    for key, model in (("ip", "ip"), ("nl", "ip-nonlinear")):
+        r = per[key] = {}
+        p = os.path.join(d, "crossings_%s.csv" % model)
+        if os.path.exists(p):
+            _, c = cols(p)
+            n = np.array(c["n"], dtype=str) == "1"
+            wv, mv = fl(c["w"])[n], fl(c["multiplier"])[n]
+            o = np.argsort(wv)
+            for i, j in enumerate(o):
+                E["nl.%s.fp_%d" % (key, i)] = float(wv[j])
+                E["nl.%s.fp_mult_%d" % (key, i)] = float(mv[j])
+        p = os.path.join(d, "periodic-orbit-p3-%s.json" % model)
+        if os.path.exists(p):
+            j = json.load(open(p))
+            if j.get("verdict") == "proven":
+                for i, b in enumerate(j["boxes"]["enclosure"]):
+                    E["nl.%s.p3_x%d" % (key, i)] = (h2f(b[0]) + h2f(b[1])) / 2
+                r["mult"] = [h2f(x) for x in j["results"]["multiplier"]]
+                E["nl.%s.p3_mult_lo" % key], E["nl.%s.p3_mult_hi" % key] = r["mult"]
+        p = os.path.join(d, "freezing-boundary-%s.json" % model)
+        if os.path.exists(p):
+            j = json.load(open(p))
+            if j.get("verdict") == "freezing_boundary":
+                r["fb"] = [h2f(x) for x in j["boundary"]]
+                E["nl.%s.fb_a" % key], E["nl.%s.fb_b" % key] = r["fb"]
+        p = os.path.join(d, "cascade-%s.json" % model)
+        if os.path.exists(p):
+            j = json.load(open(p))
+            r["lv"] = []
+            for L in j.get("levels", []):
+                if not L.get("proven"):
+                    continue
+                k = L["k"]
+                ph, sl = [h2f(x) for x in L["phi"]], [h2f(x) for x in L["slope"]]
+                r["lv"].append(ph)
+                E["nl.%s.phi_%d_lo" % (key, k)], E["nl.%s.phi_%d_hi" % (key, k)] = ph
+                E["nl.%s.slope_%d_lo" % (key, k)], E["nl.%s.slope_%d_hi" % (key, k)] = sl
+        p = os.path.join(d, "bifurcation_%s.csv" % model)
+        if os.path.exists(p):
+            _, c = cols(p)
+            phi, reg = fl(c["phi"]), np.array(c["regime"], dtype=str)
+            ch = phi[reg == "chaotic"]
+            E["nl.%s.phi_chaos" % key] = float(ch.max()) if ch.size else None
+            if key == "ip":
+                u = np.unique(phi)
+                E["nl.phi_grid"] = float((u[-1] - u[0]) / (u.size - 1))
+        p = os.path.join(d, "fold_crossings_%s.csv" % model)
+        if os.path.exists(p):
+            _, c = cols(p)
+            tl, wv, n = fl(c["tau_l"]), fl(c["w"]), np.array(c["n"], dtype=str) == "1"
+            sel = n & (wv >= WLO) & (wv <= WHI)
+            E["nl.%s.fold_tau_l" % key] = float(tl[sel].min()) if sel.any() else None
+            if key == "ip":
+                _, m = cols(os.path.join(d, "fold_maps_%s.csv" % model))
+                u = np.unique(fl(m["tau_l"]))
+                E["nl.fold_step"] = float((u[-1] - u[0]) / (u.size - 1)) if u.size > 1 else None
+    ip, nl = per["ip"], per["nl"]
+    if "fb" in ip and "fb" in nl:
+        E["nl.diff_fb"] = nl["fb"][0] - ip["fb"][0]
+    if "mult" in ip and "mult" in nl:
+        E["nl.p3_mult_ratio"] = sum(nl["mult"]) / sum(ip["mult"])
+    if ip.get("lv") and nl.get("lv"):
+        k = min(len(ip["lv"]), len(nl["lv"]))
+        E["nl.levels_both"] = k
+        E["nl.levels_pairs"] = k
+        E["nl.max_dphi"] = max(abs(sum(a) / 2 - sum(b) / 2) for a, b in zip(ip["lv"][:k], nl["lv"][:k]))
+        E["nl.levels_disjoint"] = sum(1 for a, b in zip(ip["lv"][:k], nl["lv"][:k]) if a[1] < b[0] or b[1] < a[0])
     return E
 
 

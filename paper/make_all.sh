@@ -346,6 +346,37 @@ if [ $QUICK -eq 1 ]; then NOISE=(--walkers 200 --steps 200 --sweep sigma-phi 0:0
 run exp noise_sigma_phi "$BIN/fog" noise "${NOISE[@]}" --seed 1 --checkpoint none -q -o "$OUT/noise_walkers.csv" \
   --survival "$OUT/noise_survival.csv" --summary "$OUT/noise_summary.csv"
 
+# ------------------------------------------------------------------ linear against nonlinear
+# The small-angle stance equation (Eq. 11, closed form, `--model ip`) against Eq. (10) with
+# sin(theta) (`--model ip-nonlinear`, Taylor integration; validated Taylor integration in the
+# proofs): the same programs with the same flags, once per model. Read by the report's section
+# "Linear against nonlinear" and plot_linear_nonlinear.py.
+if [ $QUICK -eq 1 ]; then NL14=13; NL_FOLD=$(seq -s, 3.0 0.05 4.5); NL_LEVELS=2; else
+  NL14=41; NL_FOLD=$(seq -s, 3.0 0.005 4.5); NL_LEVELS=5; fi
+NL="$OUT/nonlinear"
+rm -rf "$NL"
+mkdir -p "$NL"
+for model in ip ip-nonlinear; do
+  run exp "nl_bifurcation_$model" "$BIN/fog" bifurcation --model $model --steps $F9_STEPS --checkpoint none -q \
+    -o "$NL/bifurcation_$model.csv"
+  run exp "nl_period3_$model" "$BIN/fog" period3-region --model $model --tl-steps $NL14 --tr-steps $NL14 --w-steps 500 \
+    --checkpoint none -q -o "$NL/period3_$model.csv"
+  run exp "nl_maps_$model" "$BIN/fog" maps --model $model --max-n 1 --w-from -0.7 --w-to -0.1 --w-steps $F10_W \
+    -o "$NL/maps_$model.csv" --crossings "$NL/crossings_$model.csv"
+  # the Fig. 10 fold: the smallest tau_l of the grid with a fixed point in the low-speed window
+  run exp "nl_fold_$model" "$BIN/fog" maps --model $model --phi -1.57 --family tau_l --values "$NL_FOLD" --max-n 1 \
+    --w-from -0.6 --w-to -0.3 --w-steps 601 -o "$NL/fold_maps_$model.csv" --crossings "$NL/fold_crossings_$model.csv"
+  proof "nl_period3_proof_$model" prove-periodic-orbit --period 3 --model $model --certificate "$NL/periodic-orbit-p3-$model.json"
+  proof "nl_freezing_boundary_$model" prove-step --model $model --freezing-boundary --w -0.42 --w-hi -0.36 \
+    --boundary-tol 1e-10 --certificate "$NL/freezing-boundary-$model.json"
+done
+if [ -f "$ROOT/proofs/data/cascade_guess.json" ]; then
+  for model in ip ip-nonlinear; do
+    proof "nl_cascade_$model" prove-cascade --model $model --guess "$ROOT/proofs/data/cascade_guess.json" --levels $NL_LEVELS \
+      --no-windows --no-chaos --out "$NL/cascade-$model.json" --quiet
+  done
+fi
+
 # ------------------------------------------------------------------ figures (PNG + PDF)
 FG="$OUT/figures"
 BATCH="$OUT/logs/plots.tsv"
@@ -369,6 +400,7 @@ for f in fig13a fig13b fig13c fig13d fig13p3; do
 done
 plot plot_noise plot_noise.py "$OUT/noise_survival.csv" "$OUT/noise_summary.csv" "$FG/noise_freezing.png"
 plot plot_fig14 plot_fig14.py "$OUT/fig14_period3.csv" "$FG/fig14_period3.png"
+plot plot_linear_nonlinear plot_linear_nonlinear.py --dir "$NL" --out "$FG"
 plot plot_variability plot_variability.py --phi "$OUT/variability_phi.csv" --zoom "$OUT/variability_cascade.csv" --tau "$OUT/variability_tau.csv" --png "$FG/variability.png"
 plot plot_predictability plot_predictability.py "$OUT/predictability_summary.csv" "$FG/predictability.png"
 plot plot_shrinking plot_shrinking.py "$OUT/shrinking_ip.csv" "$OUT/shrinking_biped.csv" "$FG/shrinking.png"

@@ -459,6 +459,126 @@ def noise_section(D, N, w, fig):
 
 
 # ------------------------------------------------------------------ report
+def nonlinear_section(D, N, w, fig):
+    """Linear against nonlinear: the small-angle map (Eq. 11) and the sin(theta) map (Eq. 10), the
+    same programs and flags per model (make_all.sh, DIR/nonlinear)."""
+    d = os.path.join(D, "nonlinear")
+    if not os.path.isdir(d):
+        return
+    w("\n## Linear against nonlinear: without the small-angle approximation\n")
+    w("Every result above uses the paper's small-angle stance equation, Eq. (11): theta'' = (g/l) theta + forcing. "
+      "The paper's own Eq. (10) has (g/l) sin(theta). Below, the same commands run once with `--model ip` (Eq. 11, closed form) and once with "
+      "`--model ip-nonlinear` (Eq. 10: a Taylor integrator in double precision, a validated interval Taylor integrator in the proofs), all other "
+      "parameters as in the paper (tau_l = 5 N m, tau_r = 35 N, phi = -pi/2 unless stated). Files: `nonlinear/` of this run.\n")
+    M = (("ip", "ip"), ("nl", "ip-nonlinear"))
+    res = {k: {} for k, _ in M}
+
+    def lj(path):
+        return load_json(path) if os.path.exists(path) else None
+    for key, model in M:
+        r = res[key]
+        p = os.path.join(d, "crossings_%s.csv" % model)
+        if os.path.exists(p):
+            _, rows = read_csv(p)
+            r["fp"] = sorted((float(x["w"]), float(x["multiplier"])) for x in rows if x["n"] == "1")
+        c = lj(os.path.join(d, "periodic-orbit-p3-%s.json" % model))
+        if c and c.get("verdict") == "proven":
+            r["p3"] = [0.5 * (hexf(b[0]) + hexf(b[1])) for b in c["boxes"]["enclosure"]]
+            r["p3_mult"] = [hexf(x) for x in c["results"]["multiplier"]]
+        c = lj(os.path.join(d, "freezing-boundary-%s.json" % model))
+        if c and c.get("verdict") == "freezing_boundary":
+            r["fb"] = [hexf(x) for x in c["boundary"]]
+        c = lj(os.path.join(d, "cascade-%s.json" % model))
+        if c:
+            r["levels"] = [(L["k"], [hexf(x) for x in L["phi"]], [hexf(x) for x in L["slope"]]) for L in c.get("levels", [])
+                           if L.get("proven")]
+        p = os.path.join(d, "bifurcation_%s.csv" % model)
+        if os.path.exists(p):
+            b, _ = bif_summary(p)
+            r["phi_chaos"] = b["phi_chaos"]
+            r["phi_grid"] = b["grid_step"]
+        p = os.path.join(d, "fold_crossings_%s.csv" % model)
+        if os.path.exists(p):
+            _, rows = read_csv(p)
+            q = [float(x["tau_l"]) for x in rows if x["n"] == "1" and LOW[0] <= float(x["w"]) <= LOW[1]]
+            r["fold"] = min(q) if q else None
+            Pm, mrows = read_csv(os.path.join(d, "fold_maps_%s.csv" % model))
+            vals = sorted({float(x["tau_l"]) for x in mrows})
+            r["fold_step"] = (vals[-1] - vals[0]) / (len(vals) - 1) if len(vals) > 1 else None
+
+    def cell(key, name, fmt, getter, missing="not available"):
+        v = getter(res[key])
+        return N("nl.%s.%s" % (key, name), v, fmt) if v is not None else missing
+
+    def g(path):
+        def f(r):
+            x = r
+            for p in path:
+                if x is None:
+                    return None
+                if isinstance(x, dict):
+                    x = x.get(p)
+                else:
+                    x = x[p] if len(x) > p else None
+            return x
+        return f
+
+    w("| quantity | small angle (Eq. 11) | sin(theta) (Eq. 10) | source |\n|---|---|---|---|\n")
+    nfp = max(len(res["ip"].get("fp", [])), len(res["nl"].get("fp", [])))
+    for i in range(nfp):
+        w("| fixed point %d of f, w (rad/s); multiplier | %s; %s | %s; %s | `fog maps --max-n 1` diagonal crossings (double) |\n"
+          % (i + 1, cell("ip", "fp_%d" % i, "%.6f", g(("fp", i, 0)), "none on the grid"), cell("ip", "fp_mult_%d" % i, "%.4f", g(("fp", i, 1)), "-"),
+             cell("nl", "fp_%d" % i, "%.6f", g(("fp", i, 0)), "none on the grid"), cell("nl", "fp_mult_%d" % i, "%.4f", g(("fp", i, 1)), "-")))
+    for i in range(3):
+        w("| period-3 orbit x%d (rad/s), proven | %s | %s | `prove-periodic-orbit --period 3` (enclosure midpoints) |\n"
+          % (i + 1, cell("ip", "p3_x%d" % i, "%.10f", g(("p3", i))), cell("nl", "p3_x%d" % i, "%.10f", g(("p3", i)))))
+    w("| period-3 multiplier, proven enclosure | [%s, %s] | [%s, %s] | same certificates |\n"
+      % (cell("ip", "p3_mult_lo", "%.6e", g(("p3_mult", 0))), cell("ip", "p3_mult_hi", "%.6e", g(("p3_mult", 1))),
+         cell("nl", "p3_mult_lo", "%.6e", g(("p3_mult", 0))), cell("nl", "p3_mult_hi", "%.6e", g(("p3_mult", 1)))))
+    w("| freezing boundary w (rad/s), proven bracket | [%s, %s] | [%s, %s] | `prove-step --freezing-boundary` |\n"
+      % (cell("ip", "fb_a", "%.11f", g(("fb", 0))), cell("ip", "fb_b", "%.11f", g(("fb", 1))),
+         cell("nl", "fb_a", "%.11f", g(("fb", 0))), cell("nl", "fb_b", "%.11f", g(("fb", 1)))))
+    nlev = max(len(res["ip"].get("levels", [])), len(res["nl"].get("levels", [])))
+    for i in range(nlev):
+        k = i + 1
+        w("| phi_%d (rad), proven; d(multiplier)/d(phi) | [%s, %s]; [%s, %s] | [%s, %s]; [%s, %s] | `prove-cascade` (transversal flip) |\n"
+          % (k, cell("ip", "phi_%d_lo" % k, "%.10f", g(("levels", i, 1, 0))), cell("ip", "phi_%d_hi" % k, "%.10f", g(("levels", i, 1, 1))),
+             cell("ip", "slope_%d_lo" % k, "%.5g", g(("levels", i, 2, 0))), cell("ip", "slope_%d_hi" % k, "%.5g", g(("levels", i, 2, 1))),
+             cell("nl", "phi_%d_lo" % k, "%.10f", g(("levels", i, 1, 0))), cell("nl", "phi_%d_hi" % k, "%.10f", g(("levels", i, 1, 1))),
+             cell("nl", "slope_%d_lo" % k, "%.5g", g(("levels", i, 2, 0))), cell("nl", "slope_%d_hi" % k, "%.5g", g(("levels", i, 2, 1)))))
+    w("| first chaotic phi from the right (rad; grid step %s) | %s | %s | `fog bifurcation` (double) |\n"
+      % (N("nl.phi_grid", res["ip"].get("phi_grid"), "%.4f"), cell("ip", "phi_chaos", "%.4f", g(("phi_chaos",))),
+         cell("nl", "phi_chaos", "%.4f", g(("phi_chaos",)))))
+    w("| Fig. 10 fold: smallest tau_l (N m) with a fixed point in [%g, %g] rad/s at phi = -1.57 (grid step %s) | %s | %s | `fog maps --family tau_l` (double) |\n"
+      % (LOW[0], LOW[1], N("nl.fold_step", res["ip"].get("fold_step"), "%.3g"), cell("ip", "fold_tau_l", "%.3f", g(("fold",))),
+         cell("nl", "fold_tau_l", "%.3f", g(("fold",)))))
+    ip, nl = res["ip"], res["nl"]
+    if ip.get("fb") and nl.get("fb"):
+        w("\n- The nonlinear freezing boundary lies %s rad/s from the small-angle one (difference of the lower bracket ends).\n"
+          % N("nl.diff_fb", nl["fb"][0] - ip["fb"][0], "%.3g"))
+    if ip.get("p3_mult") and nl.get("p3_mult"):
+        w("- The nonlinear period-3 orbit is attracting as well; its multiplier is %s times the small-angle one (ratio of the enclosure midpoints): "
+          "both orbits are strongly contracting.\n"
+          % N("nl.p3_mult_ratio", (nl["p3_mult"][0] + nl["p3_mult"][1]) / (ip["p3_mult"][0] + ip["p3_mult"][1]), "%.3g"))
+    if ip.get("levels") and nl.get("levels"):
+        k = min(len(ip["levels"]), len(nl["levels"]))
+        disjoint = sum(1 for a, b in zip(ip["levels"], nl["levels"]) if a[1][1] < b[1][0] or b[1][1] < a[1][0])
+        w("- The cascade survives: the first %s period doublings are proven for both models (transversal crossings of -1); the nonlinear phi_k lie "
+          "within %s rad of the small-angle ones (largest distance of the enclosure midpoints); %s of these %s pairs of enclosures are disjoint "
+          "(the two models' phi_k provably differ there). The flip normal form is not claimed for the nonlinear model (it needs third derivatives "
+          "of the step map; the validated integrator gives the jet up to second order).\n"
+          % (N("nl.levels_both", k), N("nl.max_dphi", max(abs(0.5 * (a[1][0] + a[1][1]) - 0.5 * (b[1][0] + b[1][1])) for a, b in zip(ip["levels"], nl["levels"])), "%.3g"),
+             N("nl.levels_disjoint", disjoint), N("nl.levels_pairs", k)))
+    fig("figures/nl_fig09_overlay.png", "Fig. 9 overlaid",
+        "Fig. 9 overlaid (`fog bifurcation`, same flags): attractor points of the small-angle map (black) and of the sin(theta) map (red) over phi; "
+        "below, the low-speed band with the cascade.")
+    fig("figures/nl_fig14_overlay.png", "Fig. 14 overlaid",
+        "Fig. 14 overlaid (`fog period3-region`, same grid and flags): small angle filled (green: stable period-3 orbit; pink: the walk from w0 "
+        "freezes), sin(theta) as markers with the region boundaries as lines.")
+    w("- Not done for the nonlinear model: parameter boxes other than the phase, the independent checker's re-check of these certificates, the "
+      "flip normal form, `fog fixed-points` / `fog simulate` (continuation curves of Fig. 13).\n")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dir", default="out")
@@ -1126,6 +1246,7 @@ def main():
         "the paper's 18-20 s band shaded.")
 
     noise_section(D, N, w, fig)
+    nonlinear_section(D, N, w, fig)
 
     # ---------------------------------------------------------- limitations
     w("\n## What is not reproduced, and why\n")
