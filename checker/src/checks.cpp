@@ -4,6 +4,7 @@
 #include <flint/fmpz_mat.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -65,6 +66,8 @@ void check_stated_checks(const json& j, const std::vector<std::string>& known, c
 void check_step(const json& j, Report& r) {
   const json& in = field(j, "inputs", "certificate");
   Params P = params_from_json(merged_params(in, "inputs"), true, "inputs.params");
+  // the nonlinear model (Eq. 10): step_box dispatches to the validated integrator of nonlinear.cpp
+  P.model = model_of_inputs(in, "inputs");
   Consts c = make_consts(P);
   Ball w = parse_value(str_field(in, "w", "inputs"), "inputs.w"), w_hi = w;
   if (in.contains("w_hi") && !in["w_hi"].is_null()) {
@@ -235,6 +238,77 @@ void check_step(const json& j, Report& r) {
       if (ok && held[kv.first]) r.pass(nm, kv.second[i].str() + " contains the checker's " + mine[kv.first].str(17));
       else r.fail(nm, box, "stated " + kv.second[i].str() + " does not contain the checker's enclosure " + mine[kv.first].str(17));
     }
+}
+
+// ======================================================================== freezing boundary
+
+void check_freezing_boundary(const json& j, Report& r) {
+  const json& in = field(j, "inputs", "certificate");
+  Params P = params_from_json(merged_params(in, "inputs"), true, "inputs.params");
+  P.model = model_of_inputs(in, "inputs");
+  Consts c = make_consts(P);
+  const std::string verdict = str_field(j, "verdict", "certificate");
+  if (verdict != "freezing_boundary") {
+    r.fail("verdict", "", "\"" + verdict + "\": the certificate proves nothing");
+    check_stated_checks(j, {"bracket"}, {}, r);
+    return;
+  }
+  const json& bj = field(j, "boundary", "certificate");
+  if (!bj.is_array() || bj.size() != 2) throw BadInput("boundary: expected [\"a\", \"b\"] hex-float strings");
+  const Ball a = hex_ball(bj[0], "boundary[0]"), b = hex_ball(bj[1], "boundary[1]");
+  const std::string sa = str_field(j, "outcome_a", "certificate"), sb = str_field(j, "outcome_b", "certificate");
+  auto status_of = [](const std::string& s, const std::string& where) {
+    if (s == "verified") return StepStatus::step;
+    if (s == "freezes") return StepStatus::freeze;
+    throw BadInput(where + ": \"" + s + "\" (known: \"verified\", \"freezes\")");
+  };
+  const StepStatus wa = status_of(sa, "outcome_a"), wb = status_of(sb, "outcome_b");
+  const std::string box = "[a, b] = [" + a.str(17) + ", " + b.str(17) + "]";
+  bool ok = true;
+  // a bracket: a < b, the two stated outcomes differ, and it lies in the stated search bracket
+  if (!lt(a, b)) {
+    r.fail("bracket", box, "a < b does not hold");
+    ok = false;
+  }
+  if (wa == wb) {
+    r.fail("bracket", box, "the same outcome (" + sa + ") at both ends: no boundary is bracketed");
+    ok = false;
+  }
+  Ball w = parse_value(str_field(in, "w", "inputs"), "inputs.w"), w_hi = parse_value(str_field(in, "w_hi", "inputs"), "inputs.w_hi");
+  if (!(le(w, a) && le(b, w_hi))) {
+    r.fail("bracket", box, "not inside the stated search bracket [" + w.str(17) + ", " + w_hi.str(17) + "]");
+    ok = false;
+  }
+  // both ends re-proven (the point step of the model the certificate names, over the parameter balls)
+  for (int e = 0; e < 2 && ok; ++e) {
+    const Ball& x = e == 0 ? a : b;
+    const StepStatus want = e == 0 ? wa : wb;
+    const std::string nm = e == 0 ? "outcome_a" : "outcome_b";
+    StepBox s = step_box(c, x, true, false);
+    if (s.status != want) {
+      r.fail(nm, box, "stated " + (e == 0 ? sa : sb) + " at " + x.str(17) + " but fog-check finds " + to_string(s.status) +
+                          (s.status == StepStatus::undecided ? " (" + s.why + ")" : ""));
+      ok = false;
+    } else {
+      r.pass(nm, std::string(want == StepStatus::step ? "a first heel strike with omega < 0 before it" : "a freeze") + " at w = " +
+                     x.str(17) + " (" + (P.model == Model::ip ? "closed form" : "validated Taylor integrator, Eq. 10") + ")");
+    }
+  }
+  // the printed decimals must name the same doubles (informational text, checked for consistency)
+  if (j.contains("boundary_decimal")) {
+    const json& d = j["boundary_decimal"];
+    if (!d.is_array() || d.size() != 2 || !d[0].is_string() || !d[1].is_string())
+      throw BadInput("boundary_decimal: expected two decimal strings");
+    for (int e = 0; e < 2; ++e) {
+      const double v = std::strtod(d[size_t(e)].get<std::string>().c_str(), nullptr);
+      if (!(v == (e == 0 ? a : b).mid_d())) {
+        r.fail("boundary_decimal", box, "[" + std::to_string(e) + "] = " + d[size_t(e)].get<std::string>() + " is not the double of boundary[" + std::to_string(e) + "]");
+        ok = false;
+      }
+    }
+  }
+  if (ok) r.pass("bracket", "the freezing boundary lies in " + box + " (the outcomes at its ends are proven and differ)");
+  check_stated_checks(j, {"bracket"}, ok ? std::vector<std::string>{"bracket"} : std::vector<std::string>{}, r);
 }
 
 // ======================================================================== periodic orbit

@@ -123,13 +123,15 @@ int check_file(const std::string& path) {
       slong v;
       ~RestorePrec() { prec() = v; }
     } restore{saved_prec};
-    // the nonlinear model (inputs.model = "ip-nonlinear") is re-verified for these two kinds only;
+    // the nonlinear model (inputs.model = "ip-nonlinear") is re-verified for these kinds only;
     // any other kind naming a model other than "ip" is not confirmed (never checked as small-angle)
-    const bool nl_kind = kind == "periodic_orbit" || kind == "covering";
+    const bool nl_kind = kind == "periodic_orbit" || kind == "covering" || kind == "step" || kind == "cascade" ||
+                        kind == "freezing_boundary";
     if (!nl_kind && j.contains("inputs") && j["inputs"].is_object() &&
         model_of_inputs(j["inputs"], "inputs") != Model::ip)
-      r.fail("inputs.model", "", "fog-check re-verifies the nonlinear model only for periodic_orbit and covering certificates");
+      r.fail("inputs.model", "", "fog-check re-verifies the nonlinear model only for step, freezing_boundary, periodic_orbit, covering and cascade certificates");
     else if (kind == "step") check_step(j, r);
+    else if (kind == "freezing_boundary") check_freezing_boundary(j, r);
     else if (kind == "periodic_orbit") check_periodic_orbit(j, r);
     else if (kind == "covering") check_covering(j, r);
     else if (kind == "cascade" || kind == "fog.cascade_certificate") check_cascade(j, r);

@@ -99,6 +99,7 @@ inline Ball hex_ball(const json& v, const std::string& where) {
 
 /// The per-kind checks (each prints its lines into the report).
 void check_step(const json& j, Report& r);
+void check_freezing_boundary(const json& j, Report& r);
 void check_periodic_orbit(const json& j, Report& r);
 void check_covering(const json& j, Report& r);
 void check_cascade(const json& j, Report& r);
