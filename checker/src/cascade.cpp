@@ -24,6 +24,7 @@
 #include <set>
 
 #include "model.hpp"
+#include "nonlinear.hpp"
 #include "orbit.hpp"
 #include "report.hpp"
 
@@ -156,10 +157,16 @@ void check_level(const Params& P0, const json& L, const std::string& name, std::
       }
     }
   }
-  if (L.contains("normal_form")) {
+  // "claimed": false (the nonlinear model's certificates) states no normal form: nothing to re-prove
+  const bool nf_claimed = L.contains("normal_form") &&
+                          !(L["normal_form"].is_object() && L["normal_form"].contains("claimed") &&
+                            L["normal_form"]["claimed"].is_boolean() && !L["normal_form"]["claimed"].get<bool>());
+  if (L.contains("normal_form") && !nf_claimed)
+    r.note(name + " normal_form: not claimed by the certificate (nothing re-proven)");
+  if (nf_claimed) {
     const json& nf = L["normal_form"];
     const std::string nm = name + " normal_form";
-    require_known(nf, {"c", "g1", "g2", "g3", "nondegenerate", "supercritical", "box", "reason", "seconds"}, nm, r);
+    require_known(nf, {"c", "g1", "g2", "g3", "nondegenerate", "supercritical", "box", "reason", "seconds", "claimed"}, nm, r);
     Ball g1, g2, g3, c;
     if (!flip_normal_form(P, Z, g1, g2, g3, c, why)) {
       r.fail(nm, boxes_text(X), why);
@@ -426,6 +433,7 @@ void check_cascade(const json& j, Report& r) {
   const json& in = field(j, "inputs", "certificate");
   const json& pj = in.contains("params") ? in["params"] : field(j, "params", "certificate");
   Params P = params_from_json(pj, false, "inputs.params");
+  P.model = model_of_inputs(in, "inputs");  // ip-nonlinear: the validated integrator of nonlinear.cpp
   P.phi = Ball(0);  // replaced per item
   require_known(j, {"schema_version", "kind", "generator", "inputs", "claims", "levels", "deltas", "windows", "chaos", "regions",
                     "all_proven", "feigenbaum_delta", "phi_inf_estimate", "git_hash", "created_utc", "tool", "compiler",

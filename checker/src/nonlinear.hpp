@@ -45,7 +45,26 @@ struct NlOptions {
   slong h_log2 = 3;     ///< time step h = 2^-h_log2 s (an exact binary number)
   double t_max = 30.0;  ///< no crossing or freeze proven by then: undecided
   NlField field = NlField::sine;
+  /// also the phase derivatives and the second derivatives (10-D state: theta_phi, omega_phi,
+  /// theta_ww, omega_ww, theta_wphi, omega_wphi; see nl_step_derivs)
+  bool phase = false;
 };
+
+/// The step with its first and second derivatives in (w, phi), for the extended (flip) Krawczyk
+/// system of the cascade: f, f' = df/dw, T, T' = dT/dw, T_phi, f_phi = df/dphi, f_ww = d2f/dw2,
+/// f_wphi = d2f/dw dphi, each over the whole w ball W and the phase ball of c.
+struct NlDerivs {
+  StepStatus status = StepStatus::undecided;
+  Ball T, f, df, dT, Tphi, fphi, fww, fwphi;
+  std::string why;
+};
+/// The augmented state: theta_phi' = omega_phi, omega_phi' = k^2 cos(theta) theta_phi + A cos(W1 t + phi);
+/// theta_ww' = omega_ww, omega_ww' = k^2 (cos(theta) theta_ww - sin(theta) theta_w^2);
+/// theta_wphi' = omega_wphi, omega_wphi' = k^2 (cos(theta) theta_wphi - sin(theta) theta_w theta_phi)
+/// (all zero at t = 0: theta0 and the start of the clock depend on neither w nor phi); at the crossing
+/// the implicit function theorem on theta(T) = theta_reset gives T_phi, T_ww, T_wphi and the chain rule
+/// f_phi, f_ww, f_wphi (formulas in nonlinear.cpp). `o.phase` is set by the function.
+NlDerivs nl_step_derivs(const Consts& c, const Ball& W, NlOptions o = NlOptions());
 
 /// The step proof for every w in W (every parameter in the balls of c) with enclosures of T, f,
 /// f' = df/dw, T' = dT/dw (StepBox; `t_freeze` for a freeze).

@@ -1,6 +1,8 @@
 // checker/src/orbit.cpp -- see orbit.hpp.
 #include "orbit.hpp"
 
+#include "nonlinear.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -56,11 +58,21 @@ bool derivs(const Params& P, const Ball& x, const Ball& phase, bool with_phi, Po
   Q.phi = phase;
   Consts c = make_consts(Q);
   if (c.model == Model::ip_nonlinear) {
-    // the validated integrator gives f and f' (no f'', no phase derivatives)
     if (with_phi) {
-      why = "the nonlinear model has no phase derivatives in fog-check (extended system not supported)";
-      return false;
+      // the extended system: the integrator with the phase-augmented state and second derivatives
+      NlDerivs n = nl_step_derivs(c, x);
+      if (n.status != StepStatus::step) {
+        why = "step from " + x.str(10) + " not verified (" + to_string(n.status) + ": " + n.why + ")";
+        return false;
+      }
+      d.f = n.f;
+      d.fx = d.fp = n.df;
+      d.fxx = n.fww;
+      d.fphi = n.fphi;
+      d.fpphi = n.fwphi;
+      return true;
     }
+    // the plain system: f and f' (no f'': the centred Jacobian form is skipped)
     StepBox s = step_box(c, x, true, true);
     if (s.status != StepStatus::step) {
       why = "step from " + x.str(10) + " not verified (" + to_string(s.status) + ": " + s.why + ")";
