@@ -191,8 +191,19 @@ void check_step(const json& j, Report& r) {
         }
       }
       for (auto& kv : claims)
-        for (auto& I : kv.second)
-          if (!I.contains(v[kv.first])) split = true;
+        for (size_t i = 0; i < kv.second.size(); ++i) {
+          const Interval& I = kv.second[i];
+          if (I.contains(v[kv.first])) continue;
+          // the true value for the w of this piece lies in the checker's enclosure: a stated interval
+          // disjoint from it is refuted (splitting further cannot help; it took seconds per claim)
+          if (!I.ball().overlaps(v[kv.first])) {
+            r.fail((i == 0 ? "enclosures." : "enclosures_full_precision.") + kv.first, box,
+                   "stated " + I.str() + " is refuted: for w in " + piece.str(17) + " the value lies in " + v[kv.first].str(17));
+            check_stated_checks(j, {"first_crossing", "freeze"}, {}, r);
+            return;
+          }
+          split = true;
+        }
     }
     if (split && piece.rad_d() > min_rad) {
       arf_t lo, hi;

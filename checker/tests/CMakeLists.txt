@@ -33,3 +33,10 @@ set_tests_properties(fogcheck_nonlinear_self_test PROPERTIES LABELS unit)
 #   orbit point, multiplier narrowed, model switched to "ip" or dropped, entropy changed, ...) rejected.
 add_test(NAME fogcheck_nonlinear COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nonlinear.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(fogcheck_nonlinear PROPERTIES LABELS proof TIMEOUT 300)
+# fogcheck_nonlinear2 (proof, ~10 s): nonlinear step (point, w box, freeze), freezing_boundary (both
+#   models) and cascade (prove-cascade --model ip-nonlinear --levels 2) certificates made at test time
+#   are CONFIRMED; fog-check narrows the nonlinear freezing boundary to two adjacent doubles and
+#   confirms that one-ulp bracket; 29 tampered copies (the bracket moved one ulp either way, ends or
+#   outcomes swapped, model switched, phi_1 past the checker's enclosure, slope narrowed, ...) rejected.
+add_test(NAME fogcheck_nonlinear2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nonlinear2.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(fogcheck_nonlinear2 PROPERTIES LABELS proof TIMEOUT 300)

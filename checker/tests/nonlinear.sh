@@ -18,7 +18,7 @@ gen np3 "$BIN/prove-periodic-orbit" --period 3 --model ip-nonlinear --certificat
 gen nhs "$BIN/prove-horseshoe" --model ip-nonlinear \
   --intervals=-0x1.b4aa5ac3f82b2p-2:-0x1.9ecc37927179ep-2,-0x1.9ecc37927179ep-2:-0x1.8977ff38f51fep-2 \
   --certificate "$T/nhs.json"
-# a small-angle step certificate, for the model switch on a kind fog-check checks only as small-angle
+# a small-angle step certificate, for the model switch (its enclosures are refuted by the nonlinear step)
 gen step "$BIN/prove-step" --w -0.42 --certificate "$T/step.json"
 
 for f in np3 nhs; do
@@ -69,5 +69,5 @@ tamper nhs_entropy_ulp     "$T/nhs.json" 1 'j["claims"]["log_entropy_lower"] = u
 tamper nhs_model_ip        "$T/nhs.json" 1 'j["inputs"]["model"] = "ip"'
 tamper nhs_f_lo_point      "$T/nhs.json" 1 'e = j["results"]["interval_info"][0]["f_lo"]; j["results"]["interval_info"][0]["f_lo"] = [e[1], e[1]]'
 tamper nhs_false_covering  "$T/nhs.json" 1 'j["claims"]["edges"] = [[1, 1], [1, 1]]'
-tamper step_model_nonlinear "$T/step.json" 1 'j["inputs"]["model"] = "ip-nonlinear"   # fog-check has no nonlinear step check'
+tamper step_model_nonlinear "$T/step.json" 1 'j["inputs"]["model"] = "ip-nonlinear"   # the small-angle enclosures do not hold for Eq. 10'
 echo "nonlinear: 2 certificates confirmed, $n_rej tampered copies rejected"
