@@ -163,6 +163,7 @@ Registrar fp_reg("fixed-points",
                    add_finite(sub, "--ds-max", o->c.ds_max, "largest continuation step (box-scaled)");
                    sub.add_option("-o,--out", o->out, "curves CSV ('-' = stdout)")->capture_default_str();
                    sub.add_option("--events", o->events, "also write folds/flips/ends CSV here");
+                   flags::add_model_flag(sub, o->c.step.model);
                    return [o]() -> int {
                      o->c.q = dyn::parse_param(o->param);
                      if (o->c.ds > o->c.ds_max) o->c.ds = o->c.ds_max;

@@ -66,4 +66,26 @@ PY
 [ $rc -eq 2 ] || fail "prove-cascade --model ip-nonlinear --mp-levels 1: exit $rc, expected 2"
 "$BIN/prove-cascade" --model bogus > /dev/null 2>&1; rc=$?
 [ $rc -eq 2 ] || fail "prove-cascade --model bogus: exit $rc, expected 2"
+# fog fixed-points --model ip-nonlinear: the continuation's fold (the Fig. 10 threshold) lies in the
+# bracket that an independent method gives: the tau_l grid of `fog maps --family tau_l` (sign
+# changes of f(x) - x on a w grid, no continuation) between the last value without and the first
+# with a fixed point in [-0.6, -0.3] rad/s; the CSV header records the model
+"$BIN/fog" fixed-points --model ip-nonlinear -n 1 --q-min 3 --q-max 5 --x-min -0.6 --x-max -0.3 --seed-q 5 --seed-x 100 \
+  --events "$T/fpe.csv" -o "$T/fp.csv" 2> /dev/null || fail "fog fixed-points --model ip-nonlinear"
+grep -q "^# step_model = ip-nonlinear" "$T/fp.csv" || fail "fixed-points header does not record the model"
+"$BIN/fog" maps --model ip-nonlinear --phi -1.57 --family tau_l --values 3.64,3.66,3.68,3.70,3.72,3.74 --max-n 1 \
+  --w-from -0.6 --w-to -0.3 --w-steps 601 --crossings "$T/fc.csv" -o /dev/null || fail "fog maps --family tau_l"
+python3 - "$T/fpe.csv" "$T/fc.csv" <<'PY' || exit 1
+import csv, sys
+rows = lambda p: list(csv.DictReader(l for l in open(p) if not l.startswith("#")))
+folds = [float(r["tau_l"]) for r in rows(sys.argv[1]) if r["event"] == "fold"]
+assert len(folds) == 1, folds
+have = sorted({float(r["tau_l"]) for r in rows(sys.argv[2]) if r["n"] == "1" and -0.6 <= float(r["w"]) <= -0.3})
+grid = [3.64, 3.66, 3.68, 3.70, 3.72, 3.74]
+first = have[0]
+prev = grid[grid.index(first) - 1]
+assert first not in grid[:1] and prev < folds[0] <= first, (folds, have)
+PY
+"$BIN/fog" fixed-points --model bogus > /dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] || fail "fog fixed-points --model bogus: exit $rc, expected 2"
 echo "nonlinear_model: ok"

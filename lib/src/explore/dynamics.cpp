@@ -551,8 +551,32 @@ struct Tracer {
       return e;
     }
     auto c = ip_constants<double>(p);
-    ParamJet j = make_param_jet(p, o.q);
-    Iterate it = map_iterate(c, x, o.n, o.step, &j);
+    Iterate it;
+    if (o.step.model == StepModel::small_angle) {
+      ParamJet j = make_param_jet(p, o.q);
+      it = map_iterate(c, x, o.n, o.step, &j);
+    } else {
+      // the integrated stance equation has no closed-form parameter jet: d f^n / d q by a central
+      // difference of f^n in q (h = 1e-6 (1 + |q|): truncation ~1e-12, rounding ~1e-10, enough
+      // for the predictor and the corrector's Jacobian; the residual itself is exact)
+      it = map_iterate(c, x, o.n, o.step);
+      if (!it.defined) return e;
+      const double h = 1e-6 * (1 + std::fabs(q));
+      double fq[2];
+      for (int k = 0; k < 2; ++k) {
+        IPParams ph = base;
+        set_param(ph, o.q, q + (k == 0 ? h : -h));
+        try {
+          ph.validate();
+        } catch (const ParamError&) {
+          return e;
+        }
+        Iterate ik = map_iterate(ip_constants<double>(ph), x, o.n, o.step);
+        if (!ik.defined) return e;
+        fq[k] = ik.x;
+      }
+      it.dq = (fq[0] - fq[1]) / (2 * h);
+    }
     if (!it.defined) return e;
     e.defined = true;
     e.F = (it.x - x) / Lx;

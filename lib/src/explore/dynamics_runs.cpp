@@ -415,6 +415,10 @@ void continuation_csv(const IPParams& base, const ContinuationOptions& opt, cons
   pl.push_back({"ds_max", fmt_double(opt.ds_max)});
   pl.push_back({"tol", fmt_double(opt.tol)});
   pl.push_back({"method", "pseudo-arclength continuation of f^n(x; q) = x, seeds from grid sign changes"});
+  if (opt.step.model != StepModel::small_angle) {
+    pl.push_back({"step_model", to_string(opt.step.model)});
+    pl.push_back({"dq_method", "central difference of f^n in q, h = 1e-6 (1 + |q|)"});
+  }
   pl.push_back({"seeds", std::to_string(r.seeds)});
   pl.push_back({"seeds_on_traced_curves", std::to_string(r.seeds_on_curves)});
   std::string h = csv_param_header(command, pl);
