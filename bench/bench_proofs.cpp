@@ -15,6 +15,10 @@
 //   BM_NonlinearStepBox        the same for a w box of width 1e-10 (direct image + mean-value form)
 //   BM_IntegratorLinearField   the integrator on the small-angle field (same work as the closed form)
 //   BM_ProvePeriod3Nonlinear   the whole period-3 proof of the NONLINEAR map (same engine, given guess)
+//   BM_NonlinearJetPoint       the NONLINEAR cascade jet at a point (w, phi): T, f, f_w, f_phi, f',
+//                              f'_w, f'_phi (phase-augmented field, nonlinear_step_jet)
+//   BM_ProvePhi1Nonlinear      the whole proof of phi_1 (period-doubling point of the fixed point,
+//                              transversality) of the NONLINEAR map (same engine as prove-cascade)
 // Ratios vs the baseline are printed by main() after the run (same process, same machine).
 #include <benchmark/benchmark.h>
 
@@ -246,6 +250,35 @@ void BM_ProvePeriod3Nonlinear(benchmark::State& st) {
   st.counters["verified_steps"] = static_cast<double>(calls);
 }
 BENCHMARK(BM_ProvePeriod3Nonlinear)->Unit(benchmark::kMillisecond);
+
+void BM_NonlinearJetPoint(benchmark::State& st) {
+  IPRaw<IntervalD> raw = ip_raw<IntervalD>(IPParams{});
+  raw.phi = IntervalD(-0.8205115369306186);
+  const IPConstants<IntervalD> c = ip_constants(raw);
+  const IntervalD w(-0.41085858102515405);
+  NonlinearJet<IntervalD> r;
+  for (auto _ : st) benchmark::DoNotOptimize(r = nonlinear_step_jet(c, w));
+  if (r.step.status != VStatus::verified) st.SkipWithError("nonlinear jet not verified");
+  st.counters["steps"] = r.step.cells;
+  st.counters["width_dphi"] = V::width(r.jet.dphi);
+}
+BENCHMARK(BM_NonlinearJetPoint)->Unit(benchmark::kMicrosecond);
+
+void BM_ProvePhi1Nonlinear(benchmark::State& st) {
+  const IPParams P{};
+  const std::vector<IntervalD> x = {IntervalD(-0.41085858102515405)};  // prove-cascade --model ip-nonlinear
+  OrbitOptions o;
+  o.step.model = StepModel::nonlinear;
+  long calls = 0;
+  for (auto _ : st) {
+    auto r = prove_period_doubling<IntervalD>(P, x, IntervalD(-0.8205115369306186), o);
+    if (r.status != ProofStatus::verified || !r.transversal) st.SkipWithError("nonlinear phi_1 proof failed");
+    calls = r.step_calls;
+    benchmark::DoNotOptimize(r);
+  }
+  st.counters["jets"] = static_cast<double>(calls);
+}
+BENCHMARK(BM_ProvePhi1Nonlinear)->Unit(benchmark::kMillisecond);
 
 /// Collects real times per benchmark to print ratios against the baseline.
 class RatioReporter : public benchmark::ConsoleReporter {

@@ -662,16 +662,12 @@ def nonlinear_expected(D):
             if key == "ip":
                 u = np.unique(phi)
                 E["nl.phi_grid"] = float((u[-1] - u[0]) / (u.size - 1))
-        p = os.path.join(d, "fold_crossings_%s.csv" % model)
+        p = os.path.join(d, "fold_events_%s.csv" % model)
         if os.path.exists(p):
             _, c = cols(p)
-            tl, wv, n = fl(c["tau_l"]), fl(c["w"]), np.array(c["n"], dtype=str) == "1"
-            sel = n & (wv >= WLO) & (wv <= WHI)
-            E["nl.%s.fold_tau_l" % key] = float(tl[sel].min()) if sel.any() else None
-            if key == "ip":
-                _, m = cols(os.path.join(d, "fold_maps_%s.csv" % model))
-                u = np.unique(fl(m["tau_l"]))
-                E["nl.fold_step"] = float((u[-1] - u[0]) / (u.size - 1)) if u.size > 1 else None
+            ev, q, x = np.array(c["event"], dtype=str), fl(c["tau_l"]), fl(c["x"])
+            sel = (ev == "fold") & (x >= WLO) & (x <= WHI)
+            E["nl.%s.fold_tau_l" % key] = float(q[sel].min()) if sel.any() else None
     ip, nl = per["ip"], per["nl"]
     if "fb" in ip and "fb" in nl:
         E["nl.diff_fb"] = nl["fb"][0] - ip["fb"][0]
@@ -792,6 +788,8 @@ def text_checks(D, text, E):
     # re-derived freezing value (maps grid, sensitivity, certified boxes, cascade maps)
     fz = [v for k, v in E.items() if isinstance(v, float) and (".freeze_speed" in k or k.startswith("certified.") or k.endswith(".freeze")
                                                                 or k.startswith("sens.spread_freeze") or k == "sens.l07.freeze")]
+    # linear against nonlinear: the proven brackets of both models and their distance (quoted unsigned)
+    fz += [abs(v) for k, v in E.items() if isinstance(v, float) and k.startswith("nl.") and ("fb" in k)]
     for m in re.finditer(r"freezing boundary(?: \|w\|)?[^0-9\n|:;]{0,80}?(\d+\.\d+)", text):
         x = float(m.group(1))
         dig = len(m.group(1).split(".")[1])

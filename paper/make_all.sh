@@ -351,8 +351,7 @@ run exp noise_sigma_phi "$BIN/fog" noise "${NOISE[@]}" --seed 1 --checkpoint non
 # sin(theta) (`--model ip-nonlinear`, Taylor integration; validated Taylor integration in the
 # proofs): the same programs with the same flags, once per model. Read by the report's section
 # "Linear against nonlinear" and plot_linear_nonlinear.py.
-if [ $QUICK -eq 1 ]; then NL14=13; NL_FOLD=$(seq -s, 3.0 0.05 4.5); NL_LEVELS=2; else
-  NL14=41; NL_FOLD=$(seq -s, 3.0 0.005 4.5); NL_LEVELS=5; fi
+if [ $QUICK -eq 1 ]; then NL14=13; NL_LEVELS=2; else NL14=41; NL_LEVELS=5; fi
 NL="$OUT/nonlinear"
 rm -rf "$NL"
 mkdir -p "$NL"
@@ -363,9 +362,9 @@ for model in ip ip-nonlinear; do
     --checkpoint none -q -o "$NL/period3_$model.csv"
   run exp "nl_maps_$model" "$BIN/fog" maps --model $model --max-n 1 --w-from -0.7 --w-to -0.1 --w-steps $F10_W \
     -o "$NL/maps_$model.csv" --crossings "$NL/crossings_$model.csv"
-  # the Fig. 10 fold: the smallest tau_l of the grid with a fixed point in the low-speed window
-  run exp "nl_fold_$model" "$BIN/fog" maps --model $model --phi -1.57 --family tau_l --values "$NL_FOLD" --max-n 1 \
-    --w-from -0.6 --w-to -0.3 --w-steps 601 -o "$NL/fold_maps_$model.csv" --crossings "$NL/fold_crossings_$model.csv"
+  # the Fig. 10 fold: continuation of f(x) = x in tau_l at phi = -1.57 (fog fixed-points, as Fig. 13A)
+  run exp "nl_fold_$model" "$BIN/fog" fixed-points --model $model -n 1 --q-min 3 --q-max 5 --x-min -0.6 --x-max -0.3 \
+    --seed-q 5 --seed-x 100 -o "$NL/fold_curves_$model.csv" --events "$NL/fold_events_$model.csv"
   proof "nl_period3_proof_$model" prove-periodic-orbit --period 3 --model $model --certificate "$NL/periodic-orbit-p3-$model.json"
   proof "nl_freezing_boundary_$model" prove-step --model $model --freezing-boundary --w -0.42 --w-hi -0.36 \
     --boundary-tol 1e-10 --certificate "$NL/freezing-boundary-$model.json"

@@ -497,14 +497,9 @@ def nonlinear_section(D, N, w, fig):
             b, _ = bif_summary(p)
             r["phi_chaos"] = b["phi_chaos"]
             r["phi_grid"] = b["grid_step"]
-        p = os.path.join(d, "fold_crossings_%s.csv" % model)
+        p = os.path.join(d, "fold_events_%s.csv" % model)
         if os.path.exists(p):
-            _, rows = read_csv(p)
-            q = [float(x["tau_l"]) for x in rows if x["n"] == "1" and LOW[0] <= float(x["w"]) <= LOW[1]]
-            r["fold"] = min(q) if q else None
-            Pm, mrows = read_csv(os.path.join(d, "fold_maps_%s.csv" % model))
-            vals = sorted({float(x["tau_l"]) for x in mrows})
-            r["fold_step"] = (vals[-1] - vals[0]) / (len(vals) - 1) if len(vals) > 1 else None
+            r["fold"] = fold_tau_l(p)
 
     def cell(key, name, fmt, getter, missing="not available"):
         v = getter(res[key])
@@ -523,7 +518,7 @@ def nonlinear_section(D, N, w, fig):
             return x
         return f
 
-    w("| quantity | small angle (Eq. 11) | sin(theta) (Eq. 10) | source |\n|---|---|---|---|\n")
+    w("\n| quantity | small angle (Eq. 11) | sin(theta) (Eq. 10) | source |\n|---|---|---|---|\n")
     nfp = max(len(res["ip"].get("fp", [])), len(res["nl"].get("fp", [])))
     for i in range(nfp):
         w("| fixed point %d of f, w (rad/s); multiplier | %s; %s | %s; %s | `fog maps --max-n 1` diagonal crossings (double) |\n"
@@ -549,9 +544,8 @@ def nonlinear_section(D, N, w, fig):
     w("| first chaotic phi from the right (rad; grid step %s) | %s | %s | `fog bifurcation` (double) |\n"
       % (N("nl.phi_grid", res["ip"].get("phi_grid"), "%.4f"), cell("ip", "phi_chaos", "%.4f", g(("phi_chaos",))),
          cell("nl", "phi_chaos", "%.4f", g(("phi_chaos",)))))
-    w("| Fig. 10 fold: smallest tau_l (N m) with a fixed point in [%g, %g] rad/s at phi = -1.57 (grid step %s) | %s | %s | `fog maps --family tau_l` (double) |\n"
-      % (LOW[0], LOW[1], N("nl.fold_step", res["ip"].get("fold_step"), "%.3g"), cell("ip", "fold_tau_l", "%.3f", g(("fold",))),
-         cell("nl", "fold_tau_l", "%.3f", g(("fold",)))))
+    w("| Fig. 10 fold: smallest tau_l (N m) of a fold of f(x) = x with x in [%g, %g] rad/s at phi = -1.57 | %s | %s | `fog fixed-points` continuation (double) |\n"
+      % (LOW[0], LOW[1], cell("ip", "fold_tau_l", "%.5f", g(("fold",))), cell("nl", "fold_tau_l", "%.5f", g(("fold",)))))
     ip, nl = res["ip"], res["nl"]
     if ip.get("fb") and nl.get("fb"):
         w("\n- The nonlinear freezing boundary lies %s rad/s from the small-angle one (difference of the lower bracket ends).\n"
@@ -576,7 +570,7 @@ def nonlinear_section(D, N, w, fig):
         "Fig. 14 overlaid (`fog period3-region`, same grid and flags): small angle filled (green: stable period-3 orbit; pink: the walk from w0 "
         "freezes), sin(theta) as markers with the region boundaries as lines.")
     w("- Not done for the nonlinear model: parameter boxes other than the phase, the independent checker's re-check of these certificates, the "
-      "flip normal form, `fog fixed-points` / `fog simulate` (continuation curves of Fig. 13).\n")
+      "flip normal form, `fog simulate`, the other continuation curves of Fig. 13.\n")
 
 
 def main():

@@ -66,7 +66,13 @@ std::string full_hex(const fr::IntervalMP& x, bool upper) {
   return out;
 }
 
-void print_model(const Opts& o) {
+/// The parameters, the arithmetic and (if not the small-angle one) the model of the proof.
+void print_context(const Opts& o, const std::string& arithmetic) {
+  std::printf("parameters: g=%s l=%s m=%s theta_reset=%s f1=%s f2=%s tau_l=%s tau_r=%s phi=%s hip_rule=%s\n",
+              o.p.g.text().c_str(), o.p.l.text().c_str(), o.p.m.text().c_str(), o.p.theta_reset.text().c_str(),
+              o.p.f1.text().c_str(), o.p.f2.text().c_str(), o.p.tau_l.text().c_str(), o.p.tau_r.text().c_str(),
+              o.p.phi.text().c_str(), fog::to_string(o.p.hip_rule).c_str());
+  std::printf("arithmetic: %s\n", arithmetic.c_str());
   if (o.model != fog::StepModel::small_angle)
     std::printf("model: %s (stance equation with sin(theta), Eq. 10: validated Taylor integration)\n",
                 fog::to_string(o.model).c_str());
@@ -82,12 +88,7 @@ int prove_boundary(const Opts& o, const fog::IPConstants<fr::IntervalD>& c, cons
               "       theta > theta_reset) lies in [a, b]: the outcome is proven at the point boxes w = a and w = b\n"
               "       and differs%s.\n",
               o.box.any() ? ", for every parameter in the boxes" : "");
-  std::printf("parameters: g=%s l=%s m=%s theta_reset=%s f1=%s f2=%s tau_l=%s tau_r=%s phi=%s hip_rule=%s\n",
-              o.p.g.text().c_str(), o.p.l.text().c_str(), o.p.m.text().c_str(), o.p.theta_reset.text().c_str(),
-              o.p.f1.text().c_str(), o.p.f2.text().c_str(), o.p.tau_l.text().c_str(), o.p.tau_r.text().c_str(),
-              o.p.phi.text().c_str(), fog::to_string(o.p.hip_rule).c_str());
-  std::printf("arithmetic: %s\n", arithmetic.c_str());
-  print_model(o);
+  print_context(o, arithmetic);
   nlohmann::json cert = fr::certificate_header("freezing_boundary", arithmetic, 53);
   cert["claim"] =
       "the point step at w = a and the point step at w = b are proven (verified_step) with different outcomes (one "
@@ -152,12 +153,7 @@ int prove(const Opts& o, const std::string& arithmetic) {
               "       [0, T(w)] (then T, f = omega(T) cos(theta_h), f', T' lie in the enclosures below),\n"
               "       or freezes (omega reaches 0 while theta > theta_reset).\n",
               wtxt.c_str(), wbox.c_str(), o.box.any() ? " and every parameter in the boxes" : "");
-  std::printf("parameters: g=%s l=%s m=%s theta_reset=%s f1=%s f2=%s tau_l=%s tau_r=%s phi=%s hip_rule=%s\n",
-              o.p.g.text().c_str(), o.p.l.text().c_str(), o.p.m.text().c_str(), o.p.theta_reset.text().c_str(),
-              o.p.f1.text().c_str(), o.p.f2.text().c_str(), o.p.tau_l.text().c_str(), o.p.tau_r.text().c_str(),
-              o.p.phi.text().c_str(), fog::to_string(o.p.hip_rule).c_str());
-  std::printf("arithmetic: %s\n", arithmetic.c_str());
-  print_model(o);
+  print_context(o, arithmetic);
 
   nlohmann::json cert = fr::certificate_header("step", arithmetic, o.precision ? o.precision : 53);
   cert["claim"] =
