@@ -351,12 +351,13 @@ run exp noise_sigma_phi "$BIN/fog" noise "${NOISE[@]}" --seed 1 --checkpoint non
 # sin(theta) (`--model ip-nonlinear`, Taylor integration; validated Taylor integration in the
 # proofs): the same programs with the same flags, once per model. Read by the report's section
 # "Linear against nonlinear" and plot_linear_nonlinear.py.
-if [ $QUICK -eq 1 ]; then NL14=13; NL_LEVELS=2; else NL14=41; NL_LEVELS=5; fi
+# (quick: about 30 s for both models on the shared 2-core machine; full: about 4 min)
+if [ $QUICK -eq 1 ]; then NL9=200; NL14=9; NL_LEVELS=2; else NL9=$F9_STEPS; NL14=31; NL_LEVELS=5; fi
 NL="$OUT/nonlinear"
 rm -rf "$NL"
 mkdir -p "$NL"
 for model in ip ip-nonlinear; do
-  run exp "nl_bifurcation_$model" "$BIN/fog" bifurcation --model $model --steps $F9_STEPS --checkpoint none -q \
+  run exp "nl_bifurcation_$model" "$BIN/fog" bifurcation --model $model --steps $NL9 --checkpoint none -q \
     -o "$NL/bifurcation_$model.csv"
   run exp "nl_period3_$model" "$BIN/fog" period3-region --model $model --tl-steps $NL14 --tr-steps $NL14 --w-steps 500 \
     --checkpoint none -q -o "$NL/period3_$model.csv"

@@ -4,6 +4,8 @@
 set -u
 BIN="${1:?usage: $0 <bin-dir>}"
 fail() { echo "FAIL: $*" >&2; exit 1; }
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+GUESS="$ROOT/proofs/data/cascade_guess.json"
 lin=$("$BIN/fog" step --w -0.42 --json) || fail "fog step"
 nl=$("$BIN/fog" step --model ip-nonlinear --w -0.42 --json) || fail "fog step --model ip-nonlinear"
 python3 - "$lin" "$nl" <<'PY' || exit 1
@@ -43,8 +45,8 @@ grep -q '"model": "ip-nonlinear"' "$T/hs.json" || fail "covering certificate doe
 # phi_1 and phi_2 proven with transversality; they lie near, but provably not at, the small-angle
 # phi_k (the small-angle enclosures from the same program without --model); the certificate records
 # the model, the normal form is marked not claimed, and the same-code re-check refuses it
-"$BIN/prove-cascade" --model ip-nonlinear --levels 2 --no-windows --quiet --out "$T/nlc.json" > "$T/nlc" || { cat "$T/nlc"; fail "nonlinear cascade"; }
-"$BIN/prove-cascade" --levels 2 --no-windows --no-chaos --quiet --out "$T/lc.json" > /dev/null || fail "small-angle cascade"
+"$BIN/prove-cascade" --guess "$GUESS" --model ip-nonlinear --levels 2 --no-windows --quiet --out "$T/nlc.json" > "$T/nlc" || { cat "$T/nlc"; fail "nonlinear cascade"; }
+"$BIN/prove-cascade" --guess "$GUESS" --levels 2 --no-windows --no-chaos --quiet --out "$T/lc.json" > /dev/null || fail "small-angle cascade"
 python3 - "$T/nlc.json" "$T/lc.json" <<'PY' || exit 1
 import json, sys
 nl, lin = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
@@ -62,7 +64,7 @@ for a, b in zip(nl["levels"], lin["levels"]):
 PY
 "$BIN/check-certificate" "$T/nlc.json" > "$T/nlcchk" 2>&1; rc=$?
 [ $rc -eq 1 ] && grep -q "model: 'ip-nonlinear'" "$T/nlcchk" || fail "check-certificate on a nonlinear cascade: exit $rc"
-"$BIN/prove-cascade" --model ip-nonlinear --mp-levels 1 > /dev/null 2>&1; rc=$?
+"$BIN/prove-cascade" --guess "$GUESS" --model ip-nonlinear --mp-levels 1 > /dev/null 2>&1; rc=$?
 [ $rc -eq 2 ] || fail "prove-cascade --model ip-nonlinear --mp-levels 1: exit $rc, expected 2"
 "$BIN/prove-cascade" --model bogus > /dev/null 2>&1; rc=$?
 [ $rc -eq 2 ] || fail "prove-cascade --model bogus: exit $rc, expected 2"
