@@ -570,7 +570,7 @@ def nonlinear_section(D, N, w, fig):
         "Fig. 14 overlaid (`fog period3-region`, same grid and flags): small angle filled (green: stable period-3 orbit; pink: the walk from w0 "
         "freezes), sin(theta) as markers with the region boundaries as lines.")
     w("- Not done for the nonlinear model: parameter boxes other than the phase, the independent checker's re-check of these certificates, the "
-      "flip normal form, `fog simulate`, the other continuation curves of Fig. 13.\n")
+      "flip normal form, the other continuation curves of Fig. 13 (`fog fixed-points --model ip-nonlinear` exists; only the fold is computed here).\n")
 
 
 def main():

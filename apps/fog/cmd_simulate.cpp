@@ -76,6 +76,7 @@ int run(SimOpts& oo) {
           cols = {"theta", "omega"};
         }
         pl.push_back({"method", o->method});
+        if (o->so.stance != StepModel::small_angle) pl.push_back({"stance_model", to_string(o->so.stance)});
         pl.push_back({"reset_factor", to_string(o->so.reset_factor)});
         pl.push_back({"t_end", fmt_double(o->so.t_end)});
         pl.push_back({"dt", fmt_double(o->so.sample_dt)});
@@ -91,7 +92,9 @@ int run(SimOpts& oo) {
 
         std::ostringstream out;
         if (o->json) {
-          out << "{\"model\": \"" << o->model << "\", \"method\": \"" << o->method << "\", \"end\": \"" << to_string(r.end)
+          out << "{\"model\": \"" << o->model << "\", \"method\": \"" << o->method << "\", ";
+          if (o->so.stance != StepModel::small_angle) out << "\"stance_model\": \"" << to_string(o->so.stance) << "\", ";
+          out << "\"end\": \"" << to_string(r.end)
               << "\", \"walking_time\": " << json_number(r.walking_time) << ", \"heel_strikes\": " << r.heel_strikes()
               << ", \"t_final\": " << json_number(r.t_final) << ", \"x_final\": " << join_json(r.x_final)
               << ", \"rigorous\": false, \"columns\": [\"t\"";
@@ -145,6 +148,12 @@ Registrar simulate_reg(
       add_finite(sub, "--rtol", o->so.rtol, "integrator relative tolerance, [1e-15, 1e-2]");
       add_finite(sub, "--atol", o->so.atol, "integrator absolute tolerance, [1e-18, 1e-2]");
       sub.add_option("--max-events", o->so.max_events, "stop after this many heel strikes, >= 1")->capture_default_str();
+      sub.add_option_function<std::string>(
+             "--stance-model", [o](const std::string& v) { o->so.stance = parse_step_model(v); },
+             "IP stance equation: ip (small angles, Eq. 11) or ip-nonlinear (sin theta, Eq. 10; integrator method only). "
+             "(--model chooses the system, ip or biped)")
+          ->default_str("ip")
+          ->check(CLI::IsMember({"ip", "ip-nonlinear"}));
       sub.add_option("--method", o->method, "integrator (odeint dopri5 + event location) or closed-form (IP only)")
           ->capture_default_str()
           ->check(CLI::IsMember({"integrator", "closed-form"}));

@@ -90,4 +90,30 @@ assert first not in grid[:1] and prev < folds[0] <= first, (folds, have)
 PY
 "$BIN/fog" fixed-points --model bogus > /dev/null 2>&1; rc=$?
 [ $rc -eq 2 ] || fail "fog fixed-points --model bogus: exit $rc, expected 2"
+# fog simulate --stance-model ip-nonlinear (time domain, odeint dopri5 with event location): its
+# first heel strike from (0.1, -0.42) is the one of the proven nonlinear step (prove-step encloses T
+# and f; a different method), not the small-angle one; closed form and biped refuse the option
+"$BIN/prove-step" --model ip-nonlinear --w -0.42 --certificate "$T/st.json" > /dev/null || fail "prove-step nonlinear point"
+"$BIN/fog" simulate --stance-model ip-nonlinear --theta0 0.1 --omega0 -0.42 --t-end 0.8 --json > "$T/sim.json" || fail "simulate --stance-model ip-nonlinear"
+"$BIN/fog" simulate --theta0 0.1 --omega0 -0.42 --t-end 0.8 --json > "$T/siml.json" || fail "simulate"
+python3 - "$T/sim.json" "$T/siml.json" "$T/st.json" <<'PY' || exit 1
+import json, sys
+nl, lin, st = (json.load(open(p)) for p in sys.argv[1:4])
+assert nl["stance_model"] == "ip-nonlinear" and "stance_model" not in lin, nl.get("stance_model")
+assert nl["params"]["stance_model"] == "ip-nonlinear"
+T = [float.fromhex(x) for x in st["enclosures"]["T"]]
+f = [float.fromhex(x) for x in st["enclosures"]["f"]]
+e, el = nl["events"][0], lin["events"][0]
+assert e["kind"] == "heel_strike" and el["kind"] == "heel_strike"
+# odeint tolerances rtol 1e-10, atol 1e-12, event tolerance 1e-13 s
+assert T[0] - 1e-9 <= e["t"] <= T[1] + 1e-9, (e["t"], T)
+assert f[0] - 1e-9 <= e["after"][1] <= f[1] + 1e-9, (e["after"], f)
+assert abs(el["t"] - e["t"]) > 1e-4, (el["t"], e["t"])
+PY
+"$BIN/fog" simulate --stance-model ip-nonlinear --method closed-form > /dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] || fail "simulate --stance-model ip-nonlinear --method closed-form: exit $rc, expected 2"
+"$BIN/fog" simulate --model biped --stance-model ip-nonlinear > /dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] || fail "simulate --model biped --stance-model ip-nonlinear: exit $rc, expected 2"
+"$BIN/fog" simulate --stance-model bogus > /dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] || fail "simulate --stance-model bogus: exit $rc, expected 2"
 echo "nonlinear_model: ok"

@@ -36,6 +36,7 @@
 
 #include "fog/biped.hpp"
 #include "fog/params.hpp"
+#include "fog/step_model.hpp"
 
 namespace fog {
 
@@ -65,6 +66,9 @@ struct SimOptions {
   bool store_samples = true;     ///< false: only events and the final state are stored
   double closed_form_cell = 0.01;  ///< cell width of the closed-form event search, s
   ResetFactor reset_factor = ResetFactor::hip_angle;  ///< [reading] see ResetFactor
+  /// The IP's stance equation: small_angle (Eq. 11, (g/l) theta) or nonlinear (Eq. 10,
+  /// (g/l) sin theta; integrator method only, the closed form is the small-angle flow's).
+  StepModel stance = StepModel::small_angle;
 };
 
 enum class SimEnd {

@@ -291,9 +291,10 @@ struct IPModel {
   IPConstants<double> c;
   ForcingClock clock;
   ResetFactor rf;
+  bool nonlinear = false;  ///< Eq. (10): (g/l) sin(theta) instead of (g/l) theta
   void field(double tc, const std::array<double, 2>& x, std::array<double, 2>& d) const {
     d[0] = x[1];
-    d[1] = c.k2 * x[0] + ip_forcing(c, tc);
+    d[1] = c.k2 * (nonlinear ? std::sin(x[0]) : x[0]) + ip_forcing(c, tc);
   }
   double strike(const std::array<double, 2>& x) const { return x[0] - c.theta_reset; }
   bool strike_ok(const std::array<double, 2>&) const { return true; }
@@ -324,12 +325,14 @@ SimResult simulate_ip(const IPParams& p, double theta0, double omega0, const Sim
   p.validate();
   if (!std::isfinite(theta0)) throw ParamError("theta0", "finite", "non-finite");
   if (!std::isfinite(omega0)) throw ParamError("omega0", "finite", "non-finite");
-  IPModel m{ip_constants<double>(p), p.clock, o.reset_factor};
+  IPModel m{ip_constants<double>(p), p.clock, o.reset_factor, o.stance == StepModel::nonlinear};
   return run_integrator<2>(m, {theta0, omega0}, o);
 }
 
 SimResult simulate_biped(const BipedParams& p, const BipedState<double>& x0, const SimOptions& o) {
   p.validate();
+  if (o.stance != StepModel::small_angle)
+    throw ParamError("stance-model", "ip for the biped (its Eqs. 15-16 are integrated as printed)", to_string(o.stance));
   const char* names[4] = {"theta1-0", "theta2-0", "omega1-0", "omega2-0"};
   for (int i = 0; i < 4; ++i)
     if (!std::isfinite(x0[i])) throw ParamError(names[i], "finite", "non-finite");
@@ -344,6 +347,9 @@ SimResult simulate_ip_closed_form(const IPParams& p, double theta0, double omega
   validate(o);
   if (!std::isfinite(theta0)) throw ParamError("theta0", "finite", "non-finite");
   if (!std::isfinite(omega0)) throw ParamError("omega0", "finite", "non-finite");
+  if (o.stance != StepModel::small_angle)
+    throw ParamError("stance-model", "ip with the closed-form method (the closed form is the small-angle flow; use the integrator)",
+                     to_string(o.stance));
   const IPConstants<double> c = ip_constants<double>(p);
   const double th_r = c.theta_reset;
   SimResult r;
