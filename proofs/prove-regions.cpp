@@ -358,18 +358,6 @@ std::string clean(std::string s) {
   return s;
 }
 
-/// Inflation radii to try for a trapping band, largest first: multiples of the orbit enclosure's
-/// width (over a parameter box the orbit moves; the band must hold all of it) and absolute radii
-/// scaled by the speed.
-std::vector<double> band_radii(const std::vector<IntervalD>& x, double scale) {
-  double wmax = 0;
-  for (const IntervalD& v : x) wmax = std::max(wmax, IV<IntervalD>::width(v));
-  std::vector<double> r{4 * wmax, wmax, 0.25 * wmax, 0.05 * scale, 0.01 * scale, 2e-3 * scale, 4e-4 * scale, 8e-5 * scale};
-  std::sort(r.begin(), r.end(), [](double a, double b) { return a > b; });
-  r.erase(std::remove_if(r.begin(), r.end(), [&](double v) { return !(v > 0) || v > 0.25 * scale + 8 * wmax; }), r.end());
-  return r;
-}
-
 BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const Probe& pr) {
   auto t0 = std::chrono::steady_clock::now();
   BoxResult r;
@@ -415,7 +403,7 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
       why.push_back("period-" + std::to_string(cand) + " orbit proven, stability not (multiplier " + IV<IntervalD>::str(po.multiplier) + ")");
       continue;
     }
-    TrappingBand tb = prove_trapping_band(P, pb, po.x, band_radii(po.x, 1.0), ko.step);
+    TrappingBand tb = prove_trapping_band(P, pb, po.x, trapping_band_radii(po.x, 1.0), ko.step);
     bool inside = tb.status == ProofStatus::verified;
     for (const auto& j : tb.J) inside = inside && j.first >= cfg.win_lo && j.second <= cfg.win_hi;
     if (!inside) {
@@ -481,7 +469,7 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
       if (po.status == ProofStatus::verified && po.minimal_period_proven() && po.attracting()) {
         // band radius relative to the speed (fast orbits reach hundreds of rad/s)
         const double sc = std::max(1.0, std::fabs(IV<IntervalD>::mid(po.x[0]).lower()));
-        TrappingBand tb = prove_trapping_band(P, pb, po.x, band_radii(po.x, sc), ko.step);
+        TrappingBand tb = prove_trapping_band(P, pb, po.x, trapping_band_radii(po.x, sc), ko.step);
         bool outside = tb.status == ProofStatus::verified;
         for (const auto& j : tb.J) outside = outside && j.second < cfg.win_lo;
         if (outside) {

@@ -178,7 +178,7 @@ StraddleStep BoxedStepMap::straddle(const IntervalD& w) const { return verified_
 
 WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vector<std::pair<double, double>>& start,
                          const std::pair<double, double>* window, int max_steps, long max_pieces,
-                         const VerifiedStepOptions& so) {
+                         const VerifiedStepOptions& so, const std::vector<std::pair<double, double>>& absorbing) {
   using V = IV<IntervalD>;
   WalkFate wf;
   auto fail = [&](std::string why) {
@@ -187,6 +187,10 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
     return wf;
   };
   if (window && !(window->first < window->second && window->second < 0)) return fail("the window must be lo < hi < 0");
+  if (!window && !absorbing.empty()) return fail("absorbing intervals need a window");
+  for (const auto& a : absorbing)
+    if (window && !(window->first <= a.first && a.first <= a.second && a.second <= window->second))
+      return fail("an absorbing interval must lie inside the window");
   try {
     const BoxedStepMap map(P, box, so);
     struct Piece {
@@ -241,6 +245,12 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
         return x;
       };
       std::map<double, std::pair<double, int>> proven;  // lo -> (hi, steps); disjoint interiors
+      for (const auto& a : absorbing) proven[a.first] = {a.second, 0};
+      auto meets_absorbing = [&](const IntervalD& y) {
+        for (const auto& a : absorbing)
+          if (!(y.upper() < a.first || y.lower() > a.second)) return true;
+        return false;
+      };
       auto steps_covering = [&](double a, double b) -> int {  // -1 if [a, b] is not covered
         auto it = proven.upper_bound(a);
         if (it == proven.begin()) return -1;
@@ -278,11 +288,15 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
             if (y.lower() > whi || y.upper() < wlo) {
               st = 1;
               ++wf.left;
+              ++(y.lower() > whi ? wf.left_high : wf.left_low);
             } else {
               const int c = steps_covering(std::max(y.lower(), wlo), std::min(y.upper(), whi));
               if (c >= 0) {
                 st = 1 + c;
                 if (y.lower() < wlo || y.upper() > whi) ++wf.left;
+                if (y.lower() < wlo) ++wf.left_low;
+                if (y.upper() > whi) ++wf.left_high;
+                if (meets_absorbing(y)) ++wf.absorbed;
               }
             }
           }
@@ -399,6 +413,15 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
     wf.reason = e.what();
   }
   return wf;
+}
+
+std::vector<double> trapping_band_radii(const std::vector<IntervalD>& x, double scale) {
+  double wmax = 0;
+  for (const IntervalD& v : x) wmax = std::max(wmax, IV<IntervalD>::width(v));
+  std::vector<double> r{4 * wmax, wmax, 0.25 * wmax, 0.05 * scale, 0.01 * scale, 2e-3 * scale, 4e-4 * scale, 8e-5 * scale};
+  std::sort(r.begin(), r.end(), [](double a, double b) { return a > b; });
+  r.erase(std::remove_if(r.begin(), r.end(), [&](double v) { return !(v > 0) || v > 0.25 * scale + 8 * wmax; }), r.end());
+  return r;
 }
 
 TrappingBand prove_trapping_band(const IPParams& P, const ParamBox& box, const std::vector<IntervalD>& orbit,

@@ -97,10 +97,17 @@ struct WalkFate {
   int min_freeze_steps = 0; ///< the least number of proven steps before a freeze (over the pieces that froze)
   long pieces = 0;          ///< step evaluations used
   long froze = 0, left = 0; ///< pieces closed by a freeze / by leaving
+  long left_low = 0, left_high = 0;  ///< window mode: pieces whose image has a part below / above the window
+  long absorbed = 0;        ///< window mode: pieces whose image meets an absorbing interval
 };
+/// Window mode only: `absorbing` intervals (inside the window) count as already proven with 0
+/// steps: a piece whose image lies in them and in proven pieces is proven. The caller states what
+/// the absorbing set means (e.g. a proven trapping band: every w of the window freezes, leaves,
+/// or enters the band within max_steps steps; with froze == left == 0 every w enters the band).
 WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vector<std::pair<double, double>>& start,
                          const std::pair<double, double>* window, int max_steps, long max_pieces,
-                         const VerifiedStepOptions& so = {});
+                         const VerifiedStepOptions& so = {},
+                         const std::vector<std::pair<double, double>>& absorbing = {});
 
 /// A certified safe-walking band of a period-p orbit: intervals J_0 .. J_{p-1} (exact double
 /// ends) with f(J_i) inside J_{i+1 mod p} proven by verified steps over J_i x box (no freeze, f
@@ -115,6 +122,11 @@ struct TrappingBand {
   double radius = 0;                         ///< the inflation radius that succeeded
   long step_calls = 0;
 };
+/// Inflation radii for prove_trapping_band, largest first: multiples of the orbit enclosure's
+/// width (over a parameter box the orbit moves; the band must hold all of it) and absolute radii
+/// scaled by `scale` (the speed: fast orbits reach hundreds of rad/s).
+std::vector<double> trapping_band_radii(const std::vector<IntervalD>& orbit, double scale);
+
 TrappingBand prove_trapping_band(const IPParams& P, const ParamBox& box, const std::vector<IntervalD>& orbit,
                                  const std::vector<double>& radii = {0.05, 0.02, 0.005, 1e-3, 2e-4, 4e-5},
                                  const VerifiedStepOptions& so = {});
