@@ -135,6 +135,17 @@ sweep::SweepSpec shrinking_spec(const ShrinkingConfig& cfg, const std::string& c
 /// slope_T > 0 (lengthening step time), with slope_speed < 0 (slowing), mean slopes.
 std::string shrinking_summary(const std::string& csv_text, const std::string& model);
 
+// ---- interventions (exploration side of `fog interventions`) ----------------------------------
+
+/// Fates of n initial speeds evenly spaced in [lo, hi] (double map, max_steps steps each): frozen,
+/// reached speeds faster than `fast_below` (|w| above the basin boundary: fast walking), or still
+/// walking slowly after max_steps (slow walking).
+struct SpeedCensus {
+  int n = 0, frozen = 0, fast = 0, slow = 0;
+  double mean_freeze_steps = 0;  ///< over the frozen ones (0 if none)
+};
+SpeedCensus speed_census(const IPConstants<double>& c, double lo, double hi, int n, int max_steps, double fast_below);
+
 /// Least-squares slope of y against 0, 1, ..., n-1 (0 for n < 2).
 double ls_slope(const std::vector<double>& y);
 

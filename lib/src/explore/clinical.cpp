@@ -608,4 +608,40 @@ std::string shrinking_summary(const std::string& text, const std::string& model)
          "," + nan_empty(mean(ss)) + "\n";
 }
 
+// ---- interventions ------------------------------------------------------------------------------
+
+SpeedCensus speed_census(const IPConstants<double>& c, double lo, double hi, int n, int max_steps, double fast_below) {
+  SpeedCensus s;
+  s.n = n;
+  double sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const double w0 = n == 1 ? lo : lo + (hi - lo) * i / (n - 1);
+    double w = w0;
+    int k = 0;
+    bool frozen = false, fast = false;
+    for (; k < max_steps; ++k) {
+      if (w < fast_below) {
+        fast = true;
+        break;
+      }
+      const StepResult r = step(c, w);
+      if (r.status != StepStatus::step) {
+        frozen = true;
+        break;
+      }
+      w = r.w_next;
+    }
+    if (frozen) {
+      ++s.frozen;
+      sum += k;
+    } else if (fast || w < fast_below) {
+      ++s.fast;
+    } else {
+      ++s.slow;
+    }
+  }
+  s.mean_freeze_steps = s.frozen ? sum / s.frozen : 0;
+  return s;
+}
+
 }  // namespace fog::dyn

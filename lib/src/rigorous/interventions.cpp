@@ -145,7 +145,8 @@ bool prove_stays_above(const BoxedStepMap& map, double a, double b, double floor
     const double mid = 0.5 * lo + 0.5 * hi;
     if (!(mid > lo && mid < hi) || hi - lo < 1e-12) {
       why = "piece [" + hex(lo) + ", " + hex(hi) + "]: " + to_string(vs.status) +
-            (vs.status == VStatus::verified ? ": its image " + IV<IntervalD>::str(vs.f) + " reaches the boundary"
+            (vs.status == VStatus::verified ? ": its image " + IV<IntervalD>::str(vs.f) +
+                                                  " reaches w* (slow speeds that may jump past the boundary)"
                                             : ": " + vs.reason);
       return false;
     }
