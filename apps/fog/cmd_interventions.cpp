@@ -106,6 +106,7 @@ Registrar reg(
             try {
               R::apply_intervention(o->base, iv, Value::from_double(x));
             } catch (const ParamError& e) {
+              if (e.name() == "hip-rule") throw;
               std::string w = e.what();
               const auto pos = w.find("allowed ");
               throw ParamError("from/to", pname + " in " + (pos == std::string::npos ? w : w.substr(pos + 8)),
