@@ -605,6 +605,53 @@ def expected(D):
                 E["sens.fig07.m%g.%s_%s" % (m, c["clock"][k], c["reset_factor"][k])] = float(c["t_final"][k]) if c["end"][k] == "freeze" else None
     clinical_expected(D, E)
     E.update(noise_expected(D))
+    E.update(interventions_expected(D))
+    return E
+
+
+def interventions_expected(D):
+    """iv.* numbers: band widths recomputed as band_hi - band_lo from the CSV rows (not the
+    band_width column), |w*| from boundary_hi, the no-slow-walking rows counted from the status
+    columns; the boundary, band and minimal changes read again from the certificates' hex fields."""
+    E = {}
+    cp = os.path.join(D, "certificates", "basin_boundary.json")
+    if os.path.exists(cp):
+        j = json.load(open(cp))
+        if j.get("verdict") == "proven":
+            r = j["results"][0]
+            lo, hi = (h2f(x) for x in r["boundary"]["enclosure"][0])
+            assert lo <= hi
+            E["iv.boundary_lo"], E["iv.boundary_hi"] = lo, hi
+            E["iv.boundary_abs"] = E["iv.boundary_abs2"] = -hi
+            E["iv.boundary_mult_lo"], E["iv.boundary_mult_hi"] = (h2f(x) for x in r["boundary"]["multiplier"])
+            E["iv.band_lo"], E["iv.band_hi"] = (h2f(x) for x in r["band"]["J"][0])
+            E["iv.fast_lo"], E["iv.fast_hi"] = (h2f(x) for x in r["fast_orbit"]["enclosure"][0])
+    for iv in ("cadence", "step-length", "push-off"):
+        path = os.path.join(D, "interventions_%s.csv" % iv)
+        if not os.path.exists(path):
+            continue
+        h, c = cols(path)
+        k = "iv.%s" % iv.replace("-", "_")
+        n = len(c["index"])
+        E[k + ".n"] = n
+        wd = [h2f(c["band_hi"][i]) - h2f(c["band_lo"][i]) for i in range(n) if c["band_status"][i] == "proven"]
+        bd = [-h2f(c["boundary_hi"][i]) for i in range(n) if c["boundary_status"][i] == "proven"]
+        E[k + ".width_min"] = min(wd) if wd else None
+        E[k + ".width_max"] = max(wd) if wd else None
+        E[k + ".bd_min"] = min(bd) if bd else None
+        E[k + ".bd_max"] = max(bd) if bd else None
+        E[k + ".nsw"] = sum(1 for x in c["no_slow_walking"] if x == "proven")
+    for name in ("push_off", "step_length"):
+        cp = os.path.join(D, "certificates", "no_slow_walking_%s.json" % name)
+        if not os.path.exists(cp):
+            continue
+        j = json.load(open(cp))
+        b = j["inputs"]["box"]
+        E["iv.min.%s.lo" % name], E["iv.min.%s.hi" % name] = (h2f(x) for x in b["enclosure"])
+        E["iv.min.%s.witness" % name] = float(j.get("witness", {}).get("value", "nan"))
+        ok = j.get("verdict") == "proven" and all(r["checks"]["no_slow_walking"] == "proven" for r in j["results"]) and \
+            j.get("witness", {}).get("status") == "verified"
+        E["iv.min.%s.proven" % name] = ok
     return E
 
 

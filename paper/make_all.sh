@@ -345,6 +345,23 @@ if [ $QUICK -eq 1 ]; then NOISE=(--walkers 200 --steps 200 --sweep sigma-phi 0:0
   NOISE=(--walkers 4000 --steps 500 --sweep sigma-phi 0:0.12:13); fi
 run exp noise_sigma_phi "$BIN/fog" noise "${NOISE[@]}" --seed 1 --checkpoint none -q -o "$OUT/noise_walkers.csv" \
   --survival "$OUT/noise_survival.csv" --summary "$OUT/noise_summary.csv"
+# ------------------------------------------------------------------ interventions (cadence, step length, sway, push-off)
+# fog interventions: the proven safe band, basin boundary and no-slow-walking per value; the basin
+# theorem at the defaults and the smallest changes that provably remove every low-speed orbit
+# (prove-interventions: push-off past the fold near tau_r = 46.03 over a box, with the slow-walking
+# witness at 46; step length theta_reset = -0.0545 with the witness at -0.0552).
+if [ $QUICK -eq 1 ]; then IV_N=6; IV_SW=21; IV_CENSUS=50; IV_PO=(--box-hi 46.105 --pieces 1); else
+  IV_N=21; IV_SW=101; IV_CENSUS=200; IV_PO=(--box-hi 46.2 --pieces 20); fi
+for iv in cadence step-length push-off; do
+  run exp "interventions_$iv" "$BIN/fog" interventions --intervention "$iv" --steps $IV_N --census $IV_CENSUS --checkpoint none -q \
+    -o "$OUT/interventions_$iv.csv"
+done
+run exp interventions_sway "$BIN/fog" interventions --intervention sway --steps $IV_SW --checkpoint none -q -o "$OUT/interventions_sway.csv"
+proof prove_basin_boundary prove-interventions --certificate "$C/basin_boundary.json"
+proof prove_no_slow_walking_push_off prove-interventions --intervention push-off --box-lo 46.1 "${IV_PO[@]}" --witness 46 \
+  --certificate "$C/no_slow_walking_push_off.json"
+proof prove_no_slow_walking_step_length prove-interventions --intervention step-length --box-lo -0.0545 --box-hi -0.0545 \
+  --witness -0.0552 --certificate "$C/no_slow_walking_step_length.json"
 
 # ------------------------------------------------------------------ figures (PNG + PDF)
 FG="$OUT/figures"
@@ -371,6 +388,8 @@ plot plot_noise plot_noise.py "$OUT/noise_survival.csv" "$OUT/noise_summary.csv"
 plot plot_fig14 plot_fig14.py "$OUT/fig14_period3.csv" "$FG/fig14_period3.png"
 plot plot_variability plot_variability.py --phi "$OUT/variability_phi.csv" --zoom "$OUT/variability_cascade.csv" --tau "$OUT/variability_tau.csv" --png "$FG/variability.png"
 plot plot_predictability plot_predictability.py "$OUT/predictability_summary.csv" "$FG/predictability.png"
+plot plot_interventions plot_interventions.py "$OUT/interventions_cadence.csv" "$OUT/interventions_step-length.csv" \
+  "$OUT/interventions_push-off.csv" "$OUT/interventions_sway.csv" "$FG/interventions.png"
 plot plot_shrinking plot_shrinking.py "$OUT/shrinking_ip.csv" "$OUT/shrinking_biped.csv" "$FG/shrinking.png"
 for what in lyapunov entropy certified sensitivity; do
   plot "plot_$what" plot_extra.py "$what" --dir "$OUT"

@@ -458,6 +458,95 @@ def noise_section(D, N, w, fig):
       % (axis, P["steps"], N("noise.sigma_half", half, "%.4g")))
 
 
+def interventions_section(D, N, w, fig):
+    """Section "Interventions" from fog interventions' CSVs and prove-interventions' certificates
+    (make_all.sh interventions_* and prove_basin_boundary / prove_no_slow_walking_*)."""
+    w("\n## Interventions as maps a clinician can read (cadence, step length, swaying, push-off)\n")
+    cert = os.path.join(D, "certificates", "basin_boundary.json")
+    fig("figures/interventions.png", "Interventions", "`fog interventions`: the proven safe-walking band J (shaded; every speed in it walks forever, f(J) inside J, "
+        "no freeze) and the proven basin boundary |w*| (red: a repelling fixed point, Krawczyk with f' > 1 on a neighbourhood) against the "
+        "intervention; stars: \"no slow walking\" proven (every speed slower than w*, or past the fold every speed outside J's basin, freezes). "
+        "Bottom right: the proven fate of each initial speed at the defaults (swaying).")
+    w("- **Paper:** \"a higher initial value of omega_n (e.g. omega_n > 0.45 rad/s for tau_l ~ 3 N m) ... gets attracted toward the periodic orbit of "
+      "higher absolute value of angular velocity. This explains how swaying back and forth helps\"; \"coming out of freeze could be the result of an "
+      "increase of tau_r\"; cues may help \"by reducing step lengths\"; \"there is likely an optimum step length for every subject\" (Discussion).\n")
+    if os.path.exists(cert):
+        j = load_json(cert)
+        r = j["results"][0]
+        if j.get("verdict") == "proven":
+            lo, hi = (hexf(x) for x in r["boundary"]["enclosure"][0])
+            m = [hexf(x) for x in r["boundary"]["multiplier"]]
+            J = [hexf(x) for x in r["band"]["J"][0]]
+            fl_, fh = (hexf(x) for x in r["fast_orbit"]["enclosure"][0])
+            w("- **Swaying (proven, `prove-interventions`, certificate `basin_boundary.json`):** at the defaults the basin boundary is the repelling fixed "
+              "point w* in [%s, %s] rad/s (|w*| = %s rad/s; f'(w*) in [%s, %s]). Every initial speed from %s rad/s up to w* (faster) enters the safe band "
+              "J = [%s, %s] rad/s of the fast walking fixed point (in [%s, %s]) without freezing; every speed slower than w* (up to %s rad/s) freezes or "
+              "walks slowly forever and never reaches J. The paper's threshold 0.45 rad/s (quoted for tau_l ~ 3 N m) is, at the defaults (tau_l = 5 N m), "
+              "|w*| = %s rad/s.\n"
+              % (N("iv.boundary_lo", lo, "%.15g"), N("iv.boundary_hi", hi, "%.15g"), N("iv.boundary_abs", -hi, "%.6f"), N("iv.boundary_mult_lo", m[0], "%.6f"),
+                 N("iv.boundary_mult_hi", m[1], "%.6f"), j["inputs"]["w_lo"], N("iv.band_lo", J[0], "%.6f"), N("iv.band_hi", J[1], "%.6f"),
+                 N("iv.fast_lo", fl_, "%.12g"), N("iv.fast_hi", fh, "%.12g"), j["inputs"]["w_hi"], N("iv.boundary_abs2", -hi, "%.4f")))
+        else:
+            w("- **Swaying:** the basin-boundary proof did NOT succeed in this run (verdict %s).\n" % j.get("verdict"))
+    else:
+        w("- **Swaying:** `prove-interventions` not available in this run.\n")
+    stats = {}
+    w("\n| intervention | values | safe band width min .. max (rad/s) | |w*| min .. max (rad/s) | rows with no slow walking proven |\n|---|---|---|---|---|\n")
+    for iv in ("cadence", "step-length", "push-off"):
+        path = os.path.join(D, "interventions_%s.csv" % iv)
+        if not os.path.exists(path):
+            w("| %s | not produced | | | |\n" % iv)
+            continue
+        P, rows = read_csv(path)
+        col = P["parameter"]
+        widths = [float(r["band_width"]) for r in rows if r["band_status"] == "proven"]
+        bd = [-float(r["boundary_hi"]) for r in rows if r["boundary_status"] == "proven"]
+        nsw = [r[col] for r in rows if r["no_slow_walking"] == "proven"]
+        k = "iv.%s" % iv.replace("-", "_")
+        stats[iv] = (len(nsw), [(abs(float(r[col])), -float(r["boundary_hi"])) for r in rows if r["boundary_status"] == "proven"])
+        w("| %s (%s) | %s from %s to %s | %s .. %s | %s .. %s | %s: %s |\n"
+          % (iv, col, N(k + ".n", len(rows)), P["from"], P["to"], N(k + ".width_min", min(widths) if widths else None, "%.4f"),
+             N(k + ".width_max", max(widths) if widths else None, "%.4f"), N(k + ".bd_min", min(bd) if bd else None, "%.4f"),
+             N(k + ".bd_max", max(bd) if bd else None, "%.4f"), N(k + ".nsw", len(nsw)), ", ".join(nsw) if nsw else "none"))
+    w("\n")
+    for name, label in (("push_off", "push-off training (tau_r)"), ("step_length", "step length (theta_reset)")):
+        cp = os.path.join(D, "certificates", "no_slow_walking_%s.json" % name)
+        if not os.path.exists(cp):
+            w("- **Smallest change, %s:** not run.\n" % label)
+            continue
+        j = load_json(cp)
+        b = j["inputs"]["box"]
+        lo, hi = (hexf(x) for x in b["enclosure"])
+        wit = j.get("witness", {})
+        ok = j.get("verdict") == "proven"
+        where = ("at %s = %s exactly (one value: a box in theta_reset is evaluated without a mean-value form and is too wide to prove)"
+                 % (j["inputs"]["parameter"], b["text"][0]) if b.get("exact_value") else
+                 "for every %s in [%s, %s] (%s sub-boxes, each proven)" % (j["inputs"]["parameter"], "%.10g" % lo, "%.10g" % hi, b["pieces"]))
+        N("iv.min.%s.lo" % name, lo)
+        N("iv.min.%s.hi" % name, hi)
+        w("- **Smallest change, %s (%s):** every speed slower than the basin boundary freezes, or past the fold every speed freezes or enters the "
+          "safe band (no slow walking), %s; at %s = %s a low-speed %s period-%s orbit is proven (slow walking still exists), so the threshold lies "
+          "between. Certificate `no_slow_walking_%s.json` (all claims proven: %s).\n"
+          % (label, "proven" if ok else "NOT proven", where, j["inputs"]["parameter"], N("iv.min.%s.witness" % name, float(wit.get("value", "nan")), "%.6g"),
+             wit.get("stability", "?"), wit.get("period", "?"), name, N("iv.min.%s.proven" % name, ok)))
+    w("- **Reading:** the band is a trapping interval proven by interval arithmetic at each row's exact decimal parameter; its width is how far the "
+      "walking speed can be knocked off the fast orbit and still return without a freeze. ")
+    def rising(pairs):
+        pairs = sorted(pairs)
+        return len(pairs) > 1 and all(b[1] > a[1] for a, b in zip(pairs, pairs[1:]))
+    if "step-length" in stats:
+        w("On the step-length grid the proven |w*| %s with |theta_reset| (%s); rows with no slow walking proven: %d. "
+          % ("rises" if rising(stats["step-length"][1]) else "does not rise monotonically", "shorter steps need less speed to reach fast walking"
+             if rising(stats["step-length"][1]) else "no monotone trend", stats["step-length"][0]))
+    if "cadence" in stats:
+        w("On the cadence grid (f1 = f2) |w*| %s with the frequency and %s. "
+          % ("rises" if rising(stats["cadence"][1]) else "does not rise monotonically",
+             "no value of the grid is proven to remove slow walking (cueing the cadence alone does not, on this grid)" if stats["cadence"][0] == 0
+             else "%d values remove slow walking" % stats["cadence"][0]))
+    w("The paper's \"optimum step length\" is not a statement of the map alone (the paper ties it to fatigue). Exploration columns (explore_*) are "
+      "double-precision censuses, not proofs.\n")
+
+
 # ------------------------------------------------------------------ report
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -1126,6 +1215,7 @@ def main():
         "the paper's 18-20 s band shaded.")
 
     noise_section(D, N, w, fig)
+    interventions_section(D, N, w, fig)
 
     # ---------------------------------------------------------- limitations
     w("\n## What is not reproduced, and why\n")
