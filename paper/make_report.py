@@ -541,7 +541,7 @@ def interventions_section(D, N, w, fig):
     if "cadence" in stats:
         w("On the cadence grid (f1 = f2) |w*| %s with the frequency and %s. "
           % ("rises" if rising(stats["cadence"][1]) else "does not rise monotonically",
-             "no value of the grid is proven to remove slow walking (cueing the cadence alone does not, on this grid)" if stats["cadence"][0] == 0
+             "no value of the grid is proven to remove slow walking (the proofs do not show that cueing the cadence alone removes it)" if stats["cadence"][0] == 0
              else "%d values remove slow walking" % stats["cadence"][0]))
     w("The paper's \"optimum step length\" is not a statement of the map alone (the paper ties it to fatigue). Exploration columns (explore_*) are "
       "double-precision censuses, not proofs.\n")

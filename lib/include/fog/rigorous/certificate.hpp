@@ -3,7 +3,7 @@
 //
 // Schema version 2. Every certificate is one JSON object with
 //   schema_version  2
-//   kind            "step" | "periodic_orbit" | "covering" | "cascade" | "regions" | "cantor"
+//   kind            "step" | "periodic_orbit" | "covering" | "cascade" | "regions" | "cantor" | "basin_boundary"
 //   tool, git_hash, compiler, arithmetic, precision_bits, created_utc   (certificate_header)
 //   inputs          {"params": every IP parameter as its exact text (params_to_json), and the
 //                    kind's own inputs (parameter boxes, guesses, w box...)}; numbers that are
@@ -22,6 +22,10 @@
 //   "cantor":         pieces [[lo, hi, status, round, F_lo, F_hi, D_lo, D_hi]], claims {components,
 //                     expansion_n, expansion_lambda, dimension, kappa, log_entropy, ...} (prove-cantor;
 //                     fog/rigorous/cantor.hpp)
+//   "basin_boundary": results [basin_boundary_json per parameter box: fast_orbit, band, boundary,
+//                     expansion {U, f, df_dw}, fast_fate, slow_fate, no_slow_walking, checks], witness
+//                     (prove-interventions; fog/rigorous/interventions.hpp). Not yet re-checked by
+//                     check-certificate / fog-check.
 // Re-verification: fog-check (independent implementation) and check-certificate (same-code re-run
 // in MPFI) dispatch on `kind`.
 #pragma once
