@@ -90,22 +90,10 @@ bool dstep(const IPConstants<double>& c, double w, double& f, double* df = nullp
   return std::isfinite(f);
 }
 
-// P with every boxed component at its box centre (guesses only).
-IPParams centre_params(const IPParams& P, const ParamBox& b) {
-  IPParams q = P;
-  auto put = [](Value& v, const std::optional<ParamBounds>& x) {
-    if (x) v = Value::from_double(0.5 * x->lo + 0.5 * x->hi);
-  };
-  put(q.g, b.g);
-  put(q.l, b.l);
-  put(q.m, b.m);
-  put(q.theta_reset, b.theta_reset);
-  put(q.f1, b.f1);
-  put(q.f2, b.f2);
-  put(q.tau_l, b.tau_l);
-  put(q.tau_r, b.tau_r);
-  put(q.phi, b.phi);
-  return q;
+// Double constants at the centre of the box (guesses only): the boxed raw parameters' midpoints.
+IPConstants<double> centre_constants(const IPParams& P, const ParamBox& b) {
+  const IPRaw<IntervalD> raw = boxed_raw<IntervalD>(P, b);
+  return ip_constants<double>(map_raw(raw, [](const IntervalD& x) { return 0.5 * x.lower() + 0.5 * x.upper(); }));
 }
 
 // [lo, hi] cut into n pieces with exact shared end points.
@@ -218,7 +206,7 @@ BasinBoundary prove_basin_boundary(const IPParams& P, const ParamBox& box, const
   if (!inv.empty()) return done(ProofStatus::not_verified, "parameter box: " + inv);
   try {
     // candidates at the box centre (untrusted)
-    const IPConstants<double> cd = ip_constants<double>(centre_params(P, box));
+    const IPConstants<double> cd = centre_constants(P, box);
     const std::vector<FixedPointGuess> fps = scan_fixed_points(cd, opt.w_lo, opt.w_hi, opt.scan_cells);
     int ifast = -1;
     for (int i = 0; i < static_cast<int>(fps.size()); ++i)
@@ -460,15 +448,11 @@ nlohmann::json basin_boundary_json(const BasinBoundary& r, const ParamBox& box) 
   };
   auto pr = [](bool b) { return b ? "proven" : "not_proven"; };
   json jb = json::object();
-  auto put = [&](const char* name, const std::optional<ParamBounds>& b) {
-    if (b) jb[name] = box_to_json(b->lo, b->hi);
-  };
-  put("theta_reset", box.theta_reset);
-  put("f1", box.f1);
-  put("f2", box.f2);
-  put("tau_l", box.tau_l);
-  put("tau_r", box.tau_r);
-  put("phi", box.phi);
+  const std::pair<const char*, const std::optional<ParamBounds>*> comps[] = {
+      {"g", &box.g},   {"l", &box.l},   {"m", &box.m},         {"theta_reset", &box.theta_reset}, {"f1", &box.f1},
+      {"f2", &box.f2}, {"tau_l", &box.tau_l}, {"tau_r", &box.tau_r}, {"phi", &box.phi}};
+  for (const auto& [name, b] : comps)
+    if (*b) jb[name] = box_to_json((*b)->lo, (*b)->hi);
   json j = {{"param_box", jb}, {"w_range", box_to_json(r.w_lo, r.w_hi)}, {"status", to_string(r.status)},
             {"reason", r.reason}, {"step_calls", r.step_calls}, {"seconds", fmt_double(r.seconds)}};
   if (r.fast_proven)
