@@ -6,6 +6,8 @@
 //   BM_SpectralBoundGolden     exact spectral bound of [[0,1],[1,1]]
 //   BM_ProveCantor4096         prove_cantor at tau_l = 5.45 on the committed candidate window,
 //                              4096 pieces (counter verified_steps; the fogcheck_cantor test size)
+//   BM_ProveBasinBoundary      the basin-boundary theorem at the defaults (interventions.hpp: fast
+//                              orbit, safe band, w*, expansion, fast and slow sides; counter steps)
 //   BM_TaylorFlowToT           general-purpose comparison: a simple interval Taylor integrator
 //                              (order 12, fixed step, a-priori enclosure by Picard inflation) of
 //                              theta' = omega, omega' = k^2 theta + Gamma(t) from the same initial
@@ -25,6 +27,7 @@
 
 #include "fog/rigorous/cantor.hpp"
 #include "fog/rigorous/covering.hpp"
+#include "fog/rigorous/interventions.hpp"
 #include "fog/rigorous/krawczyk.hpp"
 #include "fog/rigorous/nonlinear_step.hpp"
 
@@ -104,6 +107,20 @@ void BM_ProveCantor4096(benchmark::State& st) {
   st.counters["verified_steps"] = static_cast<double>(calls);
 }
 BENCHMARK(BM_ProveCantor4096)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_ProveBasinBoundary(benchmark::State& st) {
+  BasinOptions o;
+  o.slow_freeze = false;
+  long calls = 0;
+  for (auto _ : st) {
+    BasinBoundary r = prove_basin_boundary(IPParams{}, ParamBox{}, o);
+    if (r.status != ProofStatus::verified) st.SkipWithError("basin boundary not proven");
+    calls = r.step_calls;
+    benchmark::DoNotOptimize(r);
+  }
+  st.counters["steps"] = static_cast<double>(calls);
+}
+BENCHMARK(BM_ProveBasinBoundary)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // ---------------------------------------------------------------- interval Taylor integrator
 
