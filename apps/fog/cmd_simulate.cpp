@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "fog/cli_flags.hpp"
 #include "fog/simulate.hpp"
 
 namespace fog::cli {
@@ -57,6 +58,7 @@ int run(SimOpts& oo) {
         validate(o->so);
         if (biped && o->method == "closed-form")
           throw ParamError("method", "integrator for --model biped (closed-form is IP only)", o->method);
+        o->so.stance = o->p.stance;  // --stance-model: the biped's stance leg, or the IP itself
         SimResult r;
         ParamList pl = biped ? param_list(o->p) : param_list(o->p.ip);
         std::vector<std::string> cols;
@@ -71,12 +73,12 @@ int run(SimOpts& oo) {
         } else {
           r = o->method == "closed-form" ? simulate_ip_closed_form(o->p.ip, o->theta0, o->omega0, o->so)
                                          : simulate_ip(o->p.ip, o->theta0, o->omega0, o->so);
+          if (o->so.stance != StepModel::small_angle) pl.push_back({"stance_model", to_string(o->so.stance)});
           pl.push_back({"theta0", fmt_double(o->theta0)});
           pl.push_back({"omega0", fmt_double(o->omega0)});
           cols = {"theta", "omega"};
         }
         pl.push_back({"method", o->method});
-        if (o->so.stance != StepModel::small_angle) pl.push_back({"stance_model", to_string(o->so.stance)});
         pl.push_back({"reset_factor", to_string(o->so.reset_factor)});
         pl.push_back({"t_end", fmt_double(o->so.t_end)});
         pl.push_back({"dt", fmt_double(o->so.sample_dt)});
@@ -92,9 +94,7 @@ int run(SimOpts& oo) {
 
         std::ostringstream out;
         if (o->json) {
-          out << "{\"model\": \"" << o->model << "\", \"method\": \"" << o->method << "\", ";
-          if (o->so.stance != StepModel::small_angle) out << "\"stance_model\": \"" << to_string(o->so.stance) << "\", ";
-          out << "\"end\": \"" << to_string(r.end)
+          out << "{\"model\": \"" << o->model << "\", \"method\": \"" << o->method << "\", \"end\": \"" << to_string(r.end)
               << "\", \"walking_time\": " << json_number(r.walking_time) << ", \"heel_strikes\": " << r.heel_strikes()
               << ", \"t_final\": " << json_number(r.t_final) << ", \"x_final\": " << join_json(r.x_final)
               << ", \"rigorous\": false, \"columns\": [\"t\"";
@@ -138,6 +138,7 @@ Registrar simulate_reg(
           ->capture_default_str()
           ->check(CLI::IsMember({"ip", "biped"}));
       add_biped_params(sub, o->p);
+      flags::add_stance_model_flag(sub, o->p.stance);
       add_finite(sub, "--theta0", o->theta0, "IP initial angle theta(0), rad");
       add_finite(sub, "--omega0", o->omega0, "IP initial angular velocity omega(0), rad/s");
       add_finite(sub, "--theta1-0", o->theta1_0, "biped initial stance angle theta1(0), rad");
@@ -148,12 +149,6 @@ Registrar simulate_reg(
       add_finite(sub, "--rtol", o->so.rtol, "integrator relative tolerance, [1e-15, 1e-2]");
       add_finite(sub, "--atol", o->so.atol, "integrator absolute tolerance, [1e-18, 1e-2]");
       sub.add_option("--max-events", o->so.max_events, "stop after this many heel strikes, >= 1")->capture_default_str();
-      sub.add_option_function<std::string>(
-             "--stance-model", [o](const std::string& v) { o->so.stance = parse_step_model(v); },
-             "IP stance equation: ip (small angles, Eq. 11) or ip-nonlinear (sin theta, Eq. 10; integrator method only). "
-             "(--model chooses the system, ip or biped)")
-          ->default_str("ip")
-          ->check(CLI::IsMember({"ip", "ip-nonlinear"}));
       sub.add_option("--method", o->method, "integrator (odeint dopri5 + event location) or closed-form (IP only)")
           ->capture_default_str()
           ->check(CLI::IsMember({"integrator", "closed-form"}));

@@ -36,7 +36,6 @@
 
 #include "fog/biped.hpp"
 #include "fog/params.hpp"
-#include "fog/step_model.hpp"
 
 namespace fog {
 
@@ -66,8 +65,8 @@ struct SimOptions {
   bool store_samples = true;     ///< false: only events and the final state are stored
   double closed_form_cell = 0.01;  ///< cell width of the closed-form event search, s
   ResetFactor reset_factor = ResetFactor::hip_angle;  ///< [reading] see ResetFactor
-  /// The IP's stance equation: small_angle (Eq. 11, (g/l) theta) or nonlinear (Eq. 10,
-  /// (g/l) sin theta; integrator method only, the closed form is the small-angle flow's).
+  /// Stance equation of simulate_ip: small_angle (Eq. 11) or nonlinear ((g/l) sin(theta), Eq. 10;
+  /// integrator method only). The biped's is BipedParams::stance.
   StepModel stance = StepModel::small_angle;
 };
 
