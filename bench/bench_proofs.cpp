@@ -6,6 +6,8 @@
 //   BM_SpectralBoundGolden     exact spectral bound of [[0,1],[1,1]]
 //   BM_ProveCantor4096         prove_cantor at tau_l = 5.45 on the committed candidate window,
 //                              4096 pieces (counter verified_steps; the fogcheck_cantor test size)
+//   BM_ProveBasinBoundary      the basin-boundary theorem at the defaults (interventions.hpp: fast
+//                              orbit, safe band, w*, expansion, fast and slow sides; counter steps)
 //   BM_TaylorFlowToT           general-purpose comparison: a simple interval Taylor integrator
 //                              (order 12, fixed step, a-priori enclosure by Picard inflation) of
 //                              theta' = omega, omega' = k^2 theta + Gamma(t) from the same initial
@@ -15,6 +17,10 @@
 //   BM_NonlinearStepBox        the same for a w box of width 1e-10 (direct image + mean-value form)
 //   BM_IntegratorLinearField   the integrator on the small-angle field (same work as the closed form)
 //   BM_ProvePeriod3Nonlinear   the whole period-3 proof of the NONLINEAR map (same engine, given guess)
+//   BM_NonlinearJetPoint       the NONLINEAR cascade jet at a point (w, phi): T, f, f_w, f_phi, f',
+//                              f'_w, f'_phi (phase-augmented field, nonlinear_step_jet)
+//   BM_ProvePhi1Nonlinear      the whole proof of phi_1 (period-doubling point of the fixed point,
+//                              transversality) of the NONLINEAR map (same engine as prove-cascade)
 // Ratios vs the baseline are printed by main() after the run (same process, same machine).
 #include <benchmark/benchmark.h>
 
@@ -25,6 +31,7 @@
 
 #include "fog/rigorous/cantor.hpp"
 #include "fog/rigorous/covering.hpp"
+#include "fog/rigorous/interventions.hpp"
 #include "fog/rigorous/krawczyk.hpp"
 #include "fog/rigorous/nonlinear_step.hpp"
 
@@ -104,6 +111,20 @@ void BM_ProveCantor4096(benchmark::State& st) {
   st.counters["verified_steps"] = static_cast<double>(calls);
 }
 BENCHMARK(BM_ProveCantor4096)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_ProveBasinBoundary(benchmark::State& st) {
+  BasinOptions o;
+  o.slow_freeze = false;
+  long calls = 0;
+  for (auto _ : st) {
+    BasinBoundary r = prove_basin_boundary(IPParams{}, ParamBox{}, o);
+    if (r.status != ProofStatus::verified) st.SkipWithError("basin boundary not proven");
+    calls = r.step_calls;
+    benchmark::DoNotOptimize(r);
+  }
+  st.counters["steps"] = static_cast<double>(calls);
+}
+BENCHMARK(BM_ProveBasinBoundary)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // ---------------------------------------------------------------- interval Taylor integrator
 
@@ -246,6 +267,35 @@ void BM_ProvePeriod3Nonlinear(benchmark::State& st) {
   st.counters["verified_steps"] = static_cast<double>(calls);
 }
 BENCHMARK(BM_ProvePeriod3Nonlinear)->Unit(benchmark::kMillisecond);
+
+void BM_NonlinearJetPoint(benchmark::State& st) {
+  IPRaw<IntervalD> raw = ip_raw<IntervalD>(IPParams{});
+  raw.phi = IntervalD(-0.8205115369306186);
+  const IPConstants<IntervalD> c = ip_constants(raw);
+  const IntervalD w(-0.41085858102515405);
+  NonlinearJet<IntervalD> r;
+  for (auto _ : st) benchmark::DoNotOptimize(r = nonlinear_step_jet(c, w));
+  if (r.step.status != VStatus::verified) st.SkipWithError("nonlinear jet not verified");
+  st.counters["steps"] = r.step.cells;
+  st.counters["width_dphi"] = V::width(r.jet.dphi);
+}
+BENCHMARK(BM_NonlinearJetPoint)->Unit(benchmark::kMicrosecond);
+
+void BM_ProvePhi1Nonlinear(benchmark::State& st) {
+  const IPParams P{};
+  const std::vector<IntervalD> x = {IntervalD(-0.41085858102515405)};  // prove-cascade --model ip-nonlinear
+  OrbitOptions o;
+  o.step.model = StepModel::nonlinear;
+  long calls = 0;
+  for (auto _ : st) {
+    auto r = prove_period_doubling<IntervalD>(P, x, IntervalD(-0.8205115369306186), o);
+    if (r.status != ProofStatus::verified || !r.transversal) st.SkipWithError("nonlinear phi_1 proof failed");
+    calls = r.step_calls;
+    benchmark::DoNotOptimize(r);
+  }
+  st.counters["jets"] = static_cast<double>(calls);
+}
+BENCHMARK(BM_ProvePhi1Nonlinear)->Unit(benchmark::kMillisecond);
 
 /// Collects real times per benchmark to print ratios against the baseline.
 class RatioReporter : public benchmark::ConsoleReporter {

@@ -606,6 +606,53 @@ def expected(D):
     clinical_expected(D, E)
     E.update(noise_expected(D))
     E.update(nonlinear_expected(D))
+    E.update(interventions_expected(D))
+    return E
+
+
+def interventions_expected(D):
+    """iv.* numbers: band widths recomputed as band_hi - band_lo from the CSV rows (not the
+    band_width column), |w*| from boundary_hi, the no-slow-walking rows counted from the status
+    columns; the boundary, band and minimal changes read again from the certificates' hex fields."""
+    E = {}
+    cp = os.path.join(D, "certificates", "basin_boundary.json")
+    if os.path.exists(cp):
+        j = json.load(open(cp))
+        if j.get("verdict") == "proven":
+            r = j["results"][0]
+            lo, hi = (h2f(x) for x in r["boundary"]["enclosure"][0])
+            assert lo <= hi
+            E["iv.boundary_lo"], E["iv.boundary_hi"] = lo, hi
+            E["iv.boundary_abs"] = E["iv.boundary_abs2"] = -hi
+            E["iv.boundary_mult_lo"], E["iv.boundary_mult_hi"] = (h2f(x) for x in r["boundary"]["multiplier"])
+            E["iv.band_lo"], E["iv.band_hi"] = (h2f(x) for x in r["band"]["J"][0])
+            E["iv.fast_lo"], E["iv.fast_hi"] = (h2f(x) for x in r["fast_orbit"]["enclosure"][0])
+    for iv in ("cadence", "step-length", "push-off"):
+        path = os.path.join(D, "interventions_%s.csv" % iv)
+        if not os.path.exists(path):
+            continue
+        h, c = cols(path)
+        k = "iv.%s" % iv.replace("-", "_")
+        n = len(c["index"])
+        E[k + ".n"] = n
+        wd = [h2f(c["band_hi"][i]) - h2f(c["band_lo"][i]) for i in range(n) if c["band_status"][i] == "proven"]
+        bd = [-h2f(c["boundary_hi"][i]) for i in range(n) if c["boundary_status"][i] == "proven"]
+        E[k + ".width_min"] = min(wd) if wd else None
+        E[k + ".width_max"] = max(wd) if wd else None
+        E[k + ".bd_min"] = min(bd) if bd else None
+        E[k + ".bd_max"] = max(bd) if bd else None
+        E[k + ".nsw"] = sum(1 for x in c["no_slow_walking"] if x == "proven")
+    for name in ("push_off", "step_length"):
+        cp = os.path.join(D, "certificates", "no_slow_walking_%s.json" % name)
+        if not os.path.exists(cp):
+            continue
+        j = json.load(open(cp))
+        b = j["inputs"]["box"]
+        E["iv.min.%s.lo" % name], E["iv.min.%s.hi" % name] = (h2f(x) for x in b["enclosure"])
+        E["iv.min.%s.witness" % name] = float(j.get("witness", {}).get("value", "nan"))
+        ok = j.get("verdict") == "proven" and all(r["checks"]["no_slow_walking"] == "proven" for r in j["results"]) and \
+            j.get("witness", {}).get("status") == "verified"
+        E["iv.min.%s.proven" % name] = ok
     return E
 
 
@@ -662,16 +709,12 @@ def nonlinear_expected(D):
             if key == "ip":
                 u = np.unique(phi)
                 E["nl.phi_grid"] = float((u[-1] - u[0]) / (u.size - 1))
-        p = os.path.join(d, "fold_crossings_%s.csv" % model)
+        p = os.path.join(d, "fold_events_%s.csv" % model)
         if os.path.exists(p):
             _, c = cols(p)
-            tl, wv, n = fl(c["tau_l"]), fl(c["w"]), np.array(c["n"], dtype=str) == "1"
-            sel = n & (wv >= WLO) & (wv <= WHI)
-            E["nl.%s.fold_tau_l" % key] = float(tl[sel].min()) if sel.any() else None
-            if key == "ip":
-                _, m = cols(os.path.join(d, "fold_maps_%s.csv" % model))
-                u = np.unique(fl(m["tau_l"]))
-                E["nl.fold_step"] = float((u[-1] - u[0]) / (u.size - 1)) if u.size > 1 else None
+            ev, q, x = np.array(c["event"], dtype=str), fl(c["tau_l"]), fl(c["x"])
+            sel = (ev == "fold") & (x >= WLO) & (x <= WHI)
+            E["nl.%s.fold_tau_l" % key] = float(q[sel].min()) if sel.any() else None
     ip, nl = per["ip"], per["nl"]
     if "fb" in ip and "fb" in nl:
         E["nl.diff_fb"] = nl["fb"][0] - ip["fb"][0]
@@ -792,6 +835,8 @@ def text_checks(D, text, E):
     # re-derived freezing value (maps grid, sensitivity, certified boxes, cascade maps)
     fz = [v for k, v in E.items() if isinstance(v, float) and (".freeze_speed" in k or k.startswith("certified.") or k.endswith(".freeze")
                                                                 or k.startswith("sens.spread_freeze") or k == "sens.l07.freeze")]
+    # linear against nonlinear: the proven brackets of both models and their distance (quoted unsigned)
+    fz += [abs(v) for k, v in E.items() if isinstance(v, float) and k.startswith("nl.") and ("fb" in k)]
     for m in re.finditer(r"freezing boundary(?: \|w\|)?[^0-9\n|:;]{0,80}?(\d+\.\d+)", text):
         x = float(m.group(1))
         dig = len(m.group(1).split(".")[1])

@@ -345,27 +345,44 @@ if [ $QUICK -eq 1 ]; then NOISE=(--walkers 200 --steps 200 --sweep sigma-phi 0:0
   NOISE=(--walkers 4000 --steps 500 --sweep sigma-phi 0:0.12:13); fi
 run exp noise_sigma_phi "$BIN/fog" noise "${NOISE[@]}" --seed 1 --checkpoint none -q -o "$OUT/noise_walkers.csv" \
   --survival "$OUT/noise_survival.csv" --summary "$OUT/noise_summary.csv"
+# ------------------------------------------------------------------ interventions (cadence, step length, sway, push-off)
+# fog interventions: the proven safe band, basin boundary and no-slow-walking per value; the basin
+# theorem at the defaults and the smallest changes that provably remove every low-speed orbit
+# (prove-interventions: push-off past the fold near tau_r = 46.03 over a box, with the slow-walking
+# witness at 46; step length theta_reset = -0.0545 with the witness at -0.0552).
+if [ $QUICK -eq 1 ]; then IV_N=6; IV_SW=21; IV_CENSUS=50; IV_PO=(--box-hi 46.105 --pieces 1); else
+  IV_N=21; IV_SW=101; IV_CENSUS=200; IV_PO=(--box-hi 46.2 --pieces 20); fi
+for iv in cadence step-length push-off; do
+  run exp "interventions_$iv" "$BIN/fog" interventions --intervention "$iv" --steps $IV_N --census $IV_CENSUS --checkpoint none -q \
+    -o "$OUT/interventions_$iv.csv"
+done
+run exp interventions_sway "$BIN/fog" interventions --intervention sway --steps $IV_SW --checkpoint none -q -o "$OUT/interventions_sway.csv"
+proof prove_basin_boundary prove-interventions --certificate "$C/basin_boundary.json"
+proof prove_no_slow_walking_push_off prove-interventions --intervention push-off --box-lo 46.1 "${IV_PO[@]}" --witness 46 \
+  --certificate "$C/no_slow_walking_push_off.json"
+proof prove_no_slow_walking_step_length prove-interventions --intervention step-length --box-lo -0.0545 --box-hi -0.0545 \
+  --witness -0.0552 --certificate "$C/no_slow_walking_step_length.json"
 
 # ------------------------------------------------------------------ linear against nonlinear
 # The small-angle stance equation (Eq. 11, closed form, `--model ip`) against Eq. (10) with
 # sin(theta) (`--model ip-nonlinear`, Taylor integration; validated Taylor integration in the
 # proofs): the same programs with the same flags, once per model. Read by the report's section
 # "Linear against nonlinear" and plot_linear_nonlinear.py.
-if [ $QUICK -eq 1 ]; then NL14=13; NL_FOLD=$(seq -s, 3.0 0.05 4.5); NL_LEVELS=2; else
-  NL14=41; NL_FOLD=$(seq -s, 3.0 0.005 4.5); NL_LEVELS=5; fi
+# (quick: about 30 s for both models on the shared 2-core machine; full: about 4 min)
+if [ $QUICK -eq 1 ]; then NL9=200; NL14=9; NL_LEVELS=2; else NL9=$F9_STEPS; NL14=31; NL_LEVELS=5; fi
 NL="$OUT/nonlinear"
 rm -rf "$NL"
 mkdir -p "$NL"
 for model in ip ip-nonlinear; do
-  run exp "nl_bifurcation_$model" "$BIN/fog" bifurcation --model $model --steps $F9_STEPS --checkpoint none -q \
+  run exp "nl_bifurcation_$model" "$BIN/fog" bifurcation --model $model --steps $NL9 --checkpoint none -q \
     -o "$NL/bifurcation_$model.csv"
   run exp "nl_period3_$model" "$BIN/fog" period3-region --model $model --tl-steps $NL14 --tr-steps $NL14 --w-steps 500 \
     --checkpoint none -q -o "$NL/period3_$model.csv"
   run exp "nl_maps_$model" "$BIN/fog" maps --model $model --max-n 1 --w-from -0.7 --w-to -0.1 --w-steps $F10_W \
     -o "$NL/maps_$model.csv" --crossings "$NL/crossings_$model.csv"
-  # the Fig. 10 fold: the smallest tau_l of the grid with a fixed point in the low-speed window
-  run exp "nl_fold_$model" "$BIN/fog" maps --model $model --phi -1.57 --family tau_l --values "$NL_FOLD" --max-n 1 \
-    --w-from -0.6 --w-to -0.3 --w-steps 601 -o "$NL/fold_maps_$model.csv" --crossings "$NL/fold_crossings_$model.csv"
+  # the Fig. 10 fold: continuation of f(x) = x in tau_l at phi = -1.57 (fog fixed-points, as Fig. 13A)
+  run exp "nl_fold_$model" "$BIN/fog" fixed-points --model $model -n 1 --q-min 3 --q-max 5 --x-min -0.6 --x-max -0.3 \
+    --seed-q 5 --seed-x 100 -o "$NL/fold_curves_$model.csv" --events "$NL/fold_events_$model.csv"
   proof "nl_period3_proof_$model" prove-periodic-orbit --period 3 --model $model --certificate "$NL/periodic-orbit-p3-$model.json"
   proof "nl_freezing_boundary_$model" prove-step --model $model --freezing-boundary --w -0.42 --w-hi -0.36 \
     --boundary-tol 1e-10 --certificate "$NL/freezing-boundary-$model.json"
@@ -403,6 +420,8 @@ plot plot_fig14 plot_fig14.py "$OUT/fig14_period3.csv" "$FG/fig14_period3.png"
 plot plot_linear_nonlinear plot_linear_nonlinear.py --dir "$NL" --out "$FG"
 plot plot_variability plot_variability.py --phi "$OUT/variability_phi.csv" --zoom "$OUT/variability_cascade.csv" --tau "$OUT/variability_tau.csv" --png "$FG/variability.png"
 plot plot_predictability plot_predictability.py "$OUT/predictability_summary.csv" "$FG/predictability.png"
+plot plot_interventions plot_interventions.py "$OUT/interventions_cadence.csv" "$OUT/interventions_step-length.csv" \
+  "$OUT/interventions_push-off.csv" "$OUT/interventions_sway.csv" "$FG/interventions.png"
 plot plot_shrinking plot_shrinking.py "$OUT/shrinking_ip.csv" "$OUT/shrinking_biped.csv" "$FG/shrinking.png"
 for what in lyapunov entropy certified sensitivity; do
   plot "plot_$what" plot_extra.py "$what" --dir "$OUT"
