@@ -4,8 +4,10 @@
 //   fog-check CERTIFICATE [CERTIFICATE...] [--precision BITS]
 //
 // Dispatch on the certificate's kind (schema 1 and 2): step (prove-step; schema 1 has no kind
-// but "program": "prove-step"), periodic_orbit, covering, cascade (or "fog.cascade_certificate"),
-// regions (a prove-regions CSV, or a JSON with kind "regions"), cantor (prove-cantor).
+// but "program": "prove-step"), freezing_boundary (prove-step --freezing-boundary), periodic_orbit,
+// covering, cascade (or "fog.cascade_certificate"), regions (a prove-regions CSV, or a JSON with
+// kind "regions"), cantor (prove-cantor). inputs.model = "ip-nonlinear" (Eq. 10) is re-proven for
+// step, freezing_boundary, periodic_orbit, covering and cascade; for the others it is not confirmed.
 // Every stated claim is re-proven or reported as "not confirmed: <check> <box>: <reason>".
 // Exit: 0 every claim of every certificate confirmed; 1 something not confirmed; 2 malformed
 // input (unreadable file, invalid JSON, a missing or malformed field: the message names it).
