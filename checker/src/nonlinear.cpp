@@ -512,25 +512,26 @@ March march(const Consts& c, const NlOptions& o, const Ball& W, const March* mid
   }
 }
 
-}  // namespace
-
-StepBox nl_step_box(const Consts& c, const Ball& W, const NlOptions& o) {
-  StepBox b;
+/// The march over the w ball W: for a ball wider than 2^-30 a second march from the midpoint feeds
+/// the mean-value form (4-D: it needs only theta, omega, T, f); a narrower ball's direct box
+/// enclosure wraps little (and f' over the box, what the orbit checks use, comes from the box march).
+March box_march(const Consts& c, const Ball& W, const NlOptions& o) {
   if (!W.finite()) {
-    b.why = "w is not finite";
-    return b;
+    March r;
+    r.why = "w is not finite";
+    return r;
   }
-  March r;
-  // the mean-value form needs a second march (from the midpoint); for a ball narrower than 2^-30 the
-  // direct box enclosure wraps little (and f' over the box, what the orbit checks use, comes from the
-  // box march alone)
-  if (W.rad_d() > 0x1p-30) {
-    const Ball wm = W.mid();
-    March m = march(c, o, wm, nullptr, wm);
-    r = march(c, o, W, &m, wm);
-  } else {
-    r = march(c, o, W, nullptr, W);
-  }
+  if (!(W.rad_d() > 0x1p-30)) return march(c, o, W, nullptr, W);
+  const Ball wm = W.mid();
+  NlOptions o4 = o;
+  o4.phase = false;
+  const March m = march(c, o4, wm, nullptr, wm);
+  return march(c, o, W, &m, wm);
+}
+
+/// The step's part of a march.
+StepBox step_of(const March& r) {
+  StepBox b;
   b.status = r.status;
   b.why = r.why;
   b.T = r.T;
@@ -541,29 +542,15 @@ StepBox nl_step_box(const Consts& c, const Ball& W, const NlOptions& o) {
   return b;
 }
 
+}  // namespace
+
+StepBox nl_step_box(const Consts& c, const Ball& W, const NlOptions& o) { return step_of(box_march(c, W, o)); }
+
 NlDerivs nl_step_derivs(const Consts& c, const Ball& W, NlOptions o) {
   o.phase = true;
+  const March r = box_march(c, W, o);
   NlDerivs d;
-  if (!W.finite()) {
-    d.why = "w is not finite";
-    return d;
-  }
-  March r;
-  if (W.rad_d() > 0x1p-30) {
-    const Ball wm = W.mid();
-    NlOptions o4 = o;
-    o4.phase = false;  // the midpoint march feeds only the mean-value form of theta, omega, T, f
-    March m = march(c, o4, wm, nullptr, wm);
-    r = march(c, o, W, &m, wm);
-  } else {
-    r = march(c, o, W, nullptr, W);
-  }
-  d.status = r.status;
-  d.why = r.why;
-  d.T = r.T;
-  d.f = r.f;
-  d.df = r.df;
-  d.dT = r.dT;
+  d.step = step_of(r);
   d.Tphi = r.Tphi;
   d.fphi = r.fphi;
   d.fww = r.fww;
@@ -710,8 +697,8 @@ int nl_self_test() {
         StepProof sp = prove_step(c, W);
         NlDerivs d = nl_step_derivs(c, W, lin2);
         const std::string tag = std::string("phase jet, linear field, phi = ") + ph + ", w = " + ws;
-        if (sp.status != StepStatus::step || d.status != StepStatus::step) {
-          report(false, tag + ": not both steps (" + d.why + ")");
+        if (sp.status != StepStatus::step || d.step.status != StepStatus::step) {
+          report(false, tag + ": not both steps (" + d.step.why + ")");
           continue;
         }
         Jet Jw = step_jet(c, W, sp, 3, 0), Jp = step_jet(c, W, sp, 2, 1);
@@ -744,9 +731,9 @@ int nl_self_test() {
       return nl_step_box(make_consts(Q), W + dw);
     };
     StepBox wp = at(h, Ball(0)), wm = at(-h, Ball(0)), pp = at(Ball(0), h), pm = at(Ball(0), -h);
-    if (d.status != StepStatus::step || wp.status != StepStatus::step || wm.status != StepStatus::step ||
+    if (d.step.status != StepStatus::step || wp.status != StepStatus::step || wm.status != StepStatus::step ||
         pp.status != StepStatus::step || pm.status != StepStatus::step) {
-      report(false, "phase jet, sine field: a step not proven (" + d.why + ")");
+      report(false, "phase jet, sine field: a step not proven (" + d.step.why + ")");
     } else {
       const Ball two_h = Ball(2) * h;
       const Ball q[4] = {(pp.T - pm.T) / two_h, (pp.f - pm.f) / two_h, (wp.df - wm.df) / two_h, (pp.df - pm.df) / two_h};

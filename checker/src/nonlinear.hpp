@@ -51,12 +51,11 @@ struct NlOptions {
 };
 
 /// The step with its first and second derivatives in (w, phi), for the extended (flip) Krawczyk
-/// system of the cascade: f, f' = df/dw, T, T' = dT/dw, T_phi, f_phi = df/dphi, f_ww = d2f/dw2,
+/// system of the cascade: the step (f, f' = df/dw, T, T' = dT/dw), T_phi, f_phi = df/dphi, f_ww = d2f/dw2,
 /// f_wphi = d2f/dw dphi, each over the whole w ball W and the phase ball of c.
 struct NlDerivs {
-  StepStatus status = StepStatus::undecided;
-  Ball T, f, df, dT, Tphi, fphi, fww, fwphi;
-  std::string why;
+  StepBox step;  ///< status, why, T, f, f' = df, T' = dT (as nl_step_box)
+  Ball Tphi, fphi, fww, fwphi;
 };
 /// The augmented state: theta_phi' = omega_phi, omega_phi' = k^2 cos(theta) theta_phi + A cos(W1 t + phi);
 /// theta_ww' = omega_ww, omega_ww' = k^2 (cos(theta) theta_ww - sin(theta) theta_w^2);

@@ -61,12 +61,12 @@ bool derivs(const Params& P, const Ball& x, const Ball& phase, bool with_phi, Po
     if (with_phi) {
       // the extended system: the integrator with the phase-augmented state and second derivatives
       NlDerivs n = nl_step_derivs(c, x);
-      if (n.status != StepStatus::step) {
-        why = "step from " + x.str(10) + " not verified (" + to_string(n.status) + ": " + n.why + ")";
+      if (n.step.status != StepStatus::step) {
+        why = "step from " + x.str(10) + " not verified (" + to_string(n.step.status) + ": " + n.step.why + ")";
         return false;
       }
-      d.f = n.f;
-      d.fx = d.fp = n.df;
+      d.f = n.step.f;
+      d.fx = d.fp = n.step.df;
       d.fxx = n.fww;
       d.fphi = n.fphi;
       d.fpphi = n.fwphi;

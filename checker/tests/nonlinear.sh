@@ -29,31 +29,7 @@ for f in np3 nhs; do
   echo "confirmed: $f.json"
 done
 
-n_rej=0
-tamper() {  # name source expected-exit python-code
-  local name=$1 src=$2 want=$3 code=$4
-  python3 - "$src" "$T/t_$name.json" "$code" <<'PY' || fail "tamper script $name"
-import json, sys, math
-src, dst, code = sys.argv[1], sys.argv[2], sys.argv[3]
-def ulp_up(h):   return float.hex(math.nextafter(float.fromhex(h), math.inf))
-def ulp_down(h): return float.hex(math.nextafter(float.fromhex(h), -math.inf))
-def add(h, d):   return float.hex(float.fromhex(h) + d)
-j = json.load(open(src))
-exec(code)
-json.dump(j, open(dst, "w"), indent=1)
-PY
-  "$CHECK" "$T/t_$name.json" > "$T/t_$name.log" 2>&1
-  local rc=$?
-  [ $rc -eq "$want" ] || { cat "$T/t_$name.log"; fail "tampered '$name' not rejected (exit $rc, expected $want)"; }
-  if [ "$want" -eq 1 ]; then
-    grep -q "^not confirmed: " "$T/t_$name.log" || { cat "$T/t_$name.log"; fail "no 'not confirmed:' line for '$name'"; }
-    echo "rejected: $name: $(grep -m1 '^not confirmed: ' "$T/t_$name.log" | cut -c1-160)"
-  else
-    grep -q "inputs.model" "$T/t_$name.log" || { cat "$T/t_$name.log"; fail "'$name': the message does not name inputs.model"; }
-    echo "malformed: $name: $(grep -m1 'error' "$T/t_$name.log" | cut -c1-160)"
-  fi
-  n_rej=$((n_rej + 1))
-}
+. "$(dirname "$0")/tamper_lib.sh"   # tamper NAME SOURCE EXIT CODE [TEXT]
 # the orbit: E_1's lower end moved inward to 2 ulps above the double nearest x_1 (the prover's
 # refined guess): the true orbit point falls outside E_1
 tamper np3_E1_end_inward   "$T/np3.json" 1 'b = j["boxes"]["enclosure"][0]; b[0] = ulp_up(ulp_up(j["inputs"]["guess"][0]))'
@@ -63,7 +39,7 @@ tamper np3_model_ip        "$T/np3.json" 1 'j["inputs"]["model"] = "ip"   # the 
 tamper np3_model_dropped   "$T/np3.json" 1 'del j["inputs"]["model"]       # absent = small-angle model'
 tamper np3_stability       "$T/np3.json" 1 'j["claims"]["stability"] = "repelling"'
 tamper np3_param_tau_r     "$T/np3.json" 1 'j["inputs"]["params"]["tau_r"] = "35.01"'
-tamper np3_model_unknown   "$T/np3.json" 2 'j["inputs"]["model"] = "ip-nonlinar"'
+tamper np3_model_unknown   "$T/np3.json" 2 'j["inputs"]["model"] = "ip-nonlinar"' inputs.model
 tamper nhs_entropy_changed "$T/nhs.json" 1 'j["claims"]["log_entropy_lower"] = add(j["claims"]["log_entropy_lower"], 1e-3)'
 tamper nhs_entropy_ulp     "$T/nhs.json" 1 'j["claims"]["log_entropy_lower"] = ulp_up(ulp_up(j["claims"]["log_entropy_lower"]))'
 tamper nhs_model_ip        "$T/nhs.json" 1 'j["inputs"]["model"] = "ip"'

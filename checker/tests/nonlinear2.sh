@@ -41,29 +41,7 @@ done
 grep -q '"model": "ip-nonlinear"' "$T/nfb.json" || fail "nfb.json is not a nonlinear certificate"
 grep -q "^confirmed: level 2: " "$T/acc_ncas.log" || fail "level 2 of the nonlinear cascade not confirmed"
 
-n_rej=0
-tamper() {  # name source expected-exit python-code
-  local name=$1 src=$2 want=$3 code=$4
-  python3 - "$src" "$T/t_$name.json" "$code" <<'PY' || fail "tamper script $name"
-import json, sys, math
-src, dst, code = sys.argv[1], sys.argv[2], sys.argv[3]
-def ulp_up(h):   return float.hex(math.nextafter(float.fromhex(h), math.inf))
-def ulp_down(h): return float.hex(math.nextafter(float.fromhex(h), -math.inf))
-j = json.load(open(src))
-exec(code)
-json.dump(j, open(dst, "w"), indent=1)
-PY
-  "$CHECK" "$T/t_$name.json" > "$T/t_$name.log" 2>&1
-  local rc=$?
-  [ $rc -eq "$want" ] || { cat "$T/t_$name.log"; fail "tampered '$name' not rejected (exit $rc, expected $want)"; }
-  if [ "$want" -eq 1 ]; then
-    grep -q "^not confirmed: " "$T/t_$name.log" || { cat "$T/t_$name.log"; fail "no 'not confirmed:' line for '$name'"; }
-    echo "rejected: $name: $(grep -m1 '^not confirmed: ' "$T/t_$name.log" | cut -c1-170)"
-  else
-    echo "malformed: $name: $(grep -m1 'error' "$T/t_$name.log" | cut -c1-170)"
-  fi
-  n_rej=$((n_rej + 1))
-}
+. "$(dirname "$0")/tamper_lib.sh"   # tamper NAME SOURCE EXIT CODE [TEXT]
 
 # ---- nonlinear steps
 tamper nstep_w_enclosure_ulp "$T/nstep.json" 1 'j["w_enclosure"][0] = ulp_up(j["w_enclosure"][0])   # the exact -0.42 falls outside'
@@ -117,7 +95,7 @@ tamper nfb_outcomes_swapped  "$T/nfb.json"  1 'j["outcome_a"], j["outcome_b"] = 
 tamper nfb_model_ip          "$T/nfb.json"  1 'j["inputs"]["model"] = "ip"   # the small-angle boundary is at -0.38031'
 tamper nfb_decimal           "$T/nfb.json"  1 'j["boundary_decimal"][0] = "-0.38"'
 tamper nfb_outside_search    "$T/nfb.json"  1 'j["inputs"]["w_hi"] = "-0.39"'
-tamper nfb_outcome_unknown   "$T/nfb.json"  2 'j["outcome_a"] = "steps"'
+tamper nfb_outcome_unknown   "$T/nfb.json"  2 'j["outcome_a"] = "steps"' outcome_a
 tamper lfb_model_nonlinear   "$T/lfb.json"  1 'j["inputs"]["model"] = "ip-nonlinear"   # the nonlinear boundary is at -0.38014'
 tamper lfb_ends_swapped      "$T/lfb.json"  1 'j["boundary"] = j["boundary"][::-1]; j["boundary_decimal"] = j["boundary_decimal"][::-1]'
 tamper lfb_shifted_by_width  "$T/lfb.json"  1 'a, b = (float.fromhex(x) for x in j["boundary"]); j["boundary"] = [float.hex(b), float.hex(2 * b - a)]; j.pop("boundary_decimal")'
@@ -133,5 +111,5 @@ tamper ncas_phi2_decimal     "$T/ncas.json" 1 'j["levels"][1]["phi_decimal"] = [
 tamper ncas_window_phase     "$T/ncas.json" 1 'j["windows"][1]["phi"] = "-0.9"   # outside (phi_2, phi_1) is not the claim; -0.9 is inside, but a period-2 orbit there is not the stored one'
 tamper ncas_tau_l            "$T/ncas.json" 1 'j["inputs"]["params"]["tau_l"] = "5.05"'
 tamper ncas_nf_claimed       "$T/ncas.json" 1 'j["levels"][0]["normal_form"] = {"c": ["0x1p-10", "0x1p-9"], "nondegenerate": True, "supercritical": True}'
-tamper ncas_phi_swapped      "$T/ncas.json" 2 'p = j["levels"][0]["phi"]; j["levels"][0]["phi"] = p[::-1]'
+tamper ncas_phi_swapped      "$T/ncas.json" 2 'p = j["levels"][0]["phi"]; j["levels"][0]["phi"] = p[::-1]' "level 1.phi"
 echo "nonlinear2: 7 certificates confirmed, $n_rej tampered copies rejected"
