@@ -206,10 +206,24 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
       // re-examined with their cached images until none more can be proven; then the blocking
       // ones (undecided, or expanding images) are bisected. No trajectory is followed twice.
       const double wlo = window->first, whi = window->second;
+      // The monotone-freeze lemma: one verified freeze at w_thr proves [w_thr, 0) frozen (for every
+      // parameter of the box): that part of the window is one proven piece, and every image
+      // inside [w_thr, 0] freezes at the next step (it has not left, even above the window).
+      double thr = 0;
+      bool have_thr = false;
+      if (so.model == StepModel::small_angle) {
+        const FreezeThreshold ft = freeze_threshold(map.constants(), wlo, whi, 1e-7, 60, so);
+        if (ft.status == VStatus::verified) {
+          thr = ft.w_freeze;
+          have_thr = true;
+          wf.freeze_from = thr;
+        }
+      }
       struct Pend {
         double lo, hi;
         bool froze = false, has_img = false, undecided = false;
-        IntervalD img{0};
+        IntervalD img{0};             ///< hull of the images
+        std::vector<IntervalD> imgs;  ///< the images (every stepping point lands in their union)
         std::string why;
       };
       auto evaluate = [&](double lo, double hi) {
@@ -222,9 +236,35 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
           x.froze = true;
           return x;
         }
+        // near the freezing boundary the step's image is wide (|f'| unbounded) or the step is
+        // undecided: the crossing curve encloses the images without the e^{kt} growth in w
+        const bool wide = vs.status == VStatus::verified && V::width(vs.f) > 1.5 * (hi - lo) && V::width(vs.f) > 1e-3;
+        if (vs.status != VStatus::verified || wide) {
+          const CrossingImages ci = so.model == StepModel::small_angle ? verified_crossing_images(map.constants(), X, 2e-3, so)
+                                                                        : CrossingImages{};
+          if (ci.status == VStatus::verified) {
+            if (ci.f.empty()) {
+              x.froze = true;
+              return x;
+            }
+            for (const IntervalD& y : ci.f) {
+              IntervalD z = y;
+              if (vs.status == VStatus::verified && !V::intersect(y, vs.f, z)) continue;
+              x.imgs.push_back(z);
+            }
+            if (x.imgs.empty()) {  // cannot happen (a verified step has an image): keep the plain one
+              x.imgs.push_back(vs.f);
+            }
+            x.has_img = true;
+            x.img = x.imgs.front();
+            for (const IntervalD& y : x.imgs) x.img = V::hull(x.img, y);
+            return x;
+          }
+        }
         if (vs.status == VStatus::verified) {
           x.has_img = true;
           x.img = vs.f;
+          x.imgs = {vs.f};
           return x;
         }
         const StraddleStep ss = hi - lo < 1e-4 ? map.straddle(X) : StraddleStep{};
@@ -233,6 +273,7 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
           else {
             x.has_img = true;
             x.img = ss.f;
+            x.imgs = {ss.f};
           }
           return x;
         }
@@ -241,6 +282,7 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
         return x;
       };
       std::map<double, std::pair<double, int>> proven;  // lo -> (hi, steps); disjoint interiors
+      if (have_thr && thr < whi) proven[std::max(thr, wlo)] = {whi, 1};
       auto steps_covering = [&](double a, double b) -> int {  // -1 if [a, b] is not covered
         auto it = proven.upper_bound(a);
         if (it == proven.begin()) return -1;
@@ -262,8 +304,16 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
         pend.push_back(evaluate(lo, hi));
         return true;
       };
-      for (const auto& [lo, hi] : start)
+      for (const auto& [lo0, hi0] : start) {
+        double lo = lo0, hi = hi0;
+        if (have_thr && lo >= thr) {
+          ++wf.froze;
+          wf.max_steps = std::max(wf.max_steps, 1);
+          continue;
+        }
+        if (have_thr && hi > thr) hi = thr;
         if (!add(lo, hi)) return fail("piece limit " + std::to_string(max_pieces) + " reached");
+      }
       int stalls = 0;
       while (!pend.empty()) {
         bool progress = false;
@@ -274,16 +324,30 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
             st = 1;
             ++wf.froze;
           } else if (x.has_img) {
-            const IntervalD& y = x.img;
-            if (y.lower() > whi || y.upper() < wlo) {
-              st = 1;
-              ++wf.left;
-            } else {
-              const int c = steps_covering(std::max(y.lower(), wlo), std::min(y.upper(), whi));
-              if (c >= 0) {
-                st = 1 + c;
-                if (y.lower() < wlo || y.upper() > whi) ++wf.left;
+            int worst = 0;
+            bool left = false;
+            for (const IntervalD& y : x.imgs) {
+              if (have_thr && y.lower() >= thr && y.upper() <= 0) {  // freezes at the next step (lemma)
+                worst = std::max(worst, 1);
+                continue;
               }
+              const bool above_freezes = have_thr && thr <= whi;  // above the window: inside [thr, 0]
+              if (y.lower() > whi || y.upper() < wlo) {
+                if (y.upper() < wlo || !above_freezes || y.upper() > 0) left = true;
+                worst = std::max(worst, y.upper() < wlo || !above_freezes ? 0 : 1);
+                continue;
+              }
+              const int c = steps_covering(std::max(y.lower(), wlo), std::min(y.upper(), whi));
+              if (c < 0) {
+                worst = -1;
+                break;
+              }
+              worst = std::max(worst, c);
+              if (y.lower() < wlo || (y.upper() > whi && !above_freezes)) left = true;
+            }
+            if (worst >= 0) {
+              st = 1 + worst;
+              if (left) ++wf.left;
             }
           }
           if (st >= 0) {

@@ -691,3 +691,183 @@ FreezingBoundary verify_freezing_boundary(const IPConstants<IntervalD>& c, doubl
 }
 
 }  // namespace fog::rigorous
+
+namespace fog::rigorous {
+
+FreezeThreshold freeze_threshold(const IPConstants<IntervalD>& c, double w_lo, double w_hi, double tol, int max_probes,
+                                 const VerifiedStepOptions& opt) {
+  FreezeThreshold ft;
+  if (!(std::isfinite(w_lo) && std::isfinite(w_hi) && w_lo < w_hi && w_hi < 0 && tol > 0 && max_probes >= 1)) {
+    ft.status = VStatus::domain_error;
+    ft.reason = "need finite w_lo < w_hi < 0, tol > 0, max_probes >= 1";
+    return ft;
+  }
+  if (opt.model != StepModel::small_angle) {
+    ft.reason = "the monotone-freeze lemma is proven for the small-angle (closed-form) flow only";
+    return ft;
+  }
+  auto frozen = [&](double w) {
+    ++ft.probes;
+    return verified_step<IntervalD>(c, IntervalD(w), opt).status == VStatus::freezes;
+  };
+  if (!frozen(w_hi)) {
+    ft.reason = "w = " + hex(w_hi) + " is not proven to freeze";
+    return ft;
+  }
+  double b = w_hi, a = w_lo;
+  if (frozen(a)) {
+    b = a;
+  } else {
+    while (b - a > tol && ft.probes < max_probes) {
+      const double m = 0.5 * a + 0.5 * b;
+      if (!(m > a && m < b)) break;
+      if (frozen(m)) b = m;
+      else a = m;
+    }
+  }
+  ft.w_freeze = b;
+  ft.w_below = a;
+  ft.status = VStatus::verified;
+  ft.reason = "w = " + hex(b) + " freezes (verified): by the monotone-freeze lemma every w in [" + hex(b) + ", 0) freezes";
+  return ft;
+}
+
+CrossingImages verified_crossing_images(const IPConstants<IntervalD>& c, const IntervalD& X, double f_tol,
+                                        const VerifiedStepOptions& opt) {
+  using V = IV<IntervalD>;
+  CrossingImages r;
+  auto fail = [&](VStatus st, std::string why) {
+    r.status = st;
+    r.reason = std::move(why);
+    r.f.clear();
+    return r;
+  };
+  if (opt.model != StepModel::small_angle)
+    return fail(VStatus::not_verified, "the crossing curve needs the small-angle (affine in w) flow");
+  if (!V::is_finite(X) || !V::certainly_neg(X)) return fail(VStatus::domain_error, "w box " + V::str(X) + " must be finite and certainly < 0");
+  if (!V::certainly_pos(c.k) || !V::certainly_neg(c.theta_reset) || !V::certainly_pos(c.cos_th))
+    return fail(VStatus::domain_error, "need k > 0, theta_reset < 0 and cos(theta_h) > 0 certain");
+  try {
+    const IntervalD zero(0), one(1), two(2);
+    const ParticularCoeffs<IntervalD> pk = particular_coeffs(c);
+    const Particular<IntervalD> p0 = ip_particular(c, zero);
+    const IntervalD tr = c.theta_reset;
+    const IntervalD a = -tr - p0.p;
+    // coth(k t) and 1 / sinh(k t) at a (narrow) t > 0: coth = 1 + 2 / (E^2 - 1), 1/sinh = 2 / (E - 1/E)
+    auto hyp = [&](double t, IntervalD& coth, IntervalD& invsh) {
+      const IntervalD E = rigorous::exp(c.k * IntervalD(t));
+      coth = one + two / (E * E - one);
+      invsh = two / (E - one / E);
+    };
+    // the tail: every w crossing at t >= t_end (and the one speed with bounded theta)
+    const IntervalD Pm = boost::numeric::abs(tr - pk.p_c) + boost::numeric::abs(pk.a1) + boost::numeric::abs(pk.b2);
+    const double Pup = Pm.upper();
+    double t_end = 4;
+    IntervalD tail(0), ce(1), ie(0);
+    bool tail_meets = false;
+    for (;;) {
+      hyp(t_end, ce, ie);
+      tail = p0.dp - c.k * a * V::from_bounds(1.0, ce.upper()) + c.k * V::from_bounds(-Pup, Pup) * ie;
+      if (tail.lower() > X.upper() || tail.upper() < X.lower()) break;
+      if (2 * t_end > std::min(8.0, opt.t_max)) {
+        tail_meets = true;
+        break;
+      }
+      t_end = 2 * t_end;
+    }
+    r.t_end = t_end;
+    std::vector<IntervalD> kept;
+    if (tail_meets) {
+      // Speeds of X may cross after t_end (they linger near the bounded solution p). With equal
+      // forcing frequencies p is periodic with period Pd = 2 pi / W, and a time t >= t_end is
+      // s + n Pd with s in [t_end, t_end + Pd): p(t) = p(s), coth(kt) in [1, coth(k t_end)],
+      // 1 / sinh(kt) in [0, 1 / sinh(k t_end)]. Each phase cell S gives the crossing speeds
+      // w_c(S) and their Omega(S) for every such t; kept cells are recorded as above.
+      if (!(c.W1.lower() == c.W2.lower() && c.W1.upper() == c.W2.upper()))
+        return fail(VStatus::not_verified, "the crossing-curve tail " + V::str(tail) + " meets the w box (and f1 != f2: no period)");
+      const IntervalD Pd = two * rigorous::pi_d() / c.W1;
+      const double s_hi = (IntervalD(t_end) + Pd).upper();
+      const IntervalD CO = V::from_bounds(1.0, ce.upper()), IS = V::from_bounds(0.0, ie.upper());
+      std::vector<std::pair<double, double>> st{{t_end, s_hi}};
+      while (!st.empty()) {
+        auto [sa, sb] = st.back();
+        st.pop_back();
+        if (++r.cells > 4 * opt.max_subdivisions) return fail(VStatus::not_verified, "cell limit reached in the tail (split w)");
+        const IntervalD S = V::from_bounds(sa, sb);
+        IntervalD s1, co1, s2, co2;
+        rigorous::sincos(c.W1 * S + c.phi, s1, co1);
+        rigorous::sincos(c.W2 * S, s2, co2);
+        const Particular<IntervalD> q = ip_particular_sc(pk, s1, co1, s2, co2);
+        const IntervalD wc = p0.dp + c.k * (tr - q.p) * IS - c.k * a * CO;
+        if (wc.lower() > X.upper() || wc.upper() < X.lower()) continue;
+        const IntervalD Om = q.dp + c.k * CO * (tr - q.p) - c.k * a * IS;
+        if (V::certainly_pos(Om)) continue;
+        const double mid = 0.5 * sa + 0.5 * sb;
+        if (V::width(Om) > f_tol && sb - sa > 0x1p-20 && mid > sa && mid < sb) {
+          st.push_back({mid, sb});
+          st.push_back({sa, mid});
+          continue;
+        }
+        kept.push_back(c.cos_th * V::from_bounds(Om.lower(), std::min(Om.upper(), 0.0)));
+      }
+    }
+    const IPFlow<IntervalD> flow(c, -tr, X, zero);
+    const double h0 = opt.h_initial, hmin = std::max(opt.h_min, 0x1p-30);
+    std::vector<std::pair<double, double>> stack;
+    for (double t = t_end; t > 0;) {
+      const double lo = std::max(0.0, t - h0);
+      stack.push_back({lo, t});
+      t = lo;
+    }
+    const int max_cells = 4 * opt.max_subdivisions;
+    while (!stack.empty()) {
+      auto [ta, tb] = stack.back();
+      stack.pop_back();
+      if (++r.cells > max_cells) return fail(VStatus::not_verified, "cell limit reached (split w)");
+      const IntervalD cell = V::from_bounds(ta, tb);
+      bool have = false;
+      IntervalD Om(0);
+      if (ta > 0) {
+        IntervalD c1, i1, c2, i2;
+        hyp(ta, c1, i1);
+        hyp(tb, c2, i2);
+        const IntervalD coth = V::hull(c1, c2), invsh = V::hull(i1, i2);
+        IntervalD s1, co1, s2, co2;
+        rigorous::sincos(c.W1 * cell + c.phi, s1, co1);
+        rigorous::sincos(c.W2 * cell, s2, co2);
+        const Particular<IntervalD> q = ip_particular_sc(pk, s1, co1, s2, co2);
+        const IntervalD wc = p0.dp + c.k * (tr - q.p) * invsh - c.k * a * coth;
+        if (wc.lower() > X.upper() || wc.upper() < X.lower()) continue;  // no speed of X crosses here
+        Om = q.dp + c.k * coth * (tr - q.p) - c.k * a * invsh;
+        if (V::certainly_pos(Om)) continue;  // a crossing from below: never a first crossing
+        have = true;
+      }
+      {  // theta > theta_reset on the cell for every w of X: no crossing here
+        const FlowState<IntervalD> s = flow.at_exp(cell);
+        if (V::certainly_pos(s.theta - tr)) continue;
+      }
+      const double h = tb - ta, mid = 0.5 * ta + 0.5 * tb;
+      if ((!have || V::width(Om) > f_tol) && h > hmin && mid > ta && mid < tb) {
+        stack.push_back({mid, tb});
+        stack.push_back({ta, mid});
+        continue;
+      }
+      if (!have) return fail(VStatus::not_verified, "a crossing near t = 0 is not excluded");
+      kept.push_back(c.cos_th * V::from_bounds(Om.lower(), std::min(Om.upper(), 0.0)));
+    }
+    std::sort(kept.begin(), kept.end(), [](const IntervalD& x, const IntervalD& y) { return x.lower() < y.lower(); });
+    for (const IntervalD& y : kept) {
+      if (!r.f.empty() && y.lower() <= r.f.back().upper()) r.f.back() = V::hull(r.f.back(), y);
+      else r.f.push_back(y);
+    }
+    r.status = VStatus::verified;
+    r.reason = r.f.empty() ? "every w of the box freezes (no first crossing before t_end, none after it)"
+                           : "every w of the box freezes or steps into " + std::to_string(r.f.size()) + " image intervals (crossing curve, t_end " +
+                                 fmt_double(t_end) + ")";
+    return r;
+  } catch (const DomainError& e) {
+    return fail(VStatus::domain_error, std::string("domain error in the interval evaluation: ") + e.what());
+  }
+}
+
+}  // namespace fog::rigorous

@@ -88,6 +88,11 @@ class BoxedStepMap {
 /// outside the window has left, only its intersection with the window is followed). A piece that
 /// straddles the freezing boundary (verified_step undecided) is handled by verified_step_straddle:
 /// its points freeze, or step into the straddle enclosure, which is followed.
+/// Window mode, small-angle flow: the monotone-freeze lemma (freeze_threshold) proves [w_thr, 0)
+/// frozen from one verified point freeze; an image inside [w_thr, 0] freezes at the next step
+/// (also above the window: it has not left). Pieces whose step is undecided or whose image is
+/// wide get their images from the crossing curve (verified_crossing_images, a union of
+/// intervals).
 /// Proven (status verified): every w of the pieces freezes or leaves within max_steps steps.
 struct WalkFate {
   ProofStatus status = ProofStatus::not_verified;
@@ -97,6 +102,8 @@ struct WalkFate {
   int min_freeze_steps = 0; ///< the least number of proven steps before a freeze (over the pieces that froze)
   long pieces = 0;          ///< step evaluations used
   long froze = 0, left = 0; ///< pieces closed by a freeze / by leaving
+  double freeze_from = 0;   ///< window mode: < 0 when [freeze_from, 0) is proven frozen in one step
+                            ///< (monotone-freeze lemma, freeze_threshold); 0 when not used
 };
 WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vector<std::pair<double, double>>& start,
                          const std::pair<double, double>* window, int max_steps, long max_pieces,

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "fog/ip_model.hpp"
 #include "fog/step_model.hpp"
@@ -165,5 +166,52 @@ struct FreezingBoundary {
 FreezingBoundary verify_freezing_boundary(const IPConstants<IntervalD>& c, double w_lo, double w_hi,
                                           double tol = 1e-10, int max_probes = 80,
                                           const VerifiedStepOptions& opt = {});
+
+/// Monotone-freeze lemma (small-angle flow; docs/MODEL.md, "Freezing"): theta(t; w) and
+/// omega(t; w) are increasing in the initial speed w for every t > 0 (their w-coefficients are
+/// sinh(kt)/k > 0 and cosh(kt) > 0). So if w freezes (omega reaches 0 at t* while theta >
+/// theta_reset on [0, t*]) then every slower w' in (w, 0) freezes too (theta(t; w') >= theta(t; w)
+/// > theta_reset on [0, t*] and omega(t*; w') > 0). One verified freeze at a point w_freeze over
+/// the parameter box in `c` thus proves the whole interval [w_freeze, 0) frozen, for every
+/// parameter of the box. This searches the least such point in [w_lo, w_hi] by bisection on
+/// verified point steps (a point counts only when verified_step proves its freeze; undecided
+/// points count as not frozen, which keeps the claim sound). Status verified: w_freeze is proven;
+/// not_verified: not even w_hi is proven to freeze (or the flow is not the small-angle one).
+struct FreezeThreshold {
+  VStatus status = VStatus::not_verified;
+  std::string reason;
+  double w_freeze = 0;  ///< every w in [w_freeze, 0) freezes in its first step
+  double w_below = 0;   ///< the largest probed point below it that is NOT proven to freeze
+  int probes = 0;
+};
+FreezeThreshold freeze_threshold(const IPConstants<IntervalD>& c, double w_lo, double w_hi, double tol = 1e-7,
+                                 int max_probes = 60, const VerifiedStepOptions& opt = {});
+
+/// Step images along the crossing curve, without the exponential sensitivity of the flow in w.
+/// The flow is affine in w: theta(t; w) = theta(t; 0) + w sinh(kt)/k, omega(t; w) = omega(t; 0)
+/// + w cosh(kt). So the one speed that crosses theta_reset at time t > 0 is
+///   w_c(t)   = p'(0) + k (theta_reset - p(t)) / sinh(kt) - k a coth(kt),   a = -theta_reset - p(0),
+/// and it crosses with
+///   Omega(t) = p'(t) + k coth(kt) (theta_reset - p(t)) - k a / sinh(kt),
+/// smooth functions of t and of the parameters (no e^{kt} factor). A stepping w (first crossing
+/// T, omega < 0 on [0, T]) has w = w_c(T) and f(w) = cos(theta_h) Omega(T) <= 0. For t >= t_end,
+/// w_c(t) lies in the tail enclosure p'(0) - k a [1, coth(k t_end)] + k P [-1, 1] / sinh(k t_end)
+/// (P >= |theta_reset - p(t)| for all t), which also holds the one speed whose theta stays bounded
+/// (u = 0, the only way to neither freeze nor step). Method: t_end is doubled until the tail
+/// misses X; [0, t_end] is covered by dyadic time cells, each discarded when theta > theta_reset
+/// is proven on it for every w in X, or w_c(cell) misses X, or Omega(cell) > 0 (a first crossing
+/// from above has omega <= 0); a kept cell is bisected until Omega(cell) is narrower than f_tol
+/// (or h_min), then its image cos(theta_h) [Omega.lo, min(Omega.hi, 0)] is recorded.
+/// Proven (status verified): every w of X freezes in its first step, or steps with f(w) in the
+/// union of `f` (merged, sorted). Empty `f`: every w of X freezes.
+struct CrossingImages {
+  VStatus status = VStatus::not_verified;
+  std::string reason;
+  std::vector<IntervalD> f;  ///< disjoint, increasing
+  double t_end = 0;
+  int cells = 0;
+};
+CrossingImages verified_crossing_images(const IPConstants<IntervalD>& c, const IntervalD& X, double f_tol = 2e-3,
+                                        const VerifiedStepOptions& opt = {});
 
 }  // namespace fog::rigorous
