@@ -335,6 +335,7 @@ bool find_horseshoe(const IPConstants<double>& c, double a, double b, int n_max,
 struct BoxResult {
   std::string cls = "undecided";
   int window_steps = 0;  ///< window_freezes / no_survivor: within this many steps
+  double freeze_from = 0;  ///< window classes: [freeze_from, 0) proven frozen in one step (monotone-freeze lemma); 0: not used
   int attr_period = 0;
   IntervalD mult{0};
   std::vector<IntervalD> orbit;                ///< tight enclosures of the attracting orbit
@@ -461,6 +462,7 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
     if (wf.status == ProofStatus::verified) {
       r.cls = wf.all_freeze ? "window_freezes" : "no_survivor";
       r.window_steps = wf.max_steps;
+      r.freeze_from = wf.freeze_from;
     } else {
       why.push_back("window: " + wf.reason);
       if (cfg.chaos) {
@@ -539,7 +541,7 @@ std::string columns(const Config& cfg) {
   s += "class,window_steps,attr_period,multiplier_lo,multiplier_hi,orbit,band,entropy_lower,entropy_n,horseshoe,"
        "w0_freezes,w0_freeze_steps,period3,period3_attracting,period3_multiplier_lo,period3_multiplier_hi,period3_orbit,numeric,";
   s += cfg.tau_plane ? "tau_l_lo_hex,tau_l_hi_hex,tau_r_lo_hex,tau_r_hi_hex," : "phi_lo_hex,phi_hi_hex,";
-  s += "undecided_path,seconds,reason\n";
+  s += "undecided_path,seconds,reason,freeze_from_hex\n";
   return s;
 }
 
@@ -571,7 +573,9 @@ std::string row(const Config& cfg, long cell, int depth, const Box& b, const Pro
   if (cfg.tau_plane) o << hex(b.b_lo) << ',' << hex(b.b_hi) << ',';
   char sec[32];
   std::snprintf(sec, sizeof sec, "%.4f", r.seconds);
-  o << path << ',' << sec << ",\"" << r.reason << "\"\n";
+  o << path << ',' << sec << ",\"" << r.reason << "\",";
+  if (r.freeze_from < 0) o << hex(r.freeze_from);
+  o << "\n";
   return o.str();
 }
 
@@ -730,9 +734,11 @@ int main(int argc, char** argv) {
   proofs::add_optional_value_flag(app, "--window-lo", win_lo_v, "low-speed window W: lower end, rad/s (default -0.8)");
   proofs::add_optional_value_flag(app, "--window-hi", win_hi_v, "low-speed window W: upper end, rad/s (default -0.1)");
   app.add_option("--seeds", cfg.seeds, "double seeds across W for the attractor probe, 1..1000")->capture_default_str();
-  app.add_flag("--window-classes", cfg.window_classes,
-               "also try the classes window_freezes / no_survivor (every speed of W freezes / freezes or leaves): "
-               "off by default, the freezing boundary inside W makes them costly and rarely decided");
+  bool window_on = false, window_off = false;
+  app.add_flag("--window-classes", window_on,
+               "try the classes window_freezes / no_survivor (every speed of W freezes / freezes or leaves) where the "
+               "centre sees no attractor and no chaos (default on the phi axis, off on the tau plane)");
+  app.add_flag("--no-window-classes", window_off, "do not try the window classes");
   app.add_option("--fate-steps", cfg.fate_steps, "window classes: steps within which every speed of W must freeze or leave, 1..1000")
       ->capture_default_str();
   app.add_option("--fate-pieces", cfg.fate_pieces, "step evaluations allowed per window-fate proof, 10..10000000")->capture_default_str();
@@ -797,6 +803,8 @@ int main(int argc, char** argv) {
       cfg.period3 = false;
     }
     if (no_period3) cfg.period3 = false;
+    need(!(window_on && window_off), "window-classes", "either --window-classes or --no-window-classes", "both");
+    cfg.window_classes = window_on || (!window_off && !cfg.tau_plane);
     cfg.chaos = !no_chaos;
     cfg.timing = !no_timing;
     cfg.w0 = w0v ? w0v->approx() : (cfg.tau_plane ? -0.4 : -0.433);

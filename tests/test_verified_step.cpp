@@ -344,6 +344,95 @@ TEST_F(VerifiedStepTest, BoxStraddlingTheFreezingBoundaryIsNotVerified) {
   EXPECT_EQ(right.status, VStatus::freezes) << right.reason;
 }
 
+// The monotone-freeze lemma against the tiled proof and the reference: at phi = -0.3 (the stall
+// freezes of the phi axis) the least proven point freeze w_f; every piece of a tiling of
+// [w_f, -0.1] is proven to freeze by verified_step itself (bisected where undecided), the
+// reference freezes at random points above w_f and steps 1e-5 below it.
+TEST_F(VerifiedStepTest, MonotoneFreezeLemmaAgreesWithTiledProof) {
+  fog::IPParams p;
+  p.phi = fog::Value("-0.3");
+  auto c = fog::ip_constants<IntervalD>(p);
+  auto ft = fr::freeze_threshold(c, -0.8, -0.1, 1e-7);
+  ASSERT_EQ(ft.status, VStatus::verified) << ft.reason;
+  EXPECT_LE(ft.w_freeze - ft.w_below, 1e-7);
+  Ref ref(R(5), R("-0.3"));
+  EXPECT_EQ(ref.step(R(ft.w_freeze)).kind, RefStep::freeze);
+  EXPECT_EQ(ref.step(R(ft.w_freeze - 1e-5)).kind, RefStep::step);
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(ft.w_freeze, -0.1);
+  for (int i = 0; i < 12; ++i) {
+    const double w = u(rng);
+    EXPECT_EQ(ref.step(R(w)).kind, RefStep::freeze) << w;
+  }
+  std::vector<std::pair<double, double>> stack;
+  const int n = 32;
+  for (int i = 0; i < n; ++i)
+    stack.push_back({ft.w_freeze + (-0.1 - ft.w_freeze) * i / n, i == n - 1 ? -0.1 : ft.w_freeze + (-0.1 - ft.w_freeze) * (i + 1) / n});
+  int evaluated = 0;
+  while (!stack.empty()) {
+    auto [lo, hi] = stack.back();
+    stack.pop_back();
+    ASSERT_LT(++evaluated, 4000);
+    auto r = fr::verified_step<IntervalD>(c, VD::from_bounds(lo, hi));
+    ASSERT_NE(r.status, VStatus::verified) << "a piece above the proven freeze steps: [" << lo << ", " << hi << "]";
+    if (r.status == VStatus::freezes) continue;
+    const double mid = 0.5 * lo + 0.5 * hi;
+    ASSERT_TRUE(mid > lo && mid < hi && hi - lo > 1e-9) << "cannot decide [" << lo << ", " << hi << "]: " << r.reason;
+    stack.push_back({lo, mid});
+    stack.push_back({mid, hi});
+  }
+  // the lemma is refused for the nonlinear flow (not proven there)
+  fr::VerifiedStepOptions nl;
+  nl.model = fog::StepModel::nonlinear;
+  EXPECT_EQ(fr::freeze_threshold(c, -0.8, -0.1, 1e-7, 60, nl).status, VStatus::not_verified);
+}
+
+// Crossing-curve images at and below the freezing boundary (where the flow's spread in w grows
+// like e^{kt}): every stepping reference point of each w box (320-bit closed form, grid scan +
+// bisection: an independent method) has f inside the union of the images, also over a phi box
+// (reference at three phases of it); the stepping points land above the freeze threshold.
+TEST_F(VerifiedStepTest, CrossingImagesContainReference) {
+  for (const char* box : {"point", "box"}) {
+    const bool is_box = std::string(box) == "box";
+    fog::IPParams p;
+    p.phi = fog::Value("-0.3");
+    fog::IPConstants<IntervalD> c = fog::ip_constants<IntervalD>(p);
+    if (is_box) {
+      fog::IPRaw<IntervalD> raw = fog::ip_raw<IntervalD>(p);
+      raw.phi = VD::from_bounds(-0.3, -0.29);
+      c = fog::ip_constants(raw);
+    }
+    auto ft = fr::freeze_threshold(c, -0.8, -0.1, 1e-7);
+    ASSERT_EQ(ft.status, VStatus::verified) << ft.reason;
+    std::vector<Ref> refs;
+    refs.emplace_back(R(5), R("-0.3"));
+    if (is_box) {
+      refs.emplace_back(R(5), R("-0.295"));
+      refs.emplace_back(R(5), R("-0.29"));
+    }
+    int stepped = 0;
+    const double top = ft.w_freeze, width = 8e-4;
+    for (int i = 0; i < 4; ++i) {
+      const double lo = top - width * (i + 1), hi = top - width * i;
+      auto ci = fr::verified_crossing_images(c, VD::from_bounds(lo, hi), 2e-3);
+      ASSERT_EQ(ci.status, VStatus::verified) << box << " [" << lo << ", " << hi << "]: " << ci.reason;
+      for (const IntervalD& y : ci.f) EXPECT_GE(y.lower(), ft.w_freeze) << box << " image " << VD::str(y);
+      for (const Ref& ref : refs) {
+        for (int j = 0; j <= 4; ++j) {
+          const double w = lo + (hi - lo) * j / 4;
+          RefStep s = ref.step(R(w));
+          if (s.kind != RefStep::step) continue;
+          ++stepped;
+          bool inside = false;
+          for (const IntervalD& y : ci.f) inside = inside || in(s.f, y);
+          EXPECT_TRUE(inside) << box << " w = " << w << " f = " << s.f.str(17) << " not in the images";
+        }
+      }
+    }
+    EXPECT_GT(stepped, 8) << box;
+  }
+}
+
 TEST_F(VerifiedStepTest, BadInputIsADomainError) {
   auto c = fog::ip_constants<IntervalD>(fog::IPParams{});
   EXPECT_EQ(fr::verified_step<IntervalD>(c, VD::from_bounds(-0.1, 0.1)).status, VStatus::domain_error);

@@ -221,11 +221,12 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
       }
       struct Pend {
         double lo, hi;
-        bool froze = false, has_img = false, undecided = false;
+        bool froze = false, has_img = false, undecided = false, curve = false;
         IntervalD img{0};             ///< hull of the images
         std::vector<IntervalD> imgs;  ///< the images (every stepping point lands in their union)
         std::string why;
       };
+      long curve_cells = 0;
       auto evaluate = [&](double lo, double hi) {
         Pend x;
         x.lo = lo;
@@ -240,9 +241,13 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
         // undecided: the crossing curve encloses the images without the e^{kt} growth in w
         const bool wide = vs.status == VStatus::verified && V::width(vs.f) > 1.5 * (hi - lo) && V::width(vs.f) > 1e-3;
         if (vs.status != VStatus::verified || wide) {
-          const CrossingImages ci = so.model == StepModel::small_angle ? verified_crossing_images(map.constants(), X, 2e-3, so)
-                                                                        : CrossingImages{};
+          const bool afford = curve_cells < max_pieces * 200;  // the crossing curve's budget (cells)
+          const CrossingImages ci = so.model == StepModel::small_angle && afford
+                                        ? verified_crossing_images(map.constants(), X, 2e-3, so)
+                                        : CrossingImages{};
+          curve_cells += ci.cells;
           if (ci.status == VStatus::verified) {
+            x.curve = true;
             if (ci.f.empty()) {
               x.froze = true;
               return x;
@@ -372,11 +377,21 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
         // undecided pieces first (they block every image reaching them), then expanding images
         bool any_undecided = false;
         for (const Pend& x : old) any_undecided = any_undecided || x.undecided;
-        auto blocking = [&](const Pend& x) { return any_undecided ? x.undecided : V::width(x.img) > 1.5 * (x.hi - x.lo); };
+        // (a piece imaged along the crossing curve is not split below 2e-5: its image width comes
+        // from the lingering near the freezing boundary, not from the piece's width)
+        auto blocking = [&](const Pend& x) {
+          if (any_undecided) return x.undecided;
+          return V::width(x.img) > 1.5 * (x.hi - x.lo) && !(x.curve && x.hi - x.lo < 2e-5);
+        };
         bool any_blocking = false;
         for (const Pend& x : old) any_blocking = any_blocking || blocking(x);
+        if (!any_blocking && !any_undecided) {
+          bool splittable = false;
+          for (const Pend& x : old) splittable = splittable || !(x.curve && x.hi - x.lo < 2e-5);
+          if (!splittable) return fail("the images near the freezing boundary map back into it (over this parameter box)");
+        }
         for (Pend& x : old) {
-          if (any_blocking && !blocking(x)) {
+          if ((any_blocking && !blocking(x)) || (!any_blocking && x.curve && x.hi - x.lo < 2e-5)) {
             pend.push_back(std::move(x));
             continue;
           }
