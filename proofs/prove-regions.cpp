@@ -69,7 +69,7 @@ struct Config {
   int seeds = 16;                       ///< double seeds across W for the attractor probe
   bool window_classes = false;          ///< try window_freezes / no_survivor (--window-classes; costly)
   int fate_steps = 60;                  ///< window classes: every speed freezes/leaves within this many steps
-  long fate_pieces = 1500;              ///< step evaluations allowed for one window-fate proof
+  long fate_pieces = 300;               ///< step evaluations allowed for one window-fate proof
   std::vector<int> periods{1, 2, 3, 4, 6};
   bool period3 = true;   ///< try to prove a period-3 orbit exists (tau plane default)
   bool chaos = true;     ///< horseshoe search where the centre is numerically chaotic
@@ -737,7 +737,7 @@ int main(int argc, char** argv) {
   bool window_on = false, window_off = false;
   app.add_flag("--window-classes", window_on,
                "try the classes window_freezes / no_survivor (every speed of W freezes / freezes or leaves) where the "
-               "centre sees no attractor and no chaos (default on the phi axis, off on the tau plane)");
+               "centre sees no attractor and no chaos (off by default: a failed window proof costs seconds of CPU)");
   app.add_flag("--no-window-classes", window_off, "do not try the window classes");
   app.add_option("--fate-steps", cfg.fate_steps, "window classes: steps within which every speed of W must freeze or leave, 1..1000")
       ->capture_default_str();
@@ -804,7 +804,7 @@ int main(int argc, char** argv) {
     }
     if (no_period3) cfg.period3 = false;
     need(!(window_on && window_off), "window-classes", "either --window-classes or --no-window-classes", "both");
-    cfg.window_classes = window_on || (!window_off && !cfg.tau_plane);
+    cfg.window_classes = window_on && !window_off;
     cfg.chaos = !no_chaos;
     cfg.timing = !no_timing;
     cfg.w0 = w0v ? w0v->approx() : (cfg.tau_plane ? -0.4 : -0.433);

@@ -241,7 +241,7 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
         // undecided: the crossing curve encloses the images without the e^{kt} growth in w
         const bool wide = vs.status == VStatus::verified && V::width(vs.f) > 1.5 * (hi - lo) && V::width(vs.f) > 1e-3;
         if (vs.status != VStatus::verified || wide) {
-          const bool afford = curve_cells < max_pieces * 200;  // the crossing curve's budget (cells)
+          const bool afford = curve_cells < std::max(20000L, 40 * max_pieces);  // the crossing curve's budget (cells)
           const CrossingImages ci = so.model == StepModel::small_angle && afford
                                         ? verified_crossing_images(map.constants(), X, 2e-3, so)
                                         : CrossingImages{};
