@@ -325,4 +325,40 @@ TEST(Regions, WindowFateOfAFastWindowLeaves) {
   }
 }
 
+TEST(Regions, WindowFreezesAtAStallPhaseBox) {
+  // phi in [-6, -5.9755] (tau_l = 5, tau_r = 35): every speed of W = [-0.8, -0.1] drifts up to the
+  // stall-type freezing boundary (~ -0.419) and freezes. The window proof uses the monotone-freeze
+  // lemma ([freeze_from, 0) frozen from one verified freeze) and the crossing-curve images; the
+  // double map (grid march + bracketed Newton, fog_explore) must agree: every sampled walk freezes
+  // within the proven number of steps, and speeds above freeze_from freeze at the first step.
+  rigorous::ParamBox pb;
+  pb.phi = rigorous::ParamBounds{-6.0, -5.9755};
+  const std::pair<double, double> W{-0.8, -0.1};
+  std::vector<std::pair<double, double>> start;
+  for (int i = 0; i < 32; ++i) start.push_back({-0.8 + 0.7 * i / 32, i == 31 ? -0.1 : -0.8 + 0.7 * (i + 1) / 32});
+  IPParams P;
+  rigorous::WalkFate wf = rigorous::prove_walk_fate(P, pb, start, &W, 60, 300);
+  ASSERT_EQ(wf.status, rigorous::ProofStatus::verified) << wf.reason;
+  EXPECT_TRUE(wf.all_freeze);
+  ASSERT_LT(wf.freeze_from, -0.41);
+  EXPECT_GT(wf.freeze_from, -0.43);
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> uphi(-6.0, -5.9755), uw(-0.8, -0.1), utop(wf.freeze_from, -0.1);
+  for (int i = 0; i < 40; ++i) {
+    IPRaw<double> r = ip_raw<double>(P);
+    r.phi = uphi(rng);
+    IPConstants<double> c = ip_constants(r);
+    EXPECT_EQ(step(c, utop(rng)).status, StepStatus::freeze) << "phi " << r.phi;
+    double w = uw(rng);
+    const double w0 = w;
+    int k = 0;
+    for (; k < wf.max_steps; ++k) {
+      StepResult st = step(c, w);
+      if (st.status != StepStatus::step) break;
+      w = st.w_next;
+    }
+    EXPECT_LT(k, wf.max_steps) << "phi " << r.phi << " w0 " << w0 << ": the double walk did not freeze within the proven steps";
+  }
+}
+
 }  // namespace
