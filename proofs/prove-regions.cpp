@@ -451,27 +451,8 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
     try_horseshoe(std::max(cfg.win_lo, pr.chaos_lo), std::min(cfg.win_hi, pr.chaos_hi));
     if (r.entropy_n > 0) r.cls = "entropy";
   }
-  // (3) every speed of the window freezes (or leaves it) within n steps
-  if (r.cls == "undecided" && cfg.window_classes && pr.attractors.empty() && !pr.chaotic) {
-    std::vector<std::pair<double, double>> start;
-    const int n0 = 32;
-    for (int i = 0; i < n0; ++i)
-      start.push_back({i == 0 ? cfg.win_lo : cfg.win_lo + (cfg.win_hi - cfg.win_lo) * i / n0,
-                       i == n0 - 1 ? cfg.win_hi : cfg.win_lo + (cfg.win_hi - cfg.win_lo) * (i + 1) / n0});
-    WalkFate wf = prove_walk_fate(P, pb, start, &window, cfg.fate_steps, cfg.fate_pieces, ko.step);
-    if (wf.status == ProofStatus::verified) {
-      r.cls = wf.all_freeze ? "window_freezes" : "no_survivor";
-      r.window_steps = wf.max_steps;
-      r.freeze_from = wf.freeze_from;
-    } else {
-      why.push_back("window: " + wf.reason);
-      if (cfg.chaos) {
-        try_horseshoe(cfg.win_lo, cfg.win_hi);
-        if (r.entropy_n > 0) r.cls = "entropy";
-      }
-    }
-  }
-  // (4) a fast walking attractor (faster than the window) with a trapping band
+  // (3) a fast walking attractor (faster than the window) with a trapping band (tried before the
+  //     window classes: where it is proven, the costly window proof is skipped)
   if (r.cls == "undecided" && pr.fast.period > 0) {
     int cand = 0;
     for (int p : cfg.periods)
@@ -497,6 +478,26 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
         }
       } else {
         why.push_back("fast period-" + std::to_string(cand) + ": " + (po.status == ProofStatus::verified ? "not proven attracting/minimal" : po.reason));
+      }
+    }
+  }
+  // (4) every speed of the window freezes (or leaves it) within n steps
+  if (r.cls == "undecided" && cfg.window_classes && pr.attractors.empty() && !pr.chaotic) {
+    std::vector<std::pair<double, double>> start;
+    const int n0 = 32;
+    for (int i = 0; i < n0; ++i)
+      start.push_back({i == 0 ? cfg.win_lo : cfg.win_lo + (cfg.win_hi - cfg.win_lo) * i / n0,
+                       i == n0 - 1 ? cfg.win_hi : cfg.win_lo + (cfg.win_hi - cfg.win_lo) * (i + 1) / n0});
+    WalkFate wf = prove_walk_fate(P, pb, start, &window, cfg.fate_steps, cfg.fate_pieces, ko.step);
+    if (wf.status == ProofStatus::verified) {
+      r.cls = wf.all_freeze ? "window_freezes" : "no_survivor";
+      r.window_steps = wf.max_steps;
+      r.freeze_from = wf.freeze_from;
+    } else {
+      why.push_back("window: " + wf.reason);
+      if (cfg.chaos) {
+        try_horseshoe(cfg.win_lo, cfg.win_hi);
+        if (r.entropy_n > 0) r.cls = "entropy";
       }
     }
   }
@@ -905,9 +906,10 @@ int main(int argc, char** argv) {
     pl.push_back({"fate_steps", std::to_string(cfg.fate_steps)});
     pl.push_back({"fate_pieces", std::to_string(cfg.fate_pieces)});
     pl.push_back({"classes", "attracting_pP (attracting period-P orbit in W with a proven trapping band) > entropy (horseshoe of "
-                             "f^n in W) > window_freezes (every speed of W freezes within window_steps) > no_survivor (every "
-                             "speed of W freezes or leaves W within window_steps) > fast_walking (an attracting orbit faster "
-                             "than W with a proven trapping band; the fate of W not proven) > undecided"});
+                             "f^n in W) > fast_walking (an attracting orbit faster than W with a proven trapping band; the fate of "
+                             "W not proven) > window_freezes (every speed of W freezes within window_steps; freeze_from_hex: "
+                             "[freeze_from, 0) frozen by the monotone-freeze lemma) > no_survivor (every speed of W freezes or "
+                             "leaves W within window_steps) > undecided"});
     pl.push_back({"periods", periods});
     pl.push_back({"period3_search", cfg.period3 ? "on (f^3(x) = x roots on [-1.2, -0.1], 111 points)" : "off"});
     pl.push_back({"horseshoe_search", cfg.chaos ? "on (f^n, n <= 12, 400 points)" : "off"});
