@@ -69,7 +69,7 @@ struct Config {
   int seeds = 16;                       ///< double seeds across W for the attractor probe
   bool window_classes = false;          ///< try window_freezes / no_survivor (--window-classes; costly)
   int fate_steps = 60;                  ///< window classes: every speed freezes/leaves within this many steps
-  long fate_pieces = 1500;              ///< step evaluations allowed for one window-fate proof
+  long fate_pieces = 300;               ///< step evaluations allowed for one window-fate proof
   std::vector<int> periods{1, 2, 3, 4, 6};
   bool period3 = true;   ///< try to prove a period-3 orbit exists (tau plane default)
   bool chaos = true;     ///< horseshoe search where the centre is numerically chaotic
@@ -335,6 +335,7 @@ bool find_horseshoe(const IPConstants<double>& c, double a, double b, int n_max,
 struct BoxResult {
   std::string cls = "undecided";
   int window_steps = 0;  ///< window_freezes / no_survivor: within this many steps
+  double freeze_from = 0;  ///< window classes: [freeze_from, 0) proven frozen in one step (monotone-freeze lemma); 0: not used
   int attr_period = 0;
   IntervalD mult{0};
   std::vector<IntervalD> orbit;                ///< tight enclosures of the attracting orbit
@@ -438,26 +439,8 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
     try_horseshoe(std::max(cfg.win_lo, pr.chaos_lo), std::min(cfg.win_hi, pr.chaos_hi));
     if (r.entropy_n > 0) r.cls = "entropy";
   }
-  // (3) every speed of the window freezes (or leaves it) within n steps
-  if (r.cls == "undecided" && cfg.window_classes && pr.attractors.empty() && !pr.chaotic) {
-    std::vector<std::pair<double, double>> start;
-    const int n0 = 32;
-    for (int i = 0; i < n0; ++i)
-      start.push_back({i == 0 ? cfg.win_lo : cfg.win_lo + (cfg.win_hi - cfg.win_lo) * i / n0,
-                       i == n0 - 1 ? cfg.win_hi : cfg.win_lo + (cfg.win_hi - cfg.win_lo) * (i + 1) / n0});
-    WalkFate wf = prove_walk_fate(P, pb, start, &window, cfg.fate_steps, cfg.fate_pieces, ko.step);
-    if (wf.status == ProofStatus::verified) {
-      r.cls = wf.all_freeze ? "window_freezes" : "no_survivor";
-      r.window_steps = wf.max_steps;
-    } else {
-      why.push_back("window: " + wf.reason);
-      if (cfg.chaos) {
-        try_horseshoe(cfg.win_lo, cfg.win_hi);
-        if (r.entropy_n > 0) r.cls = "entropy";
-      }
-    }
-  }
-  // (4) a fast walking attractor (faster than the window) with a trapping band
+  // (3) a fast walking attractor (faster than the window) with a trapping band (tried before the
+  //     window classes: where it is proven, the costly window proof is skipped)
   if (r.cls == "undecided" && pr.fast.period > 0) {
     int cand = 0;
     for (int p : cfg.periods)
@@ -483,6 +466,26 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
         }
       } else {
         why.push_back("fast period-" + std::to_string(cand) + ": " + (po.status == ProofStatus::verified ? "not proven attracting/minimal" : po.reason));
+      }
+    }
+  }
+  // (4) every speed of the window freezes (or leaves it) within n steps
+  if (r.cls == "undecided" && cfg.window_classes && pr.attractors.empty() && !pr.chaotic) {
+    std::vector<std::pair<double, double>> start;
+    const int n0 = 32;
+    for (int i = 0; i < n0; ++i)
+      start.push_back({i == 0 ? cfg.win_lo : cfg.win_lo + (cfg.win_hi - cfg.win_lo) * i / n0,
+                       i == n0 - 1 ? cfg.win_hi : cfg.win_lo + (cfg.win_hi - cfg.win_lo) * (i + 1) / n0});
+    WalkFate wf = prove_walk_fate(P, pb, start, &window, cfg.fate_steps, cfg.fate_pieces, ko.step);
+    if (wf.status == ProofStatus::verified) {
+      r.cls = wf.all_freeze ? "window_freezes" : "no_survivor";
+      r.window_steps = wf.max_steps;
+      r.freeze_from = wf.freeze_from;
+    } else {
+      why.push_back("window: " + wf.reason);
+      if (cfg.chaos) {
+        try_horseshoe(cfg.win_lo, cfg.win_hi);
+        if (r.entropy_n > 0) r.cls = "entropy";
       }
     }
   }
@@ -527,7 +530,7 @@ std::string columns(const Config& cfg) {
   s += "class,window_steps,attr_period,multiplier_lo,multiplier_hi,orbit,band,entropy_lower,entropy_n,horseshoe,"
        "w0_freezes,w0_freeze_steps,period3,period3_attracting,period3_multiplier_lo,period3_multiplier_hi,period3_orbit,numeric,";
   s += cfg.tau_plane ? "tau_l_lo_hex,tau_l_hi_hex,tau_r_lo_hex,tau_r_hi_hex," : "phi_lo_hex,phi_hi_hex,";
-  s += "undecided_path,seconds,reason\n";
+  s += "undecided_path,seconds,reason,freeze_from_hex\n";
   return s;
 }
 
@@ -559,7 +562,9 @@ std::string row(const Config& cfg, long cell, int depth, const Box& b, const Pro
   if (cfg.tau_plane) o << hex(b.b_lo) << ',' << hex(b.b_hi) << ',';
   char sec[32];
   std::snprintf(sec, sizeof sec, "%.4f", r.seconds);
-  o << path << ',' << sec << ",\"" << r.reason << "\"\n";
+  o << path << ',' << sec << ",\"" << r.reason << "\",";
+  if (r.freeze_from < 0) o << hex(r.freeze_from);
+  o << "\n";
   return o.str();
 }
 
@@ -718,9 +723,11 @@ int main(int argc, char** argv) {
   proofs::add_optional_value_flag(app, "--window-lo", win_lo_v, "low-speed window W: lower end, rad/s (default -0.8)");
   proofs::add_optional_value_flag(app, "--window-hi", win_hi_v, "low-speed window W: upper end, rad/s (default -0.1)");
   app.add_option("--seeds", cfg.seeds, "double seeds across W for the attractor probe, 1..1000")->capture_default_str();
-  app.add_flag("--window-classes", cfg.window_classes,
-               "also try the classes window_freezes / no_survivor (every speed of W freezes / freezes or leaves): "
-               "off by default, the freezing boundary inside W makes them costly and rarely decided");
+  bool window_on = false, window_off = false;
+  app.add_flag("--window-classes", window_on,
+               "try the classes window_freezes / no_survivor (every speed of W freezes / freezes or leaves) where the "
+               "centre sees no attractor and no chaos (off by default: a failed window proof costs seconds of CPU)");
+  app.add_flag("--no-window-classes", window_off, "do not try the window classes");
   app.add_option("--fate-steps", cfg.fate_steps, "window classes: steps within which every speed of W must freeze or leave, 1..1000")
       ->capture_default_str();
   app.add_option("--fate-pieces", cfg.fate_pieces, "step evaluations allowed per window-fate proof, 10..10000000")->capture_default_str();
@@ -785,6 +792,8 @@ int main(int argc, char** argv) {
       cfg.period3 = false;
     }
     if (no_period3) cfg.period3 = false;
+    need(!(window_on && window_off), "window-classes", "either --window-classes or --no-window-classes", "both");
+    cfg.window_classes = window_on && !window_off;
     cfg.chaos = !no_chaos;
     cfg.timing = !no_timing;
     cfg.w0 = w0v ? w0v->approx() : (cfg.tau_plane ? -0.4 : -0.433);
@@ -885,9 +894,10 @@ int main(int argc, char** argv) {
     pl.push_back({"fate_steps", std::to_string(cfg.fate_steps)});
     pl.push_back({"fate_pieces", std::to_string(cfg.fate_pieces)});
     pl.push_back({"classes", "attracting_pP (attracting period-P orbit in W with a proven trapping band) > entropy (horseshoe of "
-                             "f^n in W) > window_freezes (every speed of W freezes within window_steps) > no_survivor (every "
-                             "speed of W freezes or leaves W within window_steps) > fast_walking (an attracting orbit faster "
-                             "than W with a proven trapping band; the fate of W not proven) > undecided"});
+                             "f^n in W) > fast_walking (an attracting orbit faster than W with a proven trapping band; the fate of "
+                             "W not proven) > window_freezes (every speed of W freezes within window_steps; freeze_from_hex: "
+                             "[freeze_from, 0) frozen by the monotone-freeze lemma) > no_survivor (every speed of W freezes or "
+                             "leaves W within window_steps) > undecided"});
     pl.push_back({"periods", periods});
     pl.push_back({"period3_search", cfg.period3 ? "on (f^3(x) = x roots on [-1.2, -0.1], 111 points)" : "off"});
     pl.push_back({"horseshoe_search", cfg.chaos ? "on (f^n, n <= 12, 400 points)" : "off"});

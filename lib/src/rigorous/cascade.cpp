@@ -210,12 +210,27 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
       // re-examined with their cached images until none more can be proven; then the blocking
       // ones (undecided, or expanding images) are bisected. No trajectory is followed twice.
       const double wlo = window->first, whi = window->second;
+      // The monotone-freeze lemma: one verified freeze at w_thr proves [w_thr, 0) frozen (for every
+      // parameter of the box): that part of the window is one proven piece, and every image
+      // inside [w_thr, 0] freezes at the next step (it has not left, even above the window).
+      double thr = 0;
+      bool have_thr = false;
+      if (so.model == StepModel::small_angle) {
+        const FreezeThreshold ft = freeze_threshold(map.constants(), wlo, whi, 1e-7, 60, so);
+        if (ft.status == VStatus::verified) {
+          thr = ft.w_freeze;
+          have_thr = true;
+          wf.freeze_from = thr;
+        }
+      }
       struct Pend {
         double lo, hi;
-        bool froze = false, has_img = false, undecided = false;
-        IntervalD img{0};
+        bool froze = false, has_img = false, undecided = false, curve = false;
+        IntervalD img{0};             ///< hull of the images
+        std::vector<IntervalD> imgs;  ///< the images (every stepping point lands in their union)
         std::string why;
       };
+      long curve_cells = 0;
       auto evaluate = [&](double lo, double hi) {
         Pend x;
         x.lo = lo;
@@ -226,9 +241,39 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
           x.froze = true;
           return x;
         }
+        // near the freezing boundary the step's image is wide (|f'| unbounded) or the step is
+        // undecided: the crossing curve encloses the images without the e^{kt} growth in w
+        const bool wide = vs.status == VStatus::verified && V::width(vs.f) > 1.5 * (hi - lo) && V::width(vs.f) > 1e-3;
+        if (vs.status != VStatus::verified || wide) {
+          const bool afford = curve_cells < std::max(20000L, 40 * max_pieces);  // the crossing curve's budget (cells)
+          const CrossingImages ci = so.model == StepModel::small_angle && afford
+                                        ? verified_crossing_images(map.constants(), X, 2e-3, so)
+                                        : CrossingImages{};
+          curve_cells += ci.cells;
+          if (ci.status == VStatus::verified) {
+            x.curve = true;
+            if (ci.f.empty()) {
+              x.froze = true;
+              return x;
+            }
+            for (const IntervalD& y : ci.f) {
+              IntervalD z = y;
+              if (vs.status == VStatus::verified && !V::intersect(y, vs.f, z)) continue;
+              x.imgs.push_back(z);
+            }
+            if (x.imgs.empty()) {  // cannot happen (a verified step has an image): keep the plain one
+              x.imgs.push_back(vs.f);
+            }
+            x.has_img = true;
+            x.img = x.imgs.front();
+            for (const IntervalD& y : x.imgs) x.img = V::hull(x.img, y);
+            return x;
+          }
+        }
         if (vs.status == VStatus::verified) {
           x.has_img = true;
           x.img = vs.f;
+          x.imgs = {vs.f};
           return x;
         }
         const StraddleStep ss = hi - lo < 1e-4 ? map.straddle(X) : StraddleStep{};
@@ -237,6 +282,7 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
           else {
             x.has_img = true;
             x.img = ss.f;
+            x.imgs = {ss.f};
           }
           return x;
         }
@@ -251,6 +297,14 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
           if (!(y.upper() < a.first || y.lower() > a.second)) return true;
         return false;
       };
+      // the lemma's piece [thr, whi] (proven keys must have disjoint interiors: not over an
+      // absorbing interval; then the lemma still decides images inside [thr, 0] below)
+      if (have_thr && thr < whi) {
+        const double a = std::max(thr, wlo);
+        bool overlaps = false;
+        for (const auto& ab : absorbing) overlaps = overlaps || !(ab.second <= a || ab.first >= whi);
+        if (!overlaps) proven[a] = {whi, 1};
+      }
       auto steps_covering = [&](double a, double b) -> int {  // -1 if [a, b] is not covered
         auto it = proven.upper_bound(a);
         if (it == proven.begin()) return -1;
@@ -272,8 +326,16 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
         pend.push_back(evaluate(lo, hi));
         return true;
       };
-      for (const auto& [lo, hi] : start)
+      for (const auto& [lo0, hi0] : start) {
+        double lo = lo0, hi = hi0;
+        if (have_thr && lo >= thr) {
+          ++wf.froze;
+          wf.max_steps = std::max(wf.max_steps, 1);
+          continue;
+        }
+        if (have_thr && hi > thr) hi = thr;
         if (!add(lo, hi)) return fail("piece limit " + std::to_string(max_pieces) + " reached");
+      }
       int stalls = 0;
       while (!pend.empty()) {
         bool progress = false;
@@ -284,20 +346,43 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
             st = 1;
             ++wf.froze;
           } else if (x.has_img) {
-            const IntervalD& y = x.img;
-            if (y.lower() > whi || y.upper() < wlo) {
-              st = 1;
-              ++wf.left;
-              ++(y.lower() > whi ? wf.left_high : wf.left_low);
-            } else {
-              const int c = steps_covering(std::max(y.lower(), wlo), std::min(y.upper(), whi));
-              if (c >= 0) {
-                st = 1 + c;
-                if (y.lower() < wlo || y.upper() > whi) ++wf.left;
-                if (y.lower() < wlo) ++wf.left_low;
-                if (y.upper() > whi) ++wf.left_high;
-                if (meets_absorbing(y)) ++wf.absorbed;
+            int worst = 0;
+            bool left = false, low = false, high = false, lemma_froze = false, abs_hit = false;
+            for (const IntervalD& y : x.imgs) {
+              if (have_thr && y.lower() >= thr && y.upper() <= 0) {  // freezes at the next step (lemma)
+                worst = std::max(worst, 1);
+                lemma_froze = true;
+                continue;
               }
+              const bool above_freezes = have_thr && thr <= whi;  // above the window: inside [thr, 0]
+              if (meets_absorbing(y)) abs_hit = true;
+              if (y.lower() > whi || y.upper() < wlo) {
+                if (y.upper() < wlo || !above_freezes || y.upper() > 0) left = true;
+                if (y.upper() < wlo) low = true;
+                else if (!above_freezes || y.upper() > 0) high = true;
+                else lemma_froze = true;  // above the window, inside [thr, 0]: freezes next step
+                worst = std::max(worst, y.upper() < wlo || !above_freezes ? 0 : 1);
+                continue;
+              }
+              const int c = steps_covering(std::max(y.lower(), wlo), std::min(y.upper(), whi));
+              if (c < 0) {
+                worst = -1;
+                break;
+              }
+              worst = std::max(worst, c);
+              if (y.lower() < wlo) left = low = true;
+              if (y.upper() > whi && !above_freezes) left = high = true;
+              if (y.upper() > whi && above_freezes) lemma_froze = true;
+            }
+            if (worst >= 0) {
+              st = 1 + worst;
+              // counted per piece: a freeze by the lemma is a freeze (callers that claim "no
+              // freeze", e.g. the interventions' fast side, test froze == 0)
+              if (lemma_froze) ++wf.froze;
+              if (left) ++wf.left;
+              if (low) ++wf.left_low;
+              if (high) ++wf.left_high;
+              if (abs_hit) ++wf.absorbed;
             }
           }
           if (st >= 0) {
@@ -322,11 +407,21 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
         // undecided pieces first (they block every image reaching them), then expanding images
         bool any_undecided = false;
         for (const Pend& x : old) any_undecided = any_undecided || x.undecided;
-        auto blocking = [&](const Pend& x) { return any_undecided ? x.undecided : V::width(x.img) > 1.5 * (x.hi - x.lo); };
+        // (a piece imaged along the crossing curve is not split below 2e-5: its image width comes
+        // from the lingering near the freezing boundary, not from the piece's width)
+        auto blocking = [&](const Pend& x) {
+          if (any_undecided) return x.undecided;
+          return V::width(x.img) > 1.5 * (x.hi - x.lo) && !(x.curve && x.hi - x.lo < 2e-5);
+        };
         bool any_blocking = false;
         for (const Pend& x : old) any_blocking = any_blocking || blocking(x);
+        if (!any_blocking && !any_undecided) {
+          bool splittable = false;
+          for (const Pend& x : old) splittable = splittable || !(x.curve && x.hi - x.lo < 2e-5);
+          if (!splittable) return fail("the images near the freezing boundary map back into it (over this parameter box)");
+        }
         for (Pend& x : old) {
-          if (any_blocking && !blocking(x)) {
+          if ((any_blocking && !blocking(x)) || (!any_blocking && x.curve && x.hi - x.lo < 2e-5)) {
             pend.push_back(std::move(x));
             continue;
           }
