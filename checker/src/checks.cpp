@@ -26,6 +26,41 @@ json merged_params(const json& inputs, const std::string& where) {
   return p;
 }
 
+/// The ball x (as the exact interval [lo, hi] of its ends) split into n pieces that cover it: exact
+/// arf division points (each piece the hull of its exact ends; neighbours share their end).
+std::vector<Ball> split_ball(const Ball& x, int n) {
+  arf_t lo, hi, a, b;
+  arf_init(lo);
+  arf_init(hi);
+  arf_init(a);
+  arf_init(b);
+  arb_get_lbound_arf(lo, x.get(), prec());
+  arb_get_ubound_arf(hi, x.get(), prec());
+  std::vector<Ball> out;
+  // point i/n of [lo, hi]: lo + (hi - lo) i / n, exact when n is a power of 2 (ARF_PREC_EXACT)
+  auto point = [&](arf_t dst, int i) {
+    if (i == 0) arf_set(dst, lo);
+    else if (i == n) arf_set(dst, hi);
+    else {
+      arf_sub(dst, hi, lo, ARF_PREC_EXACT, ARF_RND_DOWN);
+      arf_mul_si(dst, dst, i, ARF_PREC_EXACT, ARF_RND_DOWN);
+      arf_div_si(dst, dst, n, prec() + 64, ARF_RND_DOWN);  // exact for n = 2^k; a rounded point is the
+      // end of one piece and the start of the next alike, so the pieces still tile [lo, hi]
+      arf_add(dst, dst, lo, ARF_PREC_EXACT, ARF_RND_DOWN);
+    }
+  };
+  for (int i = 0; i < n; ++i) {
+    point(a, i);
+    point(b, i + 1);
+    out.push_back(Ball::hull(a, b));
+  }
+  arf_clear(lo);
+  arf_clear(hi);
+  arf_clear(a);
+  arf_clear(b);
+  return out;
+}
+
 /// Covers the exact interval D by N overlapping balls.
 std::vector<Ball> pieces_of(const Interval& D, int N) {
   std::vector<Ball> pts(size_t(N) + 1);
@@ -64,7 +99,6 @@ void check_stated_checks(const json& j, const std::vector<std::string>& known, c
 void check_step(const json& j, Report& r) {
   const json& in = field(j, "inputs", "certificate");
   Params P = params_from_json(merged_params(in, "inputs"), true, "inputs.params");
-  Consts c = make_consts(P);
   Ball w = parse_value(str_field(in, "w", "inputs"), "inputs.w"), w_hi = w;
   if (in.contains("w_hi") && !in["w_hi"].is_null()) {
     w_hi = parse_value(str_field(in, "w_hi", "inputs"), "inputs.w_hi");
@@ -82,8 +116,22 @@ void check_step(const json& j, Report& r) {
   const json empty = json::object();
   const json& enc = j.contains("enclosures") ? j["enclosures"] : empty;
   const json& encf = j.contains("enclosures_full_precision") ? j["enclosures_full_precision"] : empty;
+  if (verdict == "not_verified" || verdict == "domain_error") {
+    // the prover proved nothing: no claim to re-prove, but the file must not state one either
+    bool claims_something = false;
+    for (const json* e : {&enc, &encf}) {
+      if (!e->is_object()) throw BadInput("enclosures: must be an object");
+      for (auto it = e->begin(); it != e->end(); ++it) {
+        r.fail("enclosures." + it.key(), box, "stated by a " + verdict + " certificate (it proves nothing, so nothing may be enclosed)");
+        claims_something = true;
+      }
+    }
+    check_stated_checks(j, {"first_crossing", "freeze"}, {}, r);  // a check stated proven is not confirmed
+    if (!claims_something) r.pass("verdict", "\"" + verdict + "\": no claim (well-formed: parameters, w box and status read)");
+    return;
+  }
   if (verdict != "verified" && verdict != "freezes") {
-    r.fail("verdict", box, "\"" + verdict + "\": the certificate proves nothing");
+    r.fail("verdict", box, "\"" + verdict + "\": unknown status (fog-check knows verified, freezes, not_verified, domain_error)");
     return;
   }
   const bool want_step = verdict == "verified";
@@ -100,45 +148,64 @@ void check_step(const json& j, Report& r) {
   }
   for (auto it = enc.begin(); it != enc.end(); ++it)
     if (!claims.count(it.key())) r.fail("enclosures." + it.key(), box, "not a claim of a " + verdict + " step (cannot re-prove it)");
-  // prove over the whole stated domain D: pieces (a cover of D) are refined adaptively where the step
-  // is undecided or a claim does not contain the piece's enclosure (an interval contains the hull of
-  // the pieces' enclosures iff it contains every one of them)
+  // prove over the whole stated domain D x the parameter box: pieces (a cover of it) are refined
+  // adaptively where the step is undecided or a claim does not contain the piece's enclosure (an
+  // interval contains the hull of the pieces' enclosures iff it contains every one of them). A
+  // piece is split in w, or (alternately, when a parameter is boxed) in every boxed parameter: the
+  // parameter box's width does not shrink by splitting w alone.
   const StepStatus want = want_step ? StepStatus::step : StepStatus::freeze;
-  // omega < 0 on [a, b] for w in W and every parameter of the box: over the whole box, else over
-  // 64 slices of its one boxed parameter (the box's width dominates the omega enclosure)
-  auto omega_neg = [&](const Ball& W, double a, double b) {
-    if (omega_negative_on(c, W, a, b)) return true;
-    Ball* boxed = nullptr;
-    Params q = P;
-    for (Ball* f : {&q.m, &q.tau_l, &q.tau_r, &q.phi, &q.g, &q.l})
-      if (f->rad_d() > 0) {
-        if (boxed) return false;  // two boxed parameters: not tried
-        boxed = f;
-      }
-    if (!boxed) return false;
-    const double lo = boxed->lo_d(), hi = boxed->hi_d();
-    const int k = 64;
-    for (int i = 0; i < k; ++i) {
-      *boxed = cell_ball(i == 0 ? lo : lo + (hi - lo) * i / k, i + 1 == k ? hi : lo + (hi - lo) * (i + 1) / k);
+  const bool twice_step = P.theta_h_from_reset;
+  // the boxed parameters are those given with an upper end "<name>_hi" (a decimal like 9.8 is a
+  // ball of positive radius too, but a point parameter)
+  std::vector<Ball Params::*> boxed_params;
+  {
+    const json mp = merged_params(in, "inputs");
+    const std::pair<const char*, Ball Params::*> names[] = {
+        {"m", &Params::m},          {"tau_l", &Params::tau_l}, {"tau_r", &Params::tau_r},
+        {"phi", &Params::phi},      {"g", &Params::g},         {"l", &Params::l},
+        {"theta_reset", &Params::theta_reset}, {"f1", &Params::f1}, {"f2", &Params::f2}};
+    for (const auto& [name, f] : names)
+      if (mp.contains(std::string(name) + "_hi")) boxed_params.push_back(f);
+  }
+  // omega < 0 on [a, b] for w in W and every parameter of q: over q, else over 64 slices of its one
+  // boxed parameter (the box's width dominates the omega enclosure)
+  auto omega_neg = [&](const Params& q0, const Consts& c0, const Ball& W, double a, double b) {
+    if (omega_negative_on(c0, W, a, b)) return true;
+    if (boxed_params.size() != 1) return false;  // none, or two boxed parameters: not tried
+    Params q = q0;
+    Ball& boxed = q.*boxed_params[0];
+    for (const Ball& sl : split_ball(q0.*boxed_params[0], 64)) {
+      boxed = sl;
+      if (twice_step) q.theta_h = Ball(-2) * q.theta_reset;
       if (!omega_negative_on(make_consts(q), W, a, b)) return false;
     }
     return true;
   };
-  std::vector<Ball> stack = pieces_of(D, 4);
+  const Consts c0 = make_consts(P);
+  struct Piece {
+    Ball w;
+    Params q;
+    int depth;  ///< halvings so far (w and parameter alternately)
+  };
+  std::vector<Piece> stack;
+  for (const Ball& b : pieces_of(D, 4)) stack.push_back({b, P, 0});
   std::reverse(stack.begin(), stack.end());
   std::map<std::string, Ball> mine;
   std::map<std::string, bool> held;
   for (auto& kv : claims) held[kv.first] = true;
   const double min_rad = std::max(1e-300, D.ball().rad_d() / 4096);
+  const int max_param_depth = 12;  // 4096 slices of each boxed parameter at most
   int pieces = 0;
   std::string unsure;
   while (!stack.empty()) {
-    Ball piece = stack.back();
+    Piece pc = stack.back();
     stack.pop_back();
-    if (++pieces > 20000) {
+    const Ball& piece = pc.w;
+    if (++pieces > 40000) {
       unsure = "piece limit reached";
       break;
     }
+    const Consts c = pc.depth == 0 ? c0 : make_consts(pc.q);
     StepBox s = step_box(c, piece, true);
     bool split = false;
     if (s.status != want) {
@@ -175,7 +242,7 @@ void check_step(const json& j, Report& r) {
           const double a = arf_get_d(lo_own, ARF_RND_DOWN), b0 = arf_get_d(I.lo(), ARF_RND_UP);
           const double b = b0 + 1e-9 * (1 + std::fabs(b0));
           const bool cond = arf_cmp(hi_own, I.hi()) <= 0 && arf_cmp(lo_own, I.lo()) < 0;
-          if (cond && omega_neg(piece, a, b)) {
+          if (cond && omega_neg(pc.q, c, piece, a, b)) {
             arf_t slo;
             arf_init(slo);
             arf_set_d(slo, b);
@@ -190,17 +257,28 @@ void check_step(const json& j, Report& r) {
         for (auto& I : kv.second)
           if (!I.contains(v[kv.first])) split = true;
     }
-    if (split && piece.rad_d() > min_rad) {
-      arf_t lo, hi;
-      arf_init(lo);
-      arf_init(hi);
-      arb_get_lbound_arf(lo, piece.get(), prec());
-      arb_get_ubound_arf(hi, piece.get(), prec());
-      Ball m = piece.mid();
-      stack.push_back(union_of(m, Ball::exact(hi)));
-      stack.push_back(union_of(Ball::exact(lo), m));
-      arf_clear(lo);
-      arf_clear(hi);
+    const int param_depth = pc.depth / 2;  // parameter halvings so far (odd depths split the parameters)
+    const bool can_w = piece.rad_d() > min_rad, can_p = !boxed_params.empty() && param_depth < max_param_depth;
+    if (split && (can_w || can_p)) {
+      const bool split_params = can_p && (pc.depth % 2 == 1 || !can_w);
+      std::vector<Piece> kids;
+      if (split_params) {
+        kids.push_back({piece, pc.q, pc.depth + 1});
+        for (Ball Params::*f : boxed_params) {
+          std::vector<Piece> next;
+          for (const Piece& k : kids)
+            for (const Ball& half : split_ball(k.q.*f, 2)) {
+              Piece n = k;
+              n.q.*f = half;
+              if (twice_step) n.q.theta_h = Ball(-2) * n.q.theta_reset;
+              next.push_back(n);
+            }
+          kids = next;
+        }
+      } else {
+        for (const Ball& half : split_ball(piece, 2)) kids.push_back({half, pc.q, pc.depth + 1});
+      }
+      for (auto it = kids.rbegin(); it != kids.rend(); ++it) stack.push_back(*it);
       continue;
     }
     if (v.empty()) {  // undecided at the finest resolution
@@ -225,7 +303,8 @@ void check_step(const json& j, Report& r) {
   if (all_held) conf.push_back(want_step ? "first_crossing" : "freeze");
   check_stated_checks(j, {"first_crossing", "freeze"}, conf, r);
   r.pass("verdict", std::string(want_step ? "a unique first heel strike with omega < 0 before it" : "a freeze (omega reaches 0 while theta > theta_reset)") +
-                        " for every w in the stated domain (" + std::to_string(pieces) + " piece(s))");
+                        " for every w in the stated domain" + (boxed_params.empty() ? "" : " and every parameter of its box") + " (" +
+                        std::to_string(pieces) + " piece(s))");
   for (auto& kv : claims)
     for (size_t i = 0; i < kv.second.size(); ++i) {
       std::string nm = (i == 0 ? "enclosures." : "enclosures_full_precision.") + kv.first;

@@ -66,6 +66,7 @@ Params params_from_json(const json& j, bool phi_required, const std::string& fie
   std::string hip = j.contains("hip_rule") ? text("hip_rule") : std::string("twice_step");
   if (hip == "twice_step") {
     p.theta_h = Ball(-2) * p.theta_reset;
+    p.theta_h_from_reset = true;
   } else if (hip == "fixed") {
     p.theta_h = value("theta_h");
   } else {

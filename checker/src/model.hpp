@@ -33,6 +33,7 @@ namespace fogcheck {
 struct Params {
   Ball g, l, m, theta_reset, theta_h, f1, f2, tau_l, tau_r, phi;
   bool has_phi = false;
+  bool theta_h_from_reset = false;  ///< hip rule twice_step: theta_h = -2 theta_reset (re-derive after splitting)
   std::string text;  ///< short description for messages
 };
 

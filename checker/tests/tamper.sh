@@ -26,6 +26,8 @@ gen default "$BIN/prove-default" --out "$T/default"
 gen c3      "$BIN/prove-cascade" --guess "$SRC/proofs/data/cascade_guess.json" --levels 3 --no-chaos --out "$T/c3.json" --quiet
 gen regions "$BIN/prove-regions" --plane phi --quick --threads 1 --out "$T/regions_phi.csv" --checkpoint none --quiet
 gen regtau  "$BIN/prove-regions" --plane tau --coarse 4x4 --max-depth 1 --threads 1 --out "$T/regions_tau.csv" --checkpoint none --quiet
+# four entropy rows (2-horseshoes of f^2) inside the chaotic band near phi = -1.98 of the default phi axis
+gen regent  "$BIN/prove-regions" --plane phi --phi-lo -1.9811 --phi-hi -1.9796 --coarse 4 --max-depth 1 --chaos-depth 1 --threads 1 --out "$T/regions_entropy.csv" --checkpoint none --quiet
 cp "$SRC/proofs/data/cascade_certificate_k6.json" "$T/k6.json"
 
 n_ok=0
@@ -43,6 +45,9 @@ accept "$T/default/periodic-orbit-p3.json"
 accept "$T/default/horseshoe.json"
 accept "$T/regions_phi.csv"
 accept "$T/regions_tau.csv"
+accept "$T/regions_entropy.csv"
+n_ent=$(grep -c "^confirmed: region entropy" "$T/acc.log")
+[ "$n_ent" -eq 4 ] || { cat "$T/acc.log"; fail "expected 4 confirmed entropy rows, got $n_ent"; }
 
 # ---- tamperings: python edits the JSON object j; fog-check must reject (exit 1) ----
 n_rej=0
@@ -167,6 +172,25 @@ i = row("fast_walking"); setf(i, "w0_freezes", "1"); setf(i, "w0_freeze_steps", 
 tamper regions_w0_steps       "$T/regions_tau.csv" "$REG"'
 i = next(k for k, l in enumerate(lines) if l and l[0].isdigit() and getf(k, "w0_freezes") == "1")
 setf(i, "w0_freeze_steps", str(int(getf(i, "w0_freeze_steps")) + 3))'
+# entropy rows: the horseshoe field "n;low|high;u1;u2m;u2p;u3" and the bound log(2)/n
+HS="$REG"'
+i = row("entropy"); h = getf(i, "horseshoe").split(";")
+def seth(k, v): h[k] = v; setf(i, "horseshoe", ";".join(h))
+'
+tamper regions_hs_u1_moved    "$T/regions_entropy.csv" "$HS"'
+seth(2, add(h[2], -0.03))          # u1 below f^2(u2m): the covering [u2m] -> below u1 fails'
+tamper regions_hs_u3_moved    "$T/regions_entropy.csv" "$HS"'
+seth(5, add(h[5], 0.03))           # u3 into the freezing speeds: f^2 is not defined on [u2p, u3]'
+tamper regions_entropy_n1     "$T/regions_entropy.csv" "$HS"'
+setf(i, "entropy_n", "1"); seth(0, "1"); setf(i, "entropy_lower", float.hex(math.log(2) * (1 - 1e-15)))  # f itself is no horseshoe there'
+tamper regions_entropy_n3     "$T/regions_entropy.csv" "$HS"'
+setf(i, "entropy_n", "3")          # disagrees with the horseshoe field n = 2'
+tamper regions_entropy_ulp    "$T/regions_entropy.csv" "$HS"'
+setf(i, "entropy_lower", ulp_up(getf(i, "entropy_lower")))  # one ulp above log(2)/2'
+tamper regions_false_entropy  "$T/regions_phi.csv" "$REG"'
+i = row("undecided")
+for n, v in (("class", "entropy"), ("entropy_n", "2"), ("entropy_lower", "0x1.62e42fefa39efp-2"),
+             ("horseshoe", "2;high;-0x1.a7ab93ee82919p-2;-0x1.97b5e034814cep-2;-0x1.9790646d83a33p-2;-0x1.89a7759561a6cp-2")): setf(i, n, v)'
 
 # ---- malformed input: exit 2, naming the field ----
 malformed() {  # name file-content expected-text
