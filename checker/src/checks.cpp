@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "model.hpp"
@@ -185,10 +186,11 @@ void check_step(const json& j, Report& r) {
   struct Piece {
     Ball w;
     Params q;
-    int depth;  ///< halvings so far (w and parameter alternately)
+    int pdepth = 0;                 ///< parameter halvings so far
+    std::shared_ptr<StepBox> sb;    ///< its step proof when already computed (while choosing a split)
   };
   std::vector<Piece> stack;
-  for (const Ball& b : pieces_of(D, 4)) stack.push_back({b, P, 0});
+  for (const Ball& b : pieces_of(D, 4)) stack.push_back({b, P, 0, nullptr});
   std::reverse(stack.begin(), stack.end());
   std::map<std::string, Ball> mine;
   std::map<std::string, bool> held;
@@ -205,8 +207,8 @@ void check_step(const json& j, Report& r) {
       unsure = "piece limit reached";
       break;
     }
-    const Consts c = pc.depth == 0 ? c0 : make_consts(pc.q);
-    StepBox s = step_box(c, piece, true);
+    const Consts c = pc.pdepth == 0 ? c0 : make_consts(pc.q);
+    const StepBox s = pc.sb ? *pc.sb : step_box(c, piece, true);
     bool split = false;
     if (s.status != want) {
       if (s.status != StepStatus::undecided) {
@@ -257,13 +259,15 @@ void check_step(const json& j, Report& r) {
         for (auto& I : kv.second)
           if (!I.contains(v[kv.first])) split = true;
     }
-    const int param_depth = pc.depth / 2;  // parameter halvings so far (odd depths split the parameters)
-    const bool can_w = piece.rad_d() > min_rad, can_p = !boxed_params.empty() && param_depth < max_param_depth;
+    const bool can_w = piece.rad_d() > min_rad, can_p = !boxed_params.empty() && pc.pdepth < max_param_depth;
     if (split && (can_w || can_p)) {
-      const bool split_params = can_p && (pc.depth % 2 == 1 || !can_w);
-      std::vector<Piece> kids;
-      if (split_params) {
-        kids.push_back({piece, pc.q, pc.depth + 1});
+      auto w_kids = [&] {
+        std::vector<Piece> kids;
+        for (const Ball& half : split_ball(piece, 2)) kids.push_back({half, pc.q, pc.pdepth, nullptr});
+        return kids;
+      };
+      auto p_kids = [&] {
+        std::vector<Piece> kids{{piece, pc.q, pc.pdepth + 1, nullptr}};
         for (Ball Params::*f : boxed_params) {
           std::vector<Piece> next;
           for (const Piece& k : kids)
@@ -275,8 +279,32 @@ void check_step(const json& j, Report& r) {
             }
           kids = next;
         }
+        return kids;
+      };
+      std::vector<Piece> kids;
+      if (can_w && can_p) {
+        // split where it helps: the variant whose worse child has the narrower enclosures (relative
+        // to the stated ones; undecided counts as worst), the children's proofs kept for reuse
+        auto score = [&](std::vector<Piece>& ks) {
+          double worst = 0;
+          for (Piece& k : ks) {
+            k.sb = std::make_shared<StepBox>(step_box(make_consts(k.q), k.w, true));
+            if (k.sb->status != want) return 1e300;
+            double sc = 0;
+            for (auto& kv : claims) {
+              const Ball& mineb = want_step ? (kv.first == "T" ? k.sb->T : kv.first == "f" ? k.sb->f : kv.first == "df_dw" ? k.sb->df : k.sb->dT)
+                                            : k.sb->t_freeze;
+              for (auto& I : kv.second) sc = std::max(sc, mineb.rad_d() / (I.ball().rad_d() + 1e-300));
+            }
+            worst = std::max(worst, sc);
+          }
+          return worst;
+        };
+        std::vector<Piece> a = w_kids(), b = p_kids();
+        const double sa = score(a), sb = score(b);
+        kids = sb < sa ? b : (sa < sb ? a : (pc.pdepth % 2 ? a : b));
       } else {
-        for (const Ball& half : split_ball(piece, 2)) kids.push_back({half, pc.q, pc.depth + 1});
+        kids = can_w ? w_kids() : p_kids();
       }
       for (auto it = kids.rbegin(); it != kids.rend(); ++it) stack.push_back(*it);
       continue;
@@ -286,10 +314,27 @@ void check_step(const json& j, Report& r) {
       check_stated_checks(j, {"first_crossing", "freeze"}, {}, r);
       return;
     }
+    bool refuted = false;
     for (auto& kv : v) {
       mine[kv.first] = mine.count(kv.first) ? union_of(mine[kv.first], kv.second) : kv.second;
       for (auto& I : claims[kv.first])
-        if (!I.contains(kv.second)) held[kv.first] = false;
+        if (!I.contains(kv.second)) {
+          held[kv.first] = false;
+          refuted = true;
+        }
+    }
+    if (refuted) {
+      // a piece at the finest resolution whose own enclosure the stated one does not contain: stop
+      // there (the rest of the domain cannot make the claim confirmed)
+      for (auto& kv : claims)
+        for (size_t i = 0; i < kv.second.size(); ++i)
+          if (!kv.second[i].contains(v[kv.first]))
+            r.fail(std::string(i == 0 ? "enclosures." : "enclosures_full_precision.") + kv.first, box,
+                   "stated " + kv.second[i].str() + " does not contain the checker's enclosure " + v[kv.first].str(17) +
+                       " for w in " + piece.str(17) + (boxed_params.empty() ? "" : " (a piece of the parameter box)") +
+                       " at the finest resolution");
+      check_stated_checks(j, {"first_crossing", "freeze"}, {}, r);
+      return;
     }
   }
   if (!stack.empty()) {

@@ -19,6 +19,12 @@ gen stepbox "$BIN/prove-step" --w -0.42 --w-hi -0.4199 --certificate "$T/stepbox
 gen stepmp  "$BIN/prove-step" --w -0.42 --precision 128 --certificate "$T/stepmp.json"
 gen freeze  "$BIN/prove-step" --w -0.1 --certificate "$T/freeze.json"
 gen stepbx  "$BIN/prove-step" --w -0.42 --tau-l 5 --tau-l-hi 5.001 --certificate "$T/steppar.json"
+# a mass box m in [60, 80] (the certified-regions figure's mass row) and its corner m = 60, w = -0.41
+gen stepm   "$BIN/prove-step" --w -0.42 --w-hi -0.41 --m 60 --m-hi 80 --certificate "$T/stepm.json"
+gen stepmc  "$BIN/prove-step" --w -0.41 --m 60 --certificate "$T/stepmc.json"
+# a w box straddling the freezing boundary: prove-step proves nothing (not_verified, exit 1)
+"$BIN/prove-step" --w -0.373 --w-hi -0.372 --phi -2 --certificate "$T/stepnv.json" > "$T/stepnv.log" 2>&1
+grep -q '"verdict": "not_verified"' "$T/stepnv.json" || fail "prove-step --w -0.373 --w-hi -0.372 --phi -2 is no longer not_verified"
 gen p3      "$BIN/prove-periodic-orbit" --period 3 --certificate "$T/p3.json"
 gen p2      "$BIN/prove-periodic-orbit" --period 2 --phi -1.035 --certificate "$T/p2.json"
 gen hs      "$BIN/prove-horseshoe" --certificate "$T/hs.json"
@@ -40,7 +46,7 @@ accept() {
 # stepmp: prove-step --precision 128 states exactly the MPFI w box it proved (width ~1e-38); fog-check
 # works at >= 128 + 64 bits for it. (Before the prover recorded that box it stated the binary64 hull,
 # over which its enclosures were too narrow, and fog-check rejected it.)
-for f in step stepbox freeze steppar stepmp p3 p2 hs c3 k6; do accept "$T/$f.json"; done
+for f in step stepbox freeze steppar stepmp stepm stepnv p3 p2 hs c3 k6; do accept "$T/$f.json"; done
 accept "$T/default/periodic-orbit-p3.json"
 accept "$T/default/horseshoe.json"
 accept "$T/regions_phi.csv"
@@ -86,6 +92,12 @@ tamper step_param_g           "$T/step.json"    'j["inputs"]["params"]["g"] = "9
 tamper step_verdict_freezes   "$T/step.json"    'j["verdict"] = "freezes"; j["enclosures"] = {"t_freeze_window": ["0x1p-4", "0x1p-3"]}'
 tamper step_w_changed         "$T/step.json"    'j["inputs"]["w"] = "-0.43"'
 tamper step_w_into_freeze     "$T/step.json"    'j["w_enclosure"] = ["-0x1.ae147ae147ae2p-2", "-0x1.999999999999ap-4"]; j["inputs"]["w_hi"] = "-0.1"'
+# the mass box: f's upper end one ulp below the proven f(-0.41) at m = 60 (a point of the box)
+tamper stepm_f_past_corner    "$T/stepm.json"   'c = json.load(open(src.replace("stepm.json", "stepmc.json")))["enclosures"]["f"][0]; j["enclosures"]["f"][1] = ulp_down(c)'
+# not_verified: no claim, so none may be stated
+tamper stepnv_enclosure       "$T/stepnv.json"  'j["enclosures"] = {"f": ["-0x1p-1", "-0x1p-2"]}'
+tamper stepnv_check_proven    "$T/stepnv.json"  'j["checks"]["first_crossing"] = "proven"'
+tamper stepnv_unknown_status  "$T/stepnv.json"  'j["verdict"] = "probably_verified"'
 tamper stepbox_w_hi_outside   "$T/stepbox.json" 'j["inputs"]["w_hi"] = "-0.41"'
 tamper steppar_box_widened    "$T/steppar.json" 'j["inputs"]["params"]["tau_l_hi"] = "5.5"'
 tamper step_checks_freeze     "$T/step.json"    'j.setdefault("checks", {})["freeze"] = "proven"'
