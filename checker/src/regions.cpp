@@ -266,10 +266,11 @@ bool orbit_guess(const Params& q, const std::vector<double>& mids, std::vector<d
 }  // namespace
 
 void check_regions_csv(const std::string& text, const std::string& path, Report& rep) {
-  // the rows' claims are binary64 numbers: 80 bits are ample and faster than the default 128
+  // the rows' claims are binary64 numbers, their boxes ~1e-3 wide: 64 bits (one limb) are ample and
+  // faster than 80 (two limbs; 14% of the tau plane's time) or the default 128
   struct PrecGuard {
     slong saved = prec();
-    PrecGuard() { prec() = std::min<slong>(saved, 80); }
+    PrecGuard() { prec() = std::min<slong>(saved, 64); }
     ~PrecGuard() { prec() = saved; }
   } guard;
   std::istringstream in(text);
@@ -375,18 +376,18 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
     bool ok = true;
     std::string why;
     auto try_split = [&](auto&& proof) {
-      // the whole box, then 2, 4 (per axis) sub-boxes: every sub-box must be proven
-      const int n_max = plane == "phi" ? 256 : 32, n_mul = plane == "phi" ? 4 : 2;
-      for (int n = 1; n <= n_max; n *= n_mul) {
-        bool all = true;
-        for (const Params& q : split_params(P, plane, n))
-          if (!proof(q)) {
-            all = false;
-            break;
-          }
-        if (all) return true;
+      // the whole box, then only the sub-boxes where the proof fails are halved (per axis), up to
+      // 256 (phi) / 32 x 32 (tau) slices: every leaf sub-box must be proven, and they cover the box
+      const int max_depth = plane == "phi" ? 8 : 5;
+      std::vector<std::pair<Params, int>> todo{{P, 0}};
+      while (!todo.empty()) {
+        auto [q, d] = todo.back();
+        todo.pop_back();
+        if (proof(q)) continue;
+        if (d >= max_depth) return false;
+        for (const Params& k : split_params(q, plane, 2)) todo.push_back({k, d + 1});
       }
-      return false;
+      return true;
     };
     // a period-per orbit inside the stated enclosures E for every parameter of q
     auto confirm_orbit = [&](const Params& q, const std::vector<Interval>& E, int per, bool attracting, const Interval* M) {
@@ -394,6 +395,35 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
         why = "the stated orbit has " + std::to_string(E.size()) + " points, period " + std::to_string(per);
         return false;
       }
+      // first the stated enclosures themselves as the Krawczyk box (any centre in X will do, so no
+      // guess is needed): K(E) inside int(E) for every parameter of q proves the unique orbit in E;
+      // a few rounds Z <- K(Z) cap Z then tighten it for the multiplier
+      auto accept = [&](const std::vector<Ball>& Z, const Ball& mult) {
+        for (size_t i = 0; i < Z.size(); ++i)
+          if (!E[i].contains(Z[i])) return false;
+        if (attracting && !lt(abs(mult), Ball(1))) return false;
+        return !M || M->contains(mult);
+      };
+      {
+        std::vector<Ball> X;
+        for (const Interval& e : E) X.push_back(e.ball());
+        KrawczykResult k = krawczyk(q, X, false);
+        bool inside = k.ok;
+        for (size_t i = 0; i < X.size() && inside; ++i) inside = arb_contains_interior(X[i].get(), k.K[i].get());
+        std::vector<Ball> Z(X.size());
+        std::string why2;
+        if (inside) {
+          for (size_t i = 0; i < X.size(); ++i) intersect(k.K[i], X[i], Z[i]);
+          for (int round = 0; round < 4 && minimal_period(Z, per, why2); ++round) {
+            Ball mult;
+            if (!multiplier(q, Z, mult, why2)) break;
+            if (accept(Z, mult)) return true;
+            tighten(q, Z, false, 1);
+          }
+        }
+      }
+      // else an own guess (an attracting orbit: the double walk at the sub-box centre), a small box
+      // around it inflated until Krawczyk succeeds, then its iterates until they lie inside E
       std::vector<double> mids, g;
       for (const Interval& e : E) mids.push_back(e.ball().mid_d());
       // an attracting orbit: the double walk at the sub-box centre finds it; otherwise (a period-3
