@@ -414,12 +414,20 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
         std::string why2;
         if (inside) {
           for (size_t i = 0; i < X.size(); ++i) intersect(k.K[i], X[i], Z[i]);
+          double last = 1e300;
           for (int round = 0; round < 4 && minimal_period(Z, per, why2); ++round) {
             Ball mult;
             if (!multiplier(q, Z, mult, why2)) break;
             if (accept(Z, mult)) return true;
+            if (mult.rad_d() > 0.98 * last) break;  // the tightening no longer helps
+            last = mult.rad_d();
             tighten(q, Z, false, 1);
           }
+          // the orbit is unique in E over q, yet its enclosure is too wide for a stated claim (the
+          // multiplier): a smaller sub-box helps, a new guess at the same box would not
+          why = "over this parameter sub-box the checker's orbit / multiplier enclosure is not inside the stated one" +
+                (why2.empty() ? std::string() : " (" + why2 + ")");
+          return false;
         }
       }
       // else an own guess (an attracting orbit: the double walk at the sub-box centre), a small box
