@@ -1,5 +1,5 @@
 // checker/src/model.hpp -- the forced inverted pendulum and its step map, written from the
-// equations (../shared/MODEL.md, Eqs. (19)-(22) of the paper), in Arb ball arithmetic.
+// equations (docs/MODEL.md, Eqs. (19)-(22) of the paper), in Arb ball arithmetic.
 //
 //   theta'' = k^2 theta + A (sin(W1 t + phi) + 1) - B (sin(W2 t) + 1)
 //   k^2 = g/l, A = tau_l/(m l^2), B = tau_r sin(theta_h)/(m l), W_i = 2 pi f_i,

@@ -420,6 +420,7 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
             if (!multiplier(q, Z, mult, why2)) break;
             if (accept(Z, mult)) return true;
             if (mult.rad_d() > 0.98 * last) break;  // the tightening no longer helps
+            if (M && mult.rad_d() > M->ball().rad_d()) break;  // wider than the whole stated interval: split
             last = mult.rad_d();
             tighten(q, Z, false, 1);
           }
