@@ -19,6 +19,12 @@ gen stepbox "$BIN/prove-step" --w -0.42 --w-hi -0.4199 --certificate "$T/stepbox
 gen stepmp  "$BIN/prove-step" --w -0.42 --precision 128 --certificate "$T/stepmp.json"
 gen freeze  "$BIN/prove-step" --w -0.1 --certificate "$T/freeze.json"
 gen stepbx  "$BIN/prove-step" --w -0.42 --tau-l 5 --tau-l-hi 5.001 --certificate "$T/steppar.json"
+# a mass box m in [60, 80] (the certified-regions figure's mass row) and its corner m = 60, w = -0.41
+gen stepm   "$BIN/prove-step" --w -0.42 --w-hi -0.41 --m 60 --m-hi 80 --certificate "$T/stepm.json"
+gen stepmc  "$BIN/prove-step" --w -0.41 --m 60 --certificate "$T/stepmc.json"
+# a w box straddling the freezing boundary: prove-step proves nothing (not_verified, exit 1)
+"$BIN/prove-step" --w -0.373 --w-hi -0.372 --phi -2 --certificate "$T/stepnv.json" > "$T/stepnv.log" 2>&1
+grep -q '"verdict": "not_verified"' "$T/stepnv.json" || fail "prove-step --w -0.373 --w-hi -0.372 --phi -2 is no longer not_verified"
 gen p3      "$BIN/prove-periodic-orbit" --period 3 --certificate "$T/p3.json"
 gen p2      "$BIN/prove-periodic-orbit" --period 2 --phi -1.035 --certificate "$T/p2.json"
 gen hs      "$BIN/prove-horseshoe" --certificate "$T/hs.json"
@@ -26,6 +32,8 @@ gen default "$BIN/prove-default" --out "$T/default"
 gen c3      "$BIN/prove-cascade" --guess "$SRC/proofs/data/cascade_guess.json" --levels 3 --no-chaos --out "$T/c3.json" --quiet
 gen regions "$BIN/prove-regions" --plane phi --quick --threads 1 --out "$T/regions_phi.csv" --checkpoint none --quiet
 gen regtau  "$BIN/prove-regions" --plane tau --coarse 4x4 --max-depth 1 --threads 1 --out "$T/regions_tau.csv" --checkpoint none --quiet
+# four entropy rows (2-horseshoes of f^2) inside the chaotic band near phi = -1.98 of the default phi axis
+gen regent  "$BIN/prove-regions" --plane phi --phi-lo -1.9811 --phi-hi -1.9796 --coarse 4 --max-depth 1 --chaos-depth 1 --threads 1 --out "$T/regions_entropy.csv" --checkpoint none --quiet
 cp "$SRC/proofs/data/cascade_certificate_k6.json" "$T/k6.json"
 
 n_ok=0
@@ -38,11 +46,14 @@ accept() {
 # stepmp: prove-step --precision 128 states exactly the MPFI w box it proved (width ~1e-38); fog-check
 # works at >= 128 + 64 bits for it. (Before the prover recorded that box it stated the binary64 hull,
 # over which its enclosures were too narrow, and fog-check rejected it.)
-for f in step stepbox freeze steppar stepmp p3 p2 hs c3 k6; do accept "$T/$f.json"; done
+for f in step stepbox freeze steppar stepmp stepm stepnv p3 p2 hs c3 k6; do accept "$T/$f.json"; done
 accept "$T/default/periodic-orbit-p3.json"
 accept "$T/default/horseshoe.json"
 accept "$T/regions_phi.csv"
 accept "$T/regions_tau.csv"
+accept "$T/regions_entropy.csv"
+n_ent=$(grep -c "^confirmed: region entropy" "$T/acc.log")
+[ "$n_ent" -eq 4 ] || { cat "$T/acc.log"; fail "expected 4 confirmed entropy rows, got $n_ent"; }
 
 # ---- tamperings: python edits the JSON object j; fog-check must reject (exit 1) ----
 n_rej=0
@@ -81,6 +92,12 @@ tamper step_param_g           "$T/step.json"    'j["inputs"]["params"]["g"] = "9
 tamper step_verdict_freezes   "$T/step.json"    'j["verdict"] = "freezes"; j["enclosures"] = {"t_freeze_window": ["0x1p-4", "0x1p-3"]}'
 tamper step_w_changed         "$T/step.json"    'j["inputs"]["w"] = "-0.43"'
 tamper step_w_into_freeze     "$T/step.json"    'j["w_enclosure"] = ["-0x1.ae147ae147ae2p-2", "-0x1.999999999999ap-4"]; j["inputs"]["w_hi"] = "-0.1"'
+# the mass box: f's upper end one ulp below the proven f(-0.41) at m = 60 (a point of the box)
+tamper stepm_f_past_corner    "$T/stepm.json"   'c = json.load(open(src.replace("stepm.json", "stepmc.json")))["enclosures"]["f"][0]; j["enclosures"]["f"][1] = ulp_down(c)'
+# not_verified: no claim, so none may be stated
+tamper stepnv_enclosure       "$T/stepnv.json"  'j["enclosures"] = {"f": ["-0x1p-1", "-0x1p-2"]}'
+tamper stepnv_check_proven    "$T/stepnv.json"  'j["checks"]["first_crossing"] = "proven"'
+tamper stepnv_unknown_status  "$T/stepnv.json"  'j["verdict"] = "probably_verified"'
 tamper stepbox_w_hi_outside   "$T/stepbox.json" 'j["inputs"]["w_hi"] = "-0.41"'
 tamper steppar_box_widened    "$T/steppar.json" 'j["inputs"]["params"]["tau_l_hi"] = "5.5"'
 tamper step_checks_freeze     "$T/step.json"    'j.setdefault("checks", {})["freeze"] = "proven"'
@@ -167,6 +184,25 @@ i = row("fast_walking"); setf(i, "w0_freezes", "1"); setf(i, "w0_freeze_steps", 
 tamper regions_w0_steps       "$T/regions_tau.csv" "$REG"'
 i = next(k for k, l in enumerate(lines) if l and l[0].isdigit() and getf(k, "w0_freezes") == "1")
 setf(i, "w0_freeze_steps", str(int(getf(i, "w0_freeze_steps")) + 3))'
+# entropy rows: the horseshoe field "n;low|high;u1;u2m;u2p;u3" and the bound log(2)/n
+HS="$REG"'
+i = row("entropy"); h = getf(i, "horseshoe").split(";")
+def seth(k, v): h[k] = v; setf(i, "horseshoe", ";".join(h))
+'
+tamper regions_hs_u1_moved    "$T/regions_entropy.csv" "$HS"'
+seth(2, add(h[2], -0.03))          # u1 below f^2(u2m): the covering [u2m] -> below u1 fails'
+tamper regions_hs_u3_moved    "$T/regions_entropy.csv" "$HS"'
+seth(5, add(h[5], 0.03))           # u3 into the freezing speeds: f^2 is not defined on [u2p, u3]'
+tamper regions_entropy_n1     "$T/regions_entropy.csv" "$HS"'
+setf(i, "entropy_n", "1"); seth(0, "1"); setf(i, "entropy_lower", float.hex(math.log(2) * (1 - 1e-15)))  # f itself is no horseshoe there'
+tamper regions_entropy_n3     "$T/regions_entropy.csv" "$HS"'
+setf(i, "entropy_n", "3")          # disagrees with the horseshoe field n = 2'
+tamper regions_entropy_ulp    "$T/regions_entropy.csv" "$HS"'
+setf(i, "entropy_lower", ulp_up(getf(i, "entropy_lower")))  # one ulp above log(2)/2'
+tamper regions_false_entropy  "$T/regions_phi.csv" "$REG"'
+i = row("undecided")
+for n, v in (("class", "entropy"), ("entropy_n", "2"), ("entropy_lower", "0x1.62e42fefa39efp-2"),
+             ("horseshoe", "2;high;-0x1.a7ab93ee82919p-2;-0x1.97b5e034814cep-2;-0x1.9790646d83a33p-2;-0x1.89a7759561a6cp-2")): setf(i, n, v)'
 
 # ---- malformed input: exit 2, naming the field ----
 malformed() {  # name file-content expected-text
