@@ -409,9 +409,16 @@ WalkFate prove_walk_fate(const IPParams& P, const ParamBox& box, const std::vect
         for (const Pend& x : old) any_undecided = any_undecided || x.undecided;
         // (a piece imaged along the crossing curve is not split below 2e-5: its image width comes
         // from the lingering near the freezing boundary, not from the piece's width)
+        // A piece whose image meets its own interior blocks too (it can only be proven after a
+        // split): past a fold the map drifts slowly (f(w) ~ w), so an image no wider than its
+        // piece can still cover the piece itself.
         auto blocking = [&](const Pend& x) {
           if (any_undecided) return x.undecided;
-          return V::width(x.img) > 1.5 * (x.hi - x.lo) && !(x.curve && x.hi - x.lo < 2e-5);
+          if (x.curve && x.hi - x.lo < 2e-5) return false;
+          if (V::width(x.img) > 1.5 * (x.hi - x.lo)) return true;
+          for (const IntervalD& y : x.imgs)
+            if (y.lower() < x.hi && y.upper() > x.lo) return true;
+          return false;
         };
         bool any_blocking = false;
         for (const Pend& x : old) any_blocking = any_blocking || blocking(x);
