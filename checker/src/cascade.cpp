@@ -62,23 +62,52 @@ std::string boxes_text(const std::vector<Interval>& X) {
   return s.size() > 300 ? s.substr(0, 297) + "..." : s;
 }
 
-bool krawczyk_inside(const Params& P, const std::vector<Interval>& X, bool ext, std::vector<Ball>& Z, std::string& why) {
+// The zero of the (extended) periodic-orbit system in the stated box X. Krawczyk over X; where the
+// checker's own enclosures are a little wider than the prover's and K(X) pokes out of X, the
+// iteration B <- K(B) meet B (every zero of F in B lies in K(B), for any preconditioner) until
+// K(B) lies in int(B): then F has exactly one zero in B, and as every zero in X lies in B, at most
+// one in X. The zero's enclosure Z (tightened) must lie in X: the zero is proven inside the stated
+// box. `how` says whether the iteration was needed.
+bool krawczyk_inside(const Params& P, const std::vector<Interval>& X, bool ext, std::vector<Ball>& Z, std::string& why,
+                     std::string* how = nullptr) {
   std::vector<Ball> B;
   for (auto& I : X) B.push_back(I.ball());
-  KrawczykResult k = krawczyk(P, B, ext);
-  if (!k.ok) {
-    why = "Krawczyk operator not computable: " + k.why;
-    return false;
-  }
-  for (size_t i = 0; i < X.size(); ++i)
-    if (!X[i].contains_interior(k.K[i])) {
-      why = "K(box) not inside int(box) in component " + std::to_string(i + 1) + ": K = " + k.K[i].str(17);
+  std::string first_why;
+  for (int round = 0; round < 4; ++round) {
+    KrawczykResult k = krawczyk(P, B, ext);
+    if (!k.ok) {
+      why = (first_why.empty() ? "" : first_why + "; then ") + "Krawczyk operator not computable: " + k.why;
       return false;
     }
-  Z.resize(X.size());
-  for (size_t i = 0; i < X.size(); ++i) intersect(k.K[i], B[i], Z[i]);
-  tighten(P, Z, ext, 2);
-  return true;
+    size_t out = B.size();
+    for (size_t i = 0; i < B.size() && out == B.size(); ++i)
+      if (!(round == 0 ? X[i].contains_interior(k.K[i]) : bool(arb_contains_interior(B[i].get(), k.K[i].get())))) out = i;
+    if (out == B.size()) {
+      Z.resize(B.size());
+      for (size_t i = 0; i < B.size(); ++i) intersect(k.K[i], B[i], Z[i]);
+      tighten(P, Z, ext, 2);
+      for (size_t i = 0; i < X.size(); ++i)
+        if (!X[i].contains(Z[i])) {
+          why = first_why + "; the zero's enclosure " + Z[i].str(17) + " is not inside the stated box (component " +
+                std::to_string(i + 1) + ")";
+          return false;
+        }
+      if (how && round > 0) *how = " (K(X) pokes out of X; " + std::to_string(round) + " rounds of B <- K(B) meet B, then K(B) in int(B))";
+      return true;
+    }
+    if (first_why.empty())
+      first_why = "K(box) not inside int(box) in component " + std::to_string(out + 1) + ": K = " + k.K[out].str(17);
+    for (size_t i = 0; i < B.size(); ++i) {
+      Ball t;
+      if (!intersect(k.K[i], B[i], t)) {
+        why = first_why + "; K(B) misses B in component " + std::to_string(i + 1) + ": no zero in the box";
+        return false;
+      }
+      B[i] = t;
+    }
+  }
+  why = first_why;
+  return false;
 }
 
 void check_level(const Params& P0, const json& L, const std::string& name, std::map<int, Level>& levels, Report& r) {
@@ -107,8 +136,8 @@ void check_level(const Params& P0, const json& L, const std::string& name, std::
   Interval phi = interval_of(field(L, "phi", name), name + ".phi");
   Params P = P0;
   std::vector<Ball> Z;
-  std::string why;
-  if (!krawczyk_inside(P, X, true, Z, why)) {
+  std::string why, how;
+  if (!krawczyk_inside(P, X, true, Z, why, &how)) {
     r.fail(name, boxes_text(X), why);
     return;
   }
@@ -205,7 +234,7 @@ void check_level(const Params& P0, const json& L, const std::string& name, std::
   if (!all) return;
   levels[k] = {true, phi};
   r.pass(name, "unique period-" + std::to_string(p) + " orbit with multiplier -1 at phi_" + std::to_string(k) + " in " + zphi.str(17) +
-                   ", minimal period " + std::to_string(p) + ", d(multiplier)/dphi in " + slope.str(17) + " (transversal)");
+                   ", minimal period " + std::to_string(p) + ", d(multiplier)/dphi in " + slope.str(17) + " (transversal)" + how);
 }
 
 const Level* level_needed(const std::map<int, Level>& levels, int k) {

@@ -31,8 +31,12 @@ gen nfb    "$BIN/prove-step" $NL --freezing-boundary --w -0.4 --w-hi -0.1 --cert
 gen lfb    "$BIN/prove-step" --freezing-boundary --w -0.4 --w-hi -0.1 --certificate "$T/lfb.json"
 (cd "$SRC" && "$BIN/prove-cascade" $NL --levels 2 --out "$T/ncas.json") > "$T/ncas.log" 2>&1 ||
   { cat "$T/ncas.log"; fail "prove-cascade --model ip-nonlinear --levels 2 did not prove"; }
+# five levels (period 16 at phi_5): the prover's Krawczyk box is tighter than the checker's
+# enclosures allow (K(X) pokes out of X), so fog-check narrows B <- K(B) meet B first
+(cd "$SRC" && "$BIN/prove-cascade" $NL --levels 5 --no-windows --no-chaos --out "$T/ncas5.json") > "$T/ncas5.log" 2>&1 ||
+  { cat "$T/ncas5.log"; fail "prove-cascade --model ip-nonlinear --levels 5 did not prove"; }
 
-for f in nstep nbox nfrz nfb lfb ncas; do
+for f in nstep nbox nfrz nfb lfb ncas ncas5; do
   "$CHECK" "$T/$f.json" > "$T/acc_$f.log" 2>&1 || { cat "$T/acc_$f.log"; fail "untampered $f.json not confirmed"; }
   grep -q "^CONFIRMED:" "$T/acc_$f.log" || fail "no CONFIRMED line for $f.json"
   if grep -q "^not confirmed" "$T/acc_$f.log"; then fail "not-confirmed line in an accepted run ($f.json)"; fi
@@ -40,6 +44,9 @@ for f in nstep nbox nfrz nfb lfb ncas; do
 done
 grep -q '"model": "ip-nonlinear"' "$T/nfb.json" || fail "nfb.json is not a nonlinear certificate"
 grep -q "^confirmed: level 2: " "$T/acc_ncas.log" || fail "level 2 of the nonlinear cascade not confirmed"
+grep -q "^confirmed: level 5: " "$T/acc_ncas5.log" || fail "level 5 of the nonlinear cascade not confirmed"
+grep -q "^confirmed: level 5: .*rounds of B <- K(B) meet B" "$T/acc_ncas5.log" &&
+  echo "level 5: confirmed after narrowing the stated box by the Krawczyk iteration"
 
 . "$(dirname "$0")/tamper_lib.sh"   # tamper NAME SOURCE EXIT CODE [TEXT]
 
@@ -112,4 +119,8 @@ tamper ncas_window_phase     "$T/ncas.json" 1 'j["windows"][1]["phi"] = "-0.9"  
 tamper ncas_tau_l            "$T/ncas.json" 1 'j["inputs"]["params"]["tau_l"] = "5.05"'
 tamper ncas_nf_claimed       "$T/ncas.json" 1 'j["levels"][0]["normal_form"] = {"c": ["0x1p-10", "0x1p-9"], "nondegenerate": True, "supercritical": True}'
 tamper ncas_phi_swapped      "$T/ncas.json" 2 'p = j["levels"][0]["phi"]; j["levels"][0]["phi"] = p[::-1]' "level 1.phi"
-echo "nonlinear2: 7 certificates confirmed, $n_rej tampered copies rejected"
+# level 5's box moved by four of its widths in one orbit component: the zero is no longer inside it
+tamper ncas5_box_moved       "$T/ncas5.json" 1 'b = j["levels"][4]["box"][8]; w = float.fromhex(b[1]) - float.fromhex(b[0]); j["levels"][4]["box"][8] = [add(b[0], 4 * w), add(b[1], 4 * w)]'
+# phi_5's enclosure moved past the checker's own (the upper end below the true phi_5)
+tamper ncas5_phi_moved       "$T/ncas5.json" 1 'p = j["levels"][4]["phi"]; w = float.fromhex(p[1]) - float.fromhex(p[0]); j["levels"][4]["phi"] = [add(p[0], -w), add(p[0], -w / 2)]'
+echo "nonlinear2: 8 certificates confirmed, $n_rej tampered copies rejected"
