@@ -278,21 +278,6 @@ for f in "$C"/*.json "$C"/horseshoe_phi/*.json "$C"/steps/*.json; do
   echo "$rel,$kind,$chk,$rc" >> "$C/checks.csv"
 done
 printf '[make_all] %-8s %-34s %s\n' check "re-verify certificates" "$(tail -n +2 "$C/checks.csv" | awk -F, '$4=="0"{a++} {n++} END{printf "%d of %d accepted", a, n}')"
-# the INDEPENDENT checker fog-check (FLINT/Arb, its own model and algorithms, checker/) on every
-# certificate and region CSV; exit 0 = every claim re-proven (checker/README.md)
-echo "certificate,checker,exit_code" > "$C/fog_check.csv"
-for f in "$C"/*.json "$C"/horseshoe_phi/*.json "$C"/steps/*.json "$OUT"/regions_tau.csv "$OUT"/regions_phi.csv; do
-  [ -f "$f" ] || continue
-  rel=${f#"$OUT/"}
-  if [ -x "$BIN/fog-check" ]; then
-    set +e; "$BIN/fog-check" "$f" > "$OUT/logs/fog_check_$(basename "$f" | tr '/' '_').log" 2>&1; rc=$?; set -e
-  else
-    rc=not_available
-  fi
-  echo "$rel,fog-check,$rc" >> "$C/fog_check.csv"
-done
-printf '[make_all] %-8s %-34s %s\n' check "fog-check (independent, Arb)" "$(tail -n +2 "$C/fog_check.csv" | awk -F, '$3=="0"{a++} {n++} END{printf "%d of %d confirmed", a, n}')"
-
 # ------------------------------------------------------------------ sensitivity (m and readings)
 # Variants: m in SENS_M (and, for the map quantities only, SENS_M_WIDE) with the default readings
 # of docs/MODEL.md; "eq38": m = 70 with the reset factor cos(theta_n)
@@ -393,6 +378,22 @@ if [ -f "$ROOT/proofs/data/cascade_guess.json" ]; then
       --no-windows --no-chaos --out "$NL/cascade-$model.json" --quiet
   done
 fi
+
+# the INDEPENDENT checker fog-check (FLINT/Arb, its own model and algorithms, checker/) on every
+# certificate and region CSV, the interventions' and the nonlinear model's included (so it runs after
+# them); exit 0 = every claim re-proven (checker/README.md)
+echo "certificate,checker,exit_code" > "$C/fog_check.csv"
+for f in "$C"/*.json "$C"/horseshoe_phi/*.json "$C"/steps/*.json "$OUT"/regions_tau.csv "$OUT"/regions_phi.csv "$OUT"/nonlinear/*.json; do
+  [ -f "$f" ] || continue
+  rel=${f#"$OUT/"}
+  if [ -x "$BIN/fog-check" ]; then
+    set +e; "$BIN/fog-check" "$f" > "$OUT/logs/fog_check_$(basename "$f" | tr '/' '_').log" 2>&1; rc=$?; set -e
+  else
+    rc=not_available
+  fi
+  echo "$rel,fog-check,$rc" >> "$C/fog_check.csv"
+done
+printf '[make_all] %-8s %-34s %s\n' check "fog-check (independent, Arb)" "$(tail -n +2 "$C/fog_check.csv" | awk -F, '$3=="0"{a++} {n++} END{printf "%d of %d confirmed", a, n}')"
 
 # ------------------------------------------------------------------ figures (PNG + PDF)
 FG="$OUT/figures"

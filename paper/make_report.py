@@ -458,6 +458,25 @@ def noise_section(D, N, w, fig):
       % (axis, P["steps"], N("noise.sigma_half", half, "%.4g")))
 
 
+def fogcheck_line(D, prefixes, what):
+    """One sentence on the independent checker's verdict on the certificates whose path (relative
+    to D) starts with one of prefixes, from DIR/certificates/fog_check.csv (make_all.sh); "" without it."""
+    path = os.path.join(D, "certificates", "fog_check.csv")
+    if not os.path.exists(path):
+        return ""
+    _, rows = read_csv(path)
+    rows = [r for r in rows if r["certificate"].startswith(tuple(prefixes)) and r["certificate"].endswith(".json")]
+    if not rows:
+        return ""
+    ok = [os.path.basename(r["certificate"]) for r in rows if r["exit_code"] == "0"]
+    bad = ["%s (exit %s)" % (os.path.basename(r["certificate"]), r["exit_code"]) for r in rows if r["exit_code"] != "0"]
+    text = "- **Independent checker** (`fog-check`, Arb, its own model and algorithms): %s" % what
+    text += ": re-verified: %s" % (", ".join("`%s`" % x for x in ok) if ok else "none")
+    if bad:
+        text += "; NOT confirmed: %s" % ", ".join("`%s`" % x for x in bad)
+    return text + ".\n"
+
+
 def interventions_section(D, N, w, fig):
     """Section "Interventions" from fog interventions' CSVs and prove-interventions' certificates
     (make_all.sh interventions_* and prove_basin_boundary / prove_no_slow_walking_*)."""
@@ -545,6 +564,7 @@ def interventions_section(D, N, w, fig):
              else "%d values remove slow walking" % stats["cadence"][0]))
     w("The paper's \"optimum step length\" is not a statement of the map alone (the paper ties it to fatigue). Exploration columns (explore_*) are "
       "double-precision censuses, not proofs.\n")
+    w(fogcheck_line(D, ["certificates/basin_boundary", "certificates/no_slow_walking"], "the certificates of this section"))
 
 
 # ------------------------------------------------------------------ report
@@ -658,7 +678,8 @@ def nonlinear_section(D, N, w, fig):
     fig("figures/nl_fig14_overlay.png", "Fig. 14 overlaid",
         "Fig. 14 overlaid (`fog period3-region`, same grid and flags): small angle filled (green: stable period-3 orbit; pink: the walk from w0 "
         "freezes), sin(theta) as markers with the region boundaries as lines.")
-    w("- Not done for the nonlinear model: parameter boxes other than the phase, the independent checker's re-check of these certificates, the "
+    w(fogcheck_line(D, ["nonlinear/"], "the certificates of this section, both models"))
+    w("- Not done for the nonlinear model: parameter boxes other than the phase, the "
       "flip normal form, the other continuation curves of Fig. 13 (`fog fixed-points --model ip-nonlinear` exists; only the fold is computed here).\n")
 
 
