@@ -29,6 +29,8 @@ json merged_params(const json& inputs, const std::string& where) {
   return p;
 }
 
+}  // namespace
+
 /// The ball x (as the exact interval [lo, hi] of its ends) split into n pieces that cover it: exact
 /// arf division points (each piece the hull of its exact ends; neighbours share their end).
 std::vector<Ball> split_ball(const Ball& x, int n) {
@@ -63,6 +65,8 @@ std::vector<Ball> split_ball(const Ball& x, int n) {
   arf_clear(b);
   return out;
 }
+
+namespace {
 
 /// Covers the exact interval D by N overlapping balls.
 std::vector<Ball> pieces_of(const Interval& D, int N) {

@@ -6,7 +6,7 @@
 // Dispatch on the certificate's kind (schema 1 and 2): step (prove-step; schema 1 has no kind
 // but "program": "prove-step"), freezing_boundary (prove-step --freezing-boundary), periodic_orbit,
 // covering, cascade (or "fog.cascade_certificate"), regions (a prove-regions CSV, or a JSON with
-// kind "regions"), cantor (prove-cantor). inputs.model = "ip-nonlinear" (Eq. 10) is re-proven for
+// kind "regions"), cantor (prove-cantor), basin_boundary (prove-interventions). inputs.model = "ip-nonlinear" (Eq. 10) is re-proven for
 // step, freezing_boundary, periodic_orbit, covering and cascade; for the others it is not confirmed.
 // Every stated claim is re-proven or reported as "not confirmed: <check> <box>: <reason>".
 // Exit: 0 every claim of every certificate confirmed; 1 something not confirmed; 2 malformed
@@ -139,6 +139,7 @@ int check_file(const std::string& path) {
     else if (kind == "cascade" || kind == "fog.cascade_certificate") check_cascade(j, r);
     else if (kind == "regions") check_regions_json(j, r);
     else if (kind == "cantor") check_cantor(j, r);
+    else if (kind == "basin_boundary") check_basin_boundary(j, r);
     else throw BadInput("certificate.kind: unknown kind \"" + kind + "\"");
   }
   double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

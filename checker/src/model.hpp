@@ -50,6 +50,9 @@ Params params_from_json(const nlohmann::json& j, bool phi_required, const std::s
 /// A ball containing the exact doubles' interval [a, b] (a <= b).
 Ball cell_ball(double a, double b);
 
+/// The ball x (as the exact interval of its ends) split into n covering pieces (checks.cpp).
+std::vector<Ball> split_ball(const Ball& x, int n);
+
 /// Derived constants.
 struct Consts {
   Model model = Model::ip;

@@ -106,6 +106,7 @@ void check_cascade(const json& j, Report& r);
 void check_regions_csv(const std::string& text, const std::string& path, Report& r);
 void check_regions_json(const json& j, Report& r);
 void check_cantor(const json& j, Report& r);
+void check_basin_boundary(const json& j, Report& r);
 
 /// v1 "verdicts" / v2 "checks": every check stated "proven" must be among `confirmed`
 /// (names of this kind's checks that this checker has confirmed); anything else is not confirmed.
