@@ -1,6 +1,6 @@
 // checker/src/basin.cpp -- re-verification of a "basin_boundary" certificate (prove-interventions)
 // with the checker's own model (step_box, straddle_box), its own Krawczyk (orbit.cpp) and its own
-// follow-and-bisect (follow_fate / prove_all_freeze, orbit.cpp).
+// window-fate tiling (window_fate below, built on step_box and straddle_box).
 //
 // Per entry of `results` (one parameter box, or the exact parameters), written from docs/MODEL.md
 // and docs/RIGOROUS_API.md ("interventions.hpp"):
@@ -434,6 +434,7 @@ void check_basin_result(const json& res, const std::string& where, const Ctx& x,
                  if (s.status != StepStatus::step) { ww = "undecided: " + s.why; return Cv::split; }
                  if (!xF.contains(s.f) && !xF.ball().overlaps(s.f)) { ww = "f = " + s.f.str(17) + " refutes the stated f " + xF.str(); return Cv::fail; }
                  if (!xD.contains(s.df) && !xD.ball().overlaps(s.df)) { ww = "f' = " + s.df.str(17) + " refutes the stated df_dw " + xD.str(); return Cv::fail; }
+                 if (le(s.df, Ball(1))) { ww = "f' = " + s.df.str(17) + " <= 1 (no expansion)"; return Cv::fail; }
                  if (!xF.contains(s.f) || !xD.contains(s.df) || !gt(s.df, Ball(1))) {
                    ww = "f = " + s.f.str(17) + ", f' = " + s.df.str(17) + " (stated f " + xF.str() + ", df_dw " + xD.str() + ", f' > 1)";
                    return Cv::split;

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# fog-check on basin_boundary certificates (prove-interventions), made at test time:
+#   * the basin theorem at the defaults (boundary w*, fast orbit, expansion on U, band J, fast side,
+#     slow side, w_hi freezes) and step-length = -0.0545 (one exact value, no slow walking with a
+#     boundary, witness at -0.0552) are CONFIRMED;
+#   * push-off tau_r in [46.1, 46.105] (past the fold: no boundary, "every speed freezes or enters J"):
+#     everything but no_slow_walking is confirmed (fast orbit, band, w_hi freezes, the witness at
+#     tau_r = 46 with its own boundary); no_slow_walking is NOT confirmed (a piece straddling the freezing
+#     boundary whose straddle_box image enclosure meets the piece itself), so exactly the lines of
+#     no_slow_walking and the verdict may be "not confirmed";
+#   * tampered copies are rejected (exit 1 with a "not confirmed:" line).
+# Usage: bash basin.sh <bin-dir>. Exit 0 = pass.
+set -u
+BIN=${1:?usage: basin.sh <bin-dir>}
+T=$(mktemp -d)
+trap '[ -n "${KEEP_T:-}" ] || rm -rf "$T"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+CHECK="$BIN/fog-check"
+[ -x "$CHECK" ] || fail "no $CHECK"
+gen() { local name=$1; shift; "$@" > "$T/$name.log" 2>&1 || { cat "$T/$name.log"; fail "prover for $name did not prove: $*"; }; }
+PI="$BIN/prove-interventions"
+gen basin   "$PI" --certificate "$T/basin.json"
+gen pushoff "$PI" --intervention push-off --box-lo 46.1 --box-hi 46.105 --pieces 1 --witness 46 --certificate "$T/pushoff.json"
+gen steplen "$PI" --intervention step-length --box-lo -0.0545 --box-hi -0.0545 --witness -0.0552 --certificate "$T/steplen.json"
+
+for f in basin steplen; do
+  "$CHECK" "$T/$f.json" > "$T/acc_$f.log" 2>&1 || { cat "$T/acc_$f.log"; fail "untampered $f.json not confirmed"; }
+  grep -q "^CONFIRMED:" "$T/acc_$f.log" || fail "no CONFIRMED line for $f.json"
+  if grep -q "^not confirmed" "$T/acc_$f.log"; then fail "not-confirmed line in an accepted run ($f.json)"; fi
+  echo "confirmed: $f.json"
+done
+for c in boundary fast_orbit expansion band w_hi_freezes fast_side slow_side verdict; do
+  grep -q "^confirmed: $c: " "$T/acc_basin.log" || fail "basin.json: $c not confirmed"
+done
+for c in boundary expansion band slow_side no_slow_walking witness verdict; do
+  grep -q "^confirmed: $c: " "$T/acc_steplen.log" || fail "steplen.json: $c not confirmed"
+done
+
+# push-off: exactly no_slow_walking (and the verdict, which needs it) not confirmed
+"$CHECK" "$T/pushoff.json" > "$T/acc_pushoff.log" 2>&1
+rc=$?
+[ $rc -eq 1 ] || { cat "$T/acc_pushoff.log"; fail "pushoff.json: exit $rc (expected 1: no_slow_walking not confirmed)"; }
+if grep "^not confirmed: " "$T/acc_pushoff.log" | grep -v -E "^not confirmed: (no_slow_walking|verdict)[ :]"; then
+  fail "pushoff.json: a not-confirmed line other than no_slow_walking / verdict"
+fi
+grep -q "^not confirmed: no_slow_walking results\[0\] tau_r in .*straddles the freezing boundary" "$T/acc_pushoff.log" ||
+  { cat "$T/acc_pushoff.log"; fail "pushoff.json: the no_slow_walking line is not the expected one"; }
+for c in inputs.box fast_orbit band w_hi_freezes witness; do
+  grep -q "^confirmed: $c: " "$T/acc_pushoff.log" || fail "pushoff.json: $c not confirmed"
+done
+echo "pushoff.json: every check confirmed except no_slow_walking (and so the verdict), as expected"
+
+. "$(dirname "$0")/tamper_lib.sh"   # tamper NAME SOURCE EXIT CODE [TEXT]
+
+B='r = j["results"][0]'
+tamper boundary_enclosure_past "$T/basin.json" 1 "$B"'; e = r["boundary"]["enclosure"][0]; r["boundary"]["enclosure"][0] = [ulp_up(e[1]), ulp_up(ulp_up(e[1]))]   # one ulp past the enclosure: excludes w*'
+tamper boundary_multiplier_point "$T/basin.json" 1 "$B"'; m = r["boundary"]["multiplier"]; r["boundary"]["multiplier"] = [m[0], m[0]]'
+tamper fast_multiplier_point   "$T/basin.json" 1 "$B"'; m = r["fast_orbit"]["multiplier"]; r["fast_orbit"]["multiplier"] = [m[1], m[1]]'
+tamper expansion_U_widened     "$T/basin.json" 1 "$B"'; x = r["expansion"]; x["U"][0] = float.hex(-1.2); x["f"] = [float.hex(-10.0), float.hex(10.0)]; x["df_dw"] = [float.hex(-10.0), float.hex(10.0)]   # f < 1 near the fast orbit'
+tamper expansion_df_narrowed   "$T/basin.json" 1 "$B"'; d = r["expansion"]["df_dw"]; r["expansion"]["df_dw"] = [float.hex(1.6), d[1]]   # excludes the slope 1.527 at w*'
+tamper band_J_hi_moved         "$T/basin.json" 1 "$B"'; J = r["band"]["J"][0]; J[1] = add(r["band"]["image"][0][1], -0.05)   # f(J) is no longer inside J'
+tamper fast_fate_window_gap    "$T/basin.json" 1 "$B"'; w = r["fast_fate"]["window"]; w[1] = add(w[1], -0.01)   # a gap below U'
+tamper fast_fate_window_lo     "$T/basin.json" 1 "$B"'; w = r["fast_fate"]["window"]; w[0] = float.hex(-2.9)   # w_lo = -3 not covered'
+tamper slow_fate_window_gap    "$T/basin.json" 1 "$B"'; w = r["slow_fate"]["window"]; w[0] = add(w[0], 0.01)'
+tamper no_slow_walking_false   "$T/basin.json" 1 "$B"'; r["checks"]["no_slow_walking"] = "proven"; r["no_slow_walking"] = {"form": "every speed slower than w* freezes", "window": r["slow_fate"]["window"], "max_steps": 1000, "pieces": 1, "froze": 1, "left_high": 0}; j["checks"]["no_slow_walking"] = "proven"   # slow walking exists at the defaults'
+tamper tau_r_36                "$T/basin.json" 1 'j["inputs"]["params"]["tau_r"] = "36"'
+tamper unknown_check           "$T/basin.json" 1 'j["checks"]["chaos"] = "proven"'
+tamper param_box_widened       "$T/pushoff.json" 1 'p = j["results"][0]["param_box"]["tau_r"]; p[1] = add(p[1], 0.1)'
+tamper witness_repelling       "$T/steplen.json" 1 'j["witness"]["stability"] = "repelling"'
+tamper witness_value           "$T/steplen.json" 1 'j["witness"]["value"] = "-0.0545"   # no slow orbit there'
+tamper witness_period          "$T/steplen.json" 1 'j["witness"]["period"] = 2; j["witness"]["enclosure"] *= 2; j["witness"]["uniqueness"] *= 2'
+tamper exact_value_changed     "$T/steplen.json" 1 'j["inputs"]["params"]["theta_reset"] = "-0.0546"'
+tamper steplen_nsw_window      "$T/steplen.json" 1 "$B"'; w = r["no_slow_walking"]["window"]; w[0] = add(w[0], 0.01)   # a gap above U'
+tamper missing_field           "$T/basin.json" 2 "$B"'; del r["boundary"]["uniqueness"]' "boundary.uniqueness"
+echo "basin: $n_rej tampered or malformed copies rejected"
+[ "$n_rej" -ge 8 ] || fail "too few tamperings"
+echo "PASS"
