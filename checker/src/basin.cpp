@@ -24,6 +24,7 @@
 // minimal period, multiplier, stability) slower than that value's own basin boundary (re-proven
 // from `witness.boundary`).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -83,7 +84,8 @@ bool over_box(const Ctx& x, const std::function<bool(const Params&, std::string&
       }
     }
     if (all) return true;
-    if (x.boxed.empty()) return false;
+    // no parameter box, or a failure that slicing it cannot cure: no retry
+    if (x.boxed.empty() || why.find("not resolvable by halving") != std::string::npos) return false;
   }
   return false;
 }
@@ -374,11 +376,22 @@ Ball hull_of(const std::vector<Ball>& v) {
 /// One entry of `results` (or `witness.boundary`): the checks it states proven are re-proven;
 /// `conf` receives the confirmed names.
 void check_basin_result(const json& res, const std::string& where, const Ctx& x, Report& r, std::vector<std::string>& conf) {
+  auto t_start = std::chrono::steady_clock::now();
+  auto lap = [&](const std::string& name) {
+    if (!debug_enabled()) return;
+    auto now = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "  %s: %.3f s\n", name.c_str(), std::chrono::duration<double>(now - t_start).count());
+    t_start = now;
+  };
   auto ok = [&](const std::string& name, const std::string& what) {
+    lap(name);
     conf.push_back(name);
     r.pass(name, where + ": " + what);
   };
-  auto bad = [&](const std::string& name, const std::string& why) { r.fail(name, where, why); };
+  auto bad = [&](const std::string& name, const std::string& why) {
+    lap(name);
+    r.fail(name, where, why);
+  };
   // ---- parse what is stated
   std::vector<Interval> bU, bE, fU, fE, J, Jimg;
   Interval bM, fM, xU, xF, xD;
