@@ -335,6 +335,16 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
     }
     open.clear();
     for (auto& p : next)
+      if (p.img && !p.straddle && p.a <= p.flo && p.fhi <= p.b && covered(p.a, p.b) < 0) {
+        // every point of P steps (verified) and f(P) lies inside P: by Brouwer f has a fixed point in
+        // P, a speed that walks forever inside P, never freezing and never entering the seeds
+        char buf[256];
+        std::snprintf(buf, sizeof buf, "refuted: every w of [%.17g, %.17g] steps and f maps it into itself ([%.17g, %.17g]): a fixed point "
+                      "there walks forever (Brouwer), neither freezing nor entering J", p.a, p.b, p.flo, p.fhi);
+        why = buf;
+        return false;
+      }
+    for (auto& p : next)
       if (p.straddle && p.flo <= p.b && p.fhi >= p.a) {
         // straddle_box encloses the stepping points' images by the hull of its crossing cells, which
         // does not shrink with the piece: an image meeting its own piece cannot be resolved by halving
@@ -346,7 +356,9 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
       }
     for (auto& p : next) {
       const double m = 0.5 * (p.a + p.b);
-      if (!(p.b - p.a > min_w) || !(m > p.a && m < p.b) || ++total > 100000) {
+      // a cap on the pieces: the certificates' windows need a few hundred; a window holding a slow
+      // orbit would be halved without end
+      if (!(p.b - p.a > min_w) || !(m > p.a && m < p.b) || ++total > 4000) {
         why = "no fate proven for w in [" + std::to_string(p.a) + ", " + std::to_string(p.b) + "] (" +
               (p.img ? "image [" + std::to_string(p.flo) + ", " + std::to_string(p.fhi) + "] not covered" : std::string("step undecided")) + ")";
         return false;

@@ -572,7 +572,7 @@ StraddleBox straddle_box(const Consts& c, const Ball& W, double t_max) {
     sb.why = "w not certainly < 0";
     return sb;
   }
-  const double h_max = 1.0 / 16, h_min = std::ldexp(1.0, -16);
+  const double h_max = 1.0 / 16, h_min = std::ldexp(1.0, -16), h_cross = std::ldexp(1.0, -12);
   double t = 0, h = 1.0 / 64;
   bool any = false;
   arf_t lo, hi, x;
@@ -622,6 +622,10 @@ StraddleBox straddle_box(const Consts& c, const Ball& W, double t_max) {
     if (intersect(th, fc.theta, tmp)) th = tmp;
     const Ball g = th - c.theta_reset;
     if (!g.pos() && !om.pos()) {  // a crossing with omega <= 0 (a step) is possible in the cell
+      if (h > h_cross) {  // finer cells where a crossing is possible: the hull of their omega is the image
+        h *= 0.5;
+        continue;
+      }
       if (!om.neg()) {
         if (h > h_min) {  // omega near 0 at a possible crossing: finer cells
           h *= 0.5;

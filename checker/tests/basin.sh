@@ -3,11 +3,8 @@
 #   * the basin theorem at the defaults (boundary w*, fast orbit, expansion on U, band J, fast side,
 #     slow side, w_hi freezes) and step-length = -0.0545 (one exact value, no slow walking with a
 #     boundary, witness at -0.0552) are CONFIRMED;
-#   * push-off tau_r in [46.1, 46.105] (past the fold: no boundary, "every speed freezes or enters J"):
-#     everything but no_slow_walking is confirmed (fast orbit, band, w_hi freezes, the witness at
-#     tau_r = 46 with its own boundary); no_slow_walking is NOT confirmed (a piece straddling the freezing
-#     boundary whose straddle_box image enclosure meets the piece itself), so exactly the lines of
-#     no_slow_walking and the verdict may be "not confirmed";
+#   * push-off tau_r in [46.1, 46.105] (past the fold: no boundary, "every speed freezes or enters J",
+#     with the witness at tau_r = 46 and its own boundary) is CONFIRMED;
 #   * tampered copies are rejected (exit 1 with a "not confirmed:" line).
 # Usage: bash basin.sh <bin-dir>. Exit 0 = pass.
 set -u
@@ -23,7 +20,7 @@ gen basin   "$PI" --certificate "$T/basin.json"
 gen pushoff "$PI" --intervention push-off --box-lo 46.1 --box-hi 46.105 --pieces 1 --witness 46 --certificate "$T/pushoff.json"
 gen steplen "$PI" --intervention step-length --box-lo -0.0545 --box-hi -0.0545 --witness -0.0552 --certificate "$T/steplen.json"
 
-for f in basin steplen; do
+for f in basin steplen pushoff; do
   "$CHECK" "$T/$f.json" > "$T/acc_$f.log" 2>&1 || { cat "$T/acc_$f.log"; fail "untampered $f.json not confirmed"; }
   grep -q "^CONFIRMED:" "$T/acc_$f.log" || fail "no CONFIRMED line for $f.json"
   if grep -q "^not confirmed" "$T/acc_$f.log"; then fail "not-confirmed line in an accepted run ($f.json)"; fi
@@ -36,19 +33,9 @@ for c in boundary expansion band slow_side no_slow_walking witness verdict; do
   grep -q "^confirmed: $c: " "$T/acc_steplen.log" || fail "steplen.json: $c not confirmed"
 done
 
-# push-off: exactly no_slow_walking (and the verdict, which needs it) not confirmed
-"$CHECK" "$T/pushoff.json" > "$T/acc_pushoff.log" 2>&1
-rc=$?
-[ $rc -eq 1 ] || { cat "$T/acc_pushoff.log"; fail "pushoff.json: exit $rc (expected 1: no_slow_walking not confirmed)"; }
-if grep "^not confirmed: " "$T/acc_pushoff.log" | grep -v -E "^not confirmed: (no_slow_walking|verdict)[ :]"; then
-  fail "pushoff.json: a not-confirmed line other than no_slow_walking / verdict"
-fi
-grep -q "^not confirmed: no_slow_walking results\[0\] tau_r in .*straddles the freezing boundary" "$T/acc_pushoff.log" ||
-  { cat "$T/acc_pushoff.log"; fail "pushoff.json: the no_slow_walking line is not the expected one"; }
-for c in inputs.box fast_orbit band w_hi_freezes witness; do
+for c in inputs.box fast_orbit band w_hi_freezes no_slow_walking witness verdict; do
   grep -q "^confirmed: $c: " "$T/acc_pushoff.log" || fail "pushoff.json: $c not confirmed"
 done
-echo "pushoff.json: every check confirmed except no_slow_walking (and so the verdict), as expected"
 
 . "$(dirname "$0")/tamper_lib.sh"   # tamper NAME SOURCE EXIT CODE [TEXT]
 
