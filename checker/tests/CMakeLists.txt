@@ -40,10 +40,10 @@ set_tests_properties(fogcheck_nonlinear PROPERTIES LABELS proof TIMEOUT 300)
 #   outcomes swapped, model switched, phi_1 past the checker's enclosure, slope narrowed, ...) rejected.
 add_test(NAME fogcheck_nonlinear2 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nonlinear2.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(fogcheck_nonlinear2 PROPERTIES LABELS proof TIMEOUT 300)
-# fogcheck_basin (proof, ~25 s): basin_boundary certificates made by prove-interventions at test time
-#   (the basin theorem at the defaults, step-length = -0.0545 with its witness: CONFIRMED; push-off
-#   tau_r in [46.1, 46.105]: everything but no_slow_walking confirmed, which is reported not confirmed);
-#   tampered copies (w*'s enclosure one ulp past it, multipliers narrowed, U widened, J moved, fate
-#   windows with gaps, a false no_slow_walking, tau_r, param_box widened, witness) rejected.
+# fogcheck_basin (proof, ~15 s): basin_boundary certificates made by prove-interventions at test time
+#   (the basin theorem at the defaults, step-length = -0.0545 and push-off tau_r in [46.1, 46.105],
+#   both with their witness) are CONFIRMED; tampered copies (w*'s enclosure one ulp past it,
+#   multipliers narrowed, U widened, J moved, fate windows with gaps, a false no_slow_walking, tau_r,
+#   param_box widened, witness) are rejected.
 add_test(NAME fogcheck_basin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/basin.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(fogcheck_basin PROPERTIES LABELS proof TIMEOUT 300)
