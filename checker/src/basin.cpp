@@ -375,6 +375,22 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
   }
 }
 
+/// window_fate with the stated bound on the steps: a tiling's count is an upper bound that a finer
+/// start tiling lowers (a piece inherits 1 + the largest count of the pieces its image meets), so
+/// where the count exceeds the stated bound the window is tiled again with 4 and 16 times as many
+/// start pieces before the bound is called not confirmed.
+bool fate_within(const Params& q, double wlo, double whi, const std::vector<Seg>& seeds, bool freeze_ok, int max_steps,
+                 std::string& why) {
+  int steps = 0;
+  for (int n0 : {64, 256, 1024}) {
+    if (!window_fate(q, wlo, whi, seeds, freeze_ok, n0, steps, why)) return false;
+    if (steps <= max_steps) return true;
+  }
+  why = "the checker needs " + std::to_string(steps) + " steps, more than the stated " + std::to_string(max_steps) +
+        " (start tilings of 64, 256 and 1024 pieces)";
+  return false;
+}
+
 /// An exact double end (certificate ends are doubles).
 double dbl(arf_srcptr a) { return arf_get_d(a, ARF_RND_NEAR); }
 
@@ -545,13 +561,7 @@ void check_basin_result(const json& res, const std::string& where, const Ctx& x,
       else if (arf_cmp(W.hi(), xU.lo()) < 0) bad("fast_side", "fast_fate.window " + W.str() + " does not reach U.lo (gap below U = " + xU.str() + ")");
       else if (arf_cmp(xF.lo(), W.lo()) < 0) bad("fast_side", "f(U) (stated " + xF.str() + ") reaches below the window");
       else if (!over_box(x, [&](const Params& q, std::string& w) {
-                 int steps = 0;
-                 if (!window_fate(q, dbl(W.lo()), dbl(W.hi()), seeds_J, false, 64, steps, w)) return false;
-                 if (steps > max_steps) {
-                   w = "the checker needs " + std::to_string(steps) + " steps, more than the stated " + std::to_string(max_steps);
-                   return false;
-                 }
-                 return true;
+                 return fate_within(q, dbl(W.lo()), dbl(W.hi()), seeds_J, false, max_steps, w);
                }, why))
         bad("fast_side", why);
       else ok("fast_side", "every w of " + W.str() + " enters J within " + std::to_string(max_steps) +
@@ -624,13 +634,7 @@ void check_basin_result(const json& res, const std::string& where, const Ctx& x,
                  // speed freezes in one step (w_hi_freezes and the monotone-freeze lemma)
                  std::vector<Seg> seeds = with_b ? std::vector<Seg>{} : seeds_J;
                  seeds.push_back({dbl(N.hi()), 0.0, 1});
-                 int steps = 0;
-                 if (!window_fate(q, dbl(N.lo()), dbl(N.hi()), seeds, true, 64, steps, w)) return false;
-                 if (steps > max_steps) {
-                   w = "the checker needs " + std::to_string(steps) + " steps, more than the stated " + std::to_string(max_steps);
-                   return false;
-                 }
-                 return true;
+                 return fate_within(q, dbl(N.lo()), dbl(N.hi()), seeds, true, max_steps, w);
                }, why))
         bad("no_slow_walking", why);
       // with w*: every w of [N.lo, N.hi] freezes; (w*, U.hi) leaves U above by the expansion
