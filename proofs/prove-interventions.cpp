@@ -154,8 +154,10 @@ int main(int argc, char** argv) {
     // per box: with a boundary its (B1)-(B4); past the fold "no_boundary" (then no_slow_walking
     // is the form "every speed freezes or enters the band")
     bool boundary = true, band = true, fast = true, slow = true, nsw = true;
+    int with_boundary = 0;
     for (const auto& r : results) {
       const bool has = r["checks"]["boundary"] == "proven";
+      with_boundary += has ? 1 : 0;
       boundary = boundary && (has || boxed);
       band = band && r["checks"]["band"] == "proven";
       fast = fast && (!has || !bo.fast_side || r["checks"]["fast_side"] == "proven");
@@ -167,6 +169,10 @@ int main(int argc, char** argv) {
     // band and fast_side are then informational (per box in results[].checks)
     cert["checks"] = {{"boundary", pr(boundary)}, {"band", pr(band)},
                       {"fast_side", bo.fast_side ? pr(fast) : "not_asked"}, {"slow_side", pr(slow)}};
+    // a boxed claim past the fold: no box has a basin boundary, so its side claims do not apply
+    // (a "proven" there would be vacuous)
+    if (boxed && with_boundary == 0)
+      for (const char* k : {"boundary", "fast_side", "slow_side"}) cert["checks"][k] = "not_applicable";
     if (boxed) cert["checks"]["no_slow_walking"] = pr(nsw);
     if (witness) cert["checks"]["witness"] = pr(cert["witness"]["status"] == "verified");
     cert["verdict"] = all ? "proven" : "not_proven";

@@ -798,14 +798,17 @@ void check_basin_boundary(const json& j, Report& r) {
   }
   // ---- top-level checks: an aggregate over the results
   auto all_have = [&](const std::string& n, bool only_with_boundary, std::string& note) {
+    size_t vacuous = 0;
     for (size_t i = 0; i < rs.size(); ++i) {
       if (only_with_boundary && !has(confs[i], "boundary") && !stated_proven(rs[i], "boundary")) {
         note += (note.empty() ? "" : ", ") + std::to_string(i);
+        ++vacuous;
         continue;  // no boundary in this box: the side claims do not apply there
       }
       if (!has(confs[i], n)) return false;
     }
-    return true;
+    // vacuous in every box (past the fold no box has a boundary): not a claim that holds anywhere
+    return vacuous < rs.size();
   };
   for (const char* n : {"boundary", "band", "fast_side", "slow_side", "no_slow_walking"}) {
     if (!stated_proven(j, n)) continue;

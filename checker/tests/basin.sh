@@ -39,6 +39,9 @@ done
 
 . "$(dirname "$0")/tamper_lib.sh"   # tamper NAME SOURCE EXIT CODE [TEXT]
 
+# past the fold no box has a basin boundary: a side claim stated proven there is vacuous, not confirmed
+tamper pushoff_slow_side_vacuous "$T/pushoff.json" 1 'j["checks"]["slow_side"] = "proven"'
+
 B='r = j["results"][0]'
 tamper boundary_enclosure_past "$T/basin.json" 1 "$B"'; e = r["boundary"]["enclosure"][0]; r["boundary"]["enclosure"][0] = [ulp_up(e[1]), ulp_up(ulp_up(e[1]))]   # one ulp past the enclosure: excludes w*'
 tamper boundary_multiplier_point "$T/basin.json" 1 "$B"'; m = r["boundary"]["multiplier"]; r["boundary"]["multiplier"] = [m[0], m[0]]'
