@@ -425,20 +425,17 @@ void check_basin_result(const json& res, const std::string& where, const Ctx& x,
   Interval bM, fM, xU, xF, xD;
   const bool has_b = res.contains("boundary"), has_f = res.contains("fast_orbit"), has_band = res.contains("band"),
              has_x = res.contains("expansion");
-  if (has_b) {
-    const json& b = res["boundary"];
-    bU = intervals_of(field(b, "uniqueness", where + ".boundary"), where + ".boundary.uniqueness");
-    bE = intervals_of(field(b, "enclosure", where + ".boundary"), where + ".boundary.enclosure");
-    bM = interval_of(field(b, "multiplier", where + ".boundary"), where + ".boundary.multiplier");
-    if (bE.size() != 1) throw BadInput(where + ".boundary.enclosure: one interval (a fixed point) expected");
-  }
-  if (has_f) {
-    const json& b = res["fast_orbit"];
-    fU = intervals_of(field(b, "uniqueness", where + ".fast_orbit"), where + ".fast_orbit.uniqueness");
-    fE = intervals_of(field(b, "enclosure", where + ".fast_orbit"), where + ".fast_orbit.enclosure");
-    fM = interval_of(field(b, "multiplier", where + ".fast_orbit"), where + ".fast_orbit.multiplier");
-    if (fE.size() != 1) throw BadInput(where + ".fast_orbit.enclosure: one interval (a fixed point) expected");
-  }
+  // a stated fixed point: its uniqueness box, enclosure (one interval) and multiplier
+  auto fixed_point = [&](const std::string& key, std::vector<Interval>& U, std::vector<Interval>& E, Interval& M) {
+    const json& b = res[key];
+    const std::string at = where + "." + key;
+    U = intervals_of(field(b, "uniqueness", at), at + ".uniqueness");
+    E = intervals_of(field(b, "enclosure", at), at + ".enclosure");
+    M = interval_of(field(b, "multiplier", at), at + ".multiplier");
+    if (E.size() != 1) throw BadInput(at + ".enclosure: one interval (a fixed point) expected");
+  };
+  if (has_b) fixed_point("boundary", bU, bE, bM);
+  if (has_f) fixed_point("fast_orbit", fU, fE, fM);
   if (has_band) {
     const json& b = res["band"];
     J = intervals_of(field(b, "J", where + ".band"), where + ".band.J");
