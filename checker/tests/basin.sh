@@ -9,12 +9,7 @@
 # Usage: bash basin.sh <bin-dir>. Exit 0 = pass.
 set -u
 BIN=${1:?usage: basin.sh <bin-dir>}
-T=$(mktemp -d)
-trap '[ -n "${KEEP_T:-}" ] || rm -rf "$T"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-CHECK="$BIN/fog-check"
-[ -x "$CHECK" ] || fail "no $CHECK"
-gen() { local name=$1; shift; "$@" > "$T/$name.log" 2>&1 || { cat "$T/$name.log"; fail "prover for $name did not prove: $*"; }; }
+. "$(dirname "$0")/tamper_lib.sh"   # T, fail, CHECK, gen, tamper
 PI="$BIN/prove-interventions"
 gen basin   "$PI" --certificate "$T/basin.json"
 gen pushoff "$PI" --intervention push-off --box-lo 46.1 --box-hi 46.105 --pieces 1 --witness 46 --certificate "$T/pushoff.json"
@@ -37,7 +32,6 @@ for c in inputs.box fast_orbit band w_hi_freezes no_slow_walking witness verdict
   grep -q "^confirmed: $c: " "$T/acc_pushoff.log" || fail "pushoff.json: $c not confirmed"
 done
 
-. "$(dirname "$0")/tamper_lib.sh"   # tamper NAME SOURCE EXIT CODE [TEXT]
 
 # past the fold no box has a basin boundary: a side claim stated proven there is vacuous, not confirmed
 tamper pushoff_slow_side_vacuous "$T/pushoff.json" 1 'j["checks"]["slow_side"] = "proven"'

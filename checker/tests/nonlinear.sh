@@ -6,13 +6,7 @@
 # Usage: bash nonlinear.sh <bin-dir>. Exit 0 = pass.
 set -u
 BIN=${1:?usage: nonlinear.sh <bin-dir>}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-CHECK="$BIN/fog-check"
-[ -x "$CHECK" ] || fail "no $CHECK"
-
-gen() { local name=$1; shift; "$@" > "$T/$name.log" 2>&1 || { cat "$T/$name.log"; fail "prover for $name did not prove: $*"; }; }
+. "$(dirname "$0")/tamper_lib.sh"   # T, fail, CHECK, gen, tamper
 gen np3 "$BIN/prove-periodic-orbit" --period 3 --model ip-nonlinear --certificate "$T/np3.json"
 # the horseshoe intervals of the default nonlinear search (given, to skip the search)
 gen nhs "$BIN/prove-horseshoe" --model ip-nonlinear \
@@ -29,7 +23,6 @@ for f in np3 nhs; do
   echo "confirmed: $f.json"
 done
 
-. "$(dirname "$0")/tamper_lib.sh"   # tamper NAME SOURCE EXIT CODE [TEXT]
 # the orbit: E_1's lower end moved inward to 2 ulps above the double nearest x_1 (the prover's
 # refined guess): the true orbit point falls outside E_1
 tamper np3_E1_end_inward   "$T/np3.json" 1 'b = j["boxes"]["enclosure"][0]; b[0] = ulp_up(ulp_up(j["inputs"]["guess"][0]))'

@@ -16,13 +16,7 @@
 set -u
 BIN=${1:?usage: nonlinear2.sh <bin-dir> <source-dir>}
 SRC=${2:?usage: nonlinear2.sh <bin-dir> <source-dir>}
-T=$(mktemp -d)
-trap '[ -n "${KEEP_T:-}" ] || rm -rf "$T"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-CHECK="$BIN/fog-check"
-[ -x "$CHECK" ] || fail "no $CHECK"
-
-gen() { local name=$1; shift; "$@" > "$T/$name.log" 2>&1 || { cat "$T/$name.log"; fail "prover for $name did not prove: $*"; }; }
+. "$(dirname "$0")/tamper_lib.sh"   # T, fail, CHECK, gen, tamper
 NL="--model ip-nonlinear"
 gen nstep  "$BIN/prove-step" $NL --w -0.42 --certificate "$T/nstep.json"
 gen nbox   "$BIN/prove-step" $NL --w -0.43 --w-hi -0.42 --certificate "$T/nbox.json"
@@ -48,7 +42,6 @@ grep -q "^confirmed: level 5: " "$T/acc_ncas5.log" || fail "level 5 of the nonli
 grep -q "^confirmed: level 5: .*rounds of B <- K(B) meet B" "$T/acc_ncas5.log" &&
   echo "level 5: confirmed after narrowing the stated box by the Krawczyk iteration"
 
-. "$(dirname "$0")/tamper_lib.sh"   # tamper NAME SOURCE EXIT CODE [TEXT]
 
 # ---- nonlinear steps
 tamper nstep_w_enclosure_ulp "$T/nstep.json" 1 'j["w_enclosure"][0] = ulp_up(j["w_enclosure"][0])   # the exact -0.42 falls outside'

@@ -6,14 +6,9 @@
 set -u
 BIN=${1:?usage: tamper.sh <bin-dir> <source-dir>}
 SRC=${2:?usage: tamper.sh <bin-dir> <source-dir>}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-CHECK="$BIN/fog-check"
-[ -x "$CHECK" ] || fail "no $CHECK"
+. "$(dirname "$0")/tamper_lib.sh"   # T, fail, CHECK, gen (its tamper is redefined below: no expected exit)
 
-# ---- certificates from the provers ----
-gen() { local name=$1; shift; "$@" > "$T/$name.log" 2>&1 || { cat "$T/$name.log"; fail "prover for $name did not prove: $*"; }; }
+# ---- certificates from the provers
 gen step    "$BIN/prove-step" --w -0.42 --certificate "$T/step.json"
 gen stepbox "$BIN/prove-step" --w -0.42 --w-hi -0.4199 --certificate "$T/stepbox.json"
 gen stepmp  "$BIN/prove-step" --w -0.42 --precision 128 --certificate "$T/stepmp.json"

@@ -1,11 +1,19 @@
-# Sourced by the fog-check tamper tests (nonlinear.sh, nonlinear2.sh). Needs CHECK (the fog-check
-# binary), T (a scratch directory) and a function fail; counts rejections in n_rej.
+# Sourced at the top of the fog-check script tests (basin.sh, nonlinear.sh, nonlinear2.sh, tamper.sh) after
+# BIN (the build's bin directory) is set. Sets up T (a scratch directory, removed at exit unless
+# KEEP_T is set), fail, CHECK (the fog-check binary) and
 #
+#   gen NAME PROVER ARGS...    runs a prover, its output in $T/NAME.log; fails the test if it does not prove
 #   tamper NAME SOURCE EXPECTED-EXIT PYTHON-CODE [TEXT]
 #
-# writes $T/t_NAME.json: SOURCE's JSON as j, changed by PYTHON-CODE (helpers ulp_up, ulp_down, add on
-# hex-float strings), runs fog-check on it and requires EXPECTED-EXIT: 1 with a "not confirmed:" line,
-# or 2 (malformed) with TEXT, if given, in the output.
+# tamper writes $T/t_NAME.json: SOURCE's JSON as j, changed by PYTHON-CODE (helpers ulp_up, ulp_down,
+# add on hex-float strings), runs fog-check on it and requires EXPECTED-EXIT: 1 with a "not
+# confirmed:" line, or 2 (malformed) with TEXT, if given, in the output; it counts rejections in n_rej.
+T=$(mktemp -d)
+trap '[ -n "${KEEP_T:-}" ] || rm -rf "$T"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+CHECK="$BIN/fog-check"
+[ -x "$CHECK" ] || fail "no $CHECK"
+gen() { local name=$1; shift; "$@" > "$T/$name.log" 2>&1 || { cat "$T/$name.log"; fail "prover for $name did not prove: $*"; }; }
 n_rej=0
 tamper() {
   local name=$1 src=$2 want=$3 code=$4 text=${5:-}
