@@ -71,15 +71,7 @@ cmp -s "$T/m.csv" "$T/v1.csv" || bad "merged variability shards differ from the 
 # resume: a variability run killed with SIGKILL once a checkpoint holds a row, resumed with another
 # thread count, equals an uninterrupted run byte for byte (~1-2 s of work on one core)
 R=(variability --q-from -1.6 --q-to -0.7 --q-steps 60 --iterations 20000 --keep 500 --lyap-steps 1000 -q)
-"$FOG" "${R[@]}" --threads 2 -o "$T/rref.csv" || bad "variability reference run"
-"$FOG" "${R[@]}" --threads 1 --checkpoint-every 0.1 -o "$T/r.csv" &
-PID=$!
-wait_for_checkpoint $PID "$T/r.csv.ckpt" 600 0.02
-kill -9 $PID 2>/dev/null
-wait $PID 2>/dev/null
-"$FOG" "${R[@]}" --threads 2 -o "$T/r.csv" || bad "variability resumed run"
-cmp -s "$T/r.csv" "$T/rref.csv" || bad "resumed variability run differs from the uninterrupted one"
-[ -e "$T/r.csv.ckpt" ] && bad "checkpoint not removed after the resumed run"
+kill_and_resume "$FOG" "$T" variability 0.1 "${R[@]}" || fail=1
 
 # predictability: summary per eps; the most uncertain eps first
 "$FOG" predictability --tau-l 4.25 --tau-r 27 --w-count 40 --eps-steps 3 --max-steps 200 -q -o "$T/p.csv" \

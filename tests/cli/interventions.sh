@@ -80,15 +80,7 @@ awk -F, '$1 == "0" && $3 == "safe_band" {ok = 1} END {exit !ok}' "$T/sw.csv" || 
 
 # kill -9 once a checkpoint holds a row, resume with another thread count: same bytes
 R=(interventions --intervention cadence --from 0.9 --to 1.5 --steps 10 --w-lo -2 --census 200 --census-steps 4000 --fate-pieces 2000 -q)
-"$FOG" "${R[@]}" --threads 2 -o "$T/rref.csv" || bad "cadence reference run"
-"$FOG" "${R[@]}" --threads 1 --checkpoint-every 0.05 -o "$T/r.csv" &
-PID=$!
-wait_for_checkpoint $PID "$T/r.csv.ckpt" 600 0.02
-kill -9 $PID 2>/dev/null
-wait $PID 2>/dev/null
-"$FOG" "${R[@]}" --threads 2 -o "$T/r.csv" || bad "cadence resumed run"
-cmp -s "$T/r.csv" "$T/rref.csv" || bad "resumed interventions run differs from the uninterrupted one"
-[ -e "$T/r.csv.ckpt" ] && bad "checkpoint not removed after the resumed run"
+kill_and_resume "$FOG" "$T" interventions 0.05 "${R[@]}" || fail=1
 
 # the basin-boundary certificate at the defaults
 "$PROVE" --w-lo -2 --certificate "$T/basin.json" >"$T/basin.txt" || bad "prove-interventions at the defaults: $(cat "$T/basin.txt")"
