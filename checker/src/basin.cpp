@@ -448,6 +448,14 @@ void check_basin_result(const json& res, const std::string& where, const Ctx& x,
     xF = interval_of(field(b, "f", where + ".expansion"), where + ".expansion.f");
     xD = interval_of(field(b, "df_dw", where + ".expansion"), where + ".expansion.df_dw");
   }
+  // the speeds the result speaks of: inside the exact [w_lo, w_hi] the checks below cover (below
+  // w_lo nothing is checked; above w_hi every speed freezes, which w_hi_freezes proves)
+  if (res.contains("w_range")) {
+    const Interval R = interval_of(res["w_range"], where + ".w_range");
+    if (!le(x.w_lo, R.lo_ball()) || !le(R.hi_ball(), x.w_hi))
+      bad("w_range", R.str() + " is not inside the inputs' [w_lo, w_hi] = [" + x.w_lo.str(17) + ", " + x.w_hi.str(17) + "]");
+    else ok("w_range", R.str() + " inside the inputs' [w_lo, w_hi]");
+  }
   std::string why;
   // ---- boundary and fast orbit
   if (stated_proven(res, "boundary")) {
@@ -786,7 +794,13 @@ void check_basin_boundary(const json& j, Report& r) {
       Interval bE = intervals_of(field(wb, "enclosure", "witness.boundary.boundary"), "witness.boundary.boundary.enclosure")[0];
       bool slow = true;
       for (auto& I : E) slow = slow && arf_cmp(I.lo(), bE.hi()) > 0 && arf_sgn(I.hi()) < 0;
-      if (!slow) r.fail("witness", "", "the orbit is not slower than the witness value's w*");
+      // the stated search window must hold the orbit (the certificate says the orbit lies in it)
+      if (slow && wj.contains("window")) {
+        const Interval Wn = interval_of(wj["window"], "witness.window");
+        for (auto& I : E) slow = slow && Wn.contains(I);
+        if (!slow) r.fail("witness window", Wn.str(), "does not contain the orbit's enclosure");
+      }
+      if (!slow) r.fail("witness", "", "the orbit is not slower than the witness value's w* (or not in the stated window)");
       else {
         top_conf.push_back("witness");
         r.pass("witness", param + " = " + val + ": a " + st + " period-" + std::to_string(p) + " orbit (Krawczyk, minimal period) in (w*, 0): slow walking exists there");

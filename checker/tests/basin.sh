@@ -35,6 +35,10 @@ done
 
 # past the fold no box has a basin boundary: a side claim stated proven there is vacuous, not confirmed
 tamper pushoff_slow_side_vacuous "$T/pushoff.json" 1 'j["checks"]["slow_side"] = "proven"'
+# a result claiming a wider range of speeds than the inputs the checks cover
+tamper w_range_widened "$T/basin.json" 1 'j["results"][0]["w_range"][0] = "-0x1.8p+2"'
+# the witness's stated window moved off the orbit
+tamper witness_window_moved "$T/steplen.json" 1 'j["witness"]["window"] = ["-0x1p-1", "-0x1.8p-2"]'
 
 B='r = j["results"][0]'
 tamper boundary_enclosure_past "$T/basin.json" 1 "$B"'; e = r["boundary"]["enclosure"][0]; r["boundary"]["enclosure"][0] = [ulp_up(e[1]), ulp_up(ulp_up(e[1]))]   # one ulp past the enclosure: excludes w*'
