@@ -14,7 +14,7 @@ endif()
 
 add_executable(fog-check
   src/main.cpp src/ball.cpp src/parse.cpp src/model.cpp src/orbit.cpp src/checks.cpp src/cascade.cpp src/regions.cpp src/cantor.cpp
-  src/nonlinear.cpp src/basin.cpp)
+  src/nonlinear.cpp src/basin.cpp src/fate.cpp)
 target_include_directories(fog-check PRIVATE ${FOGCHECK_ARB_INCLUDE} ${FOGCHECK_FLINT_INCLUDE} ${FOGCHECK_FLINT_INCLUDE}/flint)
 target_link_libraries(fog-check PRIVATE ${FOGCHECK_ARB_LIB} ${FOGCHECK_FLINT_LIB} ${FOGCHECK_MPFR_LIB} ${FOGCHECK_GMP_LIB} nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
 target_compile_options(fog-check PRIVATE -Wall -Wextra $<$<BOOL:${FOG_WERROR}>:-Werror>)

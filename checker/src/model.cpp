@@ -562,6 +562,41 @@ bool omega_negative_on(const Consts& c, const Ball& W, double a, double b) {
   return true;
 }
 
+namespace {
+
+/// k sub-balls covering the ball W (for tests that fail on the whole of W).
+std::vector<Ball> sub_balls(const Ball& W, int k) {
+  std::vector<Ball> sub;
+  arf_t a, b;
+  arf_init(a);
+  arf_init(b);
+  arb_get_lbound_arf(a, W.get(), prec());
+  arb_get_ubound_arf(b, W.get(), prec());
+  const double da = arf_get_d(a, ARF_RND_DOWN), db = arf_get_d(b, ARF_RND_UP);
+  for (int i = 0; i < k; ++i) {
+    const double u = i == 0 ? da : da + (db - da) * i / k, v = i + 1 == k ? db : da + (db - da) * (i + 1) / k;
+    sub.push_back(cell_ball(u, v));
+  }
+  arf_clear(a);
+  arf_clear(b);
+  return sub;
+}
+
+/// At time s every w of W has crossed theta_reset (theta(s) < theta_reset) or has omega(s) > 0 (a
+/// zero of omega before s, with theta > theta_reset up to it unless it crossed before); with
+/// `split` the test may hold on each of the sub-balls `sub` instead of on W.
+bool settled_at(const Consts& c, const Ball& W, const std::vector<Ball>& sub, double s, bool split) {
+  const FlowAt F = flow_at(c, W, Ball::exact_d(s));
+  if ((F.theta - c.theta_reset).neg() || F.omega.pos()) return true;
+  if (!split) return false;
+  for (const Ball& q : sub) {
+    const FlowAt G = flow_at(c, q, Ball::exact_d(s));
+    if (!(G.theta - c.theta_reset).neg() && !G.omega.pos()) return false;
+  }
+  return true;
+}
+}  // namespace
+
 StraddleBox straddle_box(const Consts& c, const Ball& W, double t_max) {
   StraddleBox sb;
   if (c.model == Model::ip_nonlinear) {
@@ -579,35 +614,8 @@ StraddleBox straddle_box(const Consts& c, const Ball& W, double t_max) {
   arf_init(lo);
   arf_init(hi);
   arf_init(x);
-  // sub-balls of W for the end test (each must have crossed or frozen)
-  std::vector<Ball> sub;
-  {
-    arf_t a, b;
-    arf_init(a);
-    arf_init(b);
-    arb_get_lbound_arf(a, W.get(), prec());
-    arb_get_ubound_arf(b, W.get(), prec());
-    const double da = arf_get_d(a, ARF_RND_DOWN), db = arf_get_d(b, ARF_RND_UP);
-    const int k = 16;
-    for (int i = 0; i < k; ++i) {
-      const double u = i == 0 ? da : da + (db - da) * i / k, v = i + 1 == k ? db : da + (db - da) * (i + 1) / k;
-      sub.push_back(cell_ball(u, v));
-    }
-    arf_clear(a);
-    arf_clear(b);
-  }
-  // at time s: every w of W has crossed theta_reset (theta(s) < theta_reset) or has omega(s) > 0 (a
-  // zero of omega before s, with theta > theta_reset up to it unless it crossed before)
-  auto settled = [&](double s, bool split) {
-    const FlowAt F = flow_at(c, W, Ball::exact_d(s));
-    if ((F.theta - c.theta_reset).neg() || F.omega.pos()) return true;
-    if (!split) return false;
-    for (const Ball& q : sub) {
-      const FlowAt G = flow_at(c, q, Ball::exact_d(s));
-      if (!(G.theta - c.theta_reset).neg() && !G.omega.pos()) return false;
-    }
-    return true;
-  };
+  const std::vector<Ball> sub = sub_balls(W, 16);  // for the end test (each must have crossed or frozen)
+  auto settled = [&](double s, bool split) { return settled_at(c, W, sub, s, split); };
   long cells = 0;
   while (true) {
     if (t >= t_max || ++cells > 400000) {
@@ -660,6 +668,177 @@ StraddleBox straddle_box(const Consts& c, const Ball& W, double t_max) {
   arf_clear(hi);
   arf_clear(x);
   return sb;
+}
+
+
+CrossingImages crossing_images(const Consts& c, const Ball& W, double f_tol, double t_max) {
+  CrossingImages ci;
+  if (c.model == Model::ip_nonlinear) {
+    ci.why = "crossing_images: closed-form (small-angle) model only";
+    return ci;
+  }
+  if (!W.neg()) {
+    ci.why = "w not certainly < 0";
+    return ci;
+  }
+  const double h_max = 1.0 / 16, h_min = std::ldexp(1.0, -20);
+  const Ball half = Ball(1) / Ball(2);
+  // w_c and Omega at the series t0 + e (length 2): value and t-derivative
+  auto curve = [&](const Ball& t0, Ball& wc, Ball& dwc, Ball& Om, Ball& dOm) {
+    Ser t(t0, 2);
+    t.set_coeff(1, Ball(1));
+    Ser kt = c.k * t, E(2), Ei(2);
+    arb_poly_exp_series(E.get(), kt.get(), 2, prec());
+    Ser mkt = Ball(-1) * kt;
+    arb_poly_exp_series(Ei.get(), mkt.get(), 2, prec());
+    Ser sh = half * (E - Ei), ch = half * (E + Ei);
+    Ser s1, c1, s2, c2;
+    sincos_ser(c.W1 * t + cst(c.phi, 2), s1, c1);
+    sincos_ser(c.W2 * t, s2, c2);
+    Ser p = Ball(-1) * cst(c.c_over_k2, 2) - c.a1 * s1 + c.b2 * s2;
+    Ser dp = (c.b2 * c.W2) * c2 - (c.a1 * c.W1) * c1;
+    Ser gap = cst(c.theta_reset, 2) - p;
+    Ser w = cst(c.dp0, 2) + c.k * ((gap - c.a_hom * ch) / sh);
+    Ser om = dp + c.k * ((ch * gap - cst(c.a_hom, 2)) / sh);
+    wc = w.coeff(0);
+    dwc = w.coeff(1);
+    Om = om.coeff(0);
+    dOm = om.coeff(1);
+  };
+  std::vector<std::pair<double, double>> out;
+  auto record = [&](const Ball& Om, double t0, double t1) {
+    const double lo = Om.lo_d(), hi = std::min(Om.hi_d(), 0.0);
+    if (!std::isfinite(lo)) {
+      ci.why = "Omega not finite on the cell [" + std::to_string(t0) + ", " + std::to_string(t1) + "]";
+      return false;
+    }
+    const Ball img = c.cos_th * cell_ball(lo, hi);
+    out.push_back({img.lo_d(), img.hi_d()});
+    return true;
+  };
+  // For t >= te: coth(kt) in [1, coth(k te)], 1/sinh(kt) in [0, 1/sinh(k te)], and with P >=
+  // |theta_reset - p(t)| = |theta_reset + c/k^2 + a1 sin(W1 t + phi) - b2 sin(W2 t)| the crossing
+  // speed w_c(t) lies in p'(0) - k a [1, coth(k te)] + k [-P, P] / sinh(k te). When that misses W,
+  // no w of W crosses after te (a stepping w is w_c(T)): the cells up to te hold every image.
+  const Ball Pmax = abs(c.theta_reset + c.c_over_k2) + abs(c.a1) + abs(c.b2);
+  auto hyp = [&](double te, Ball& coth_r, Ball& ish_r) {
+    Ball E, kte = c.k * Ball::exact_d(te);
+    arb_exp(E.get(), kte.get(), prec());
+    const Ball Ei = Ball(1) / E, sh = half * (E - Ei), ch = half * (E + Ei);
+    coth_r = union_of(Ball(1), ch / sh);
+    ish_r = union_of(Ball(0), Ball(1) / sh);
+  };
+  double te = 4;
+  bool tail_meets = false;
+  for (;;) {
+    Ball cr, ir, tmp;
+    hyp(te, cr, ir);
+    const Ball tail = c.dp0 - c.k * c.a_hom * cr + c.k * union_of(-Pmax, Pmax) * ir;
+    if (!intersect(tail, W, tmp)) break;
+    if (2 * te > std::min(8.0, t_max)) {
+      tail_meets = true;
+      break;
+    }
+    te *= 2;
+  }
+  // [0, te]: time cells
+  double t = 0, h = 1.0 / 64;
+  while (t < te) {
+    if (++ci.cells > 400000) {
+      ci.why = "cell limit reached";
+      return ci;
+    }
+    const double tb = std::min(t + h, te);
+    const Ball cell = cell_ball(t, tb);
+    FlowAt fc;
+    const Ball om = omega_cell(c, W, cell, &fc);
+    Ball th = theta_cell(c, W, cell, om), tmp;
+    if (intersect(th, fc.theta, tmp)) th = tmp;
+    bool keep = !(th - c.theta_reset).pos() && !om.pos();
+    if (keep && t > 0) {
+      const Ball m = cell.mid();
+      Ball wm, dwm, Omm, dOmm, wC, dwC, OmC, dOmC;
+      curve(m, wm, dwm, Omm, dOmm);
+      curve(cell, wC, dwC, OmC, dOmC);
+      Ball wcell = wm + dwC * (cell - m), Ocell = Omm + dOmC * (cell - m);
+      if (intersect(wcell, wC, tmp)) wcell = tmp;
+      if (intersect(Ocell, OmC, tmp)) Ocell = tmp;
+      if (!intersect(wcell, W, tmp) || Ocell.pos()) keep = false;
+      else if (2 * Ocell.rad_d() > f_tol && Ocell.rad_d() > 2 * Omm.rad_d() && h > h_min) {
+        // halved only while the cell's time width dominates (the parameter box's spread stays)
+        h *= 0.5;
+        continue;
+      } else if (!record(Ocell, t, tb)) {
+        return ci;
+      }
+    } else if (keep) {  // the first cell, t = 0 (w_c is singular there): no crossing may start at 0
+      h *= 0.5;
+      if (h < h_min) {
+        ci.why = "a crossing is not excluded near t = 0";
+        return ci;
+      }
+      continue;
+    }
+    if (!keep) h = std::min(2 * h, h_max);
+    t = tb;
+  }
+  if (tail_meets) {
+    // Speeds of W may cross after te (they linger near the bounded solution). With f1 = f2, p is
+    // periodic with period Pd = 2 pi / W1, and t >= te is s + n Pd with s in [te, te + Pd]: p(t) =
+    // p(s), p'(t) = p'(s), and coth, 1/sinh as above. Each phase cell S gives the crossing speeds
+    // w_c in p'(0) + k (theta_reset - p(S)) [0, 1/sinh(k te)] - k a [1, coth(k te)] and their
+    // Omega in p'(S) + k [1, coth(k te)] (theta_reset - p(S)) - k a [0, 1/sinh(k te)].
+    if (!arb_equal(c.W1.get(), c.W2.get())) {
+      ci.why = "speeds of the ball may cross after t = " + std::to_string(te) + " (the tail meets it) and f1 != f2 (no period)";
+      return ci;
+    }
+    Ball cr, ir;
+    hyp(te, cr, ir);
+    const double s_hi = (Ball::exact_d(te) + Ball(2) * pi_ball() / c.W1).hi_d();
+    auto at = [&](const Ball& S, Ball& wc, Ball& Om) {
+      Ball s1, c1, s2, c2;
+      sin_cos(c.W1 * S + c.phi, s1, c1);
+      sin_cos(c.W2 * S, s2, c2);
+      const Ball p = -c.c_over_k2 - c.a1 * s1 + c.b2 * s2, dp = c.b2 * c.W2 * c2 - c.a1 * c.W1 * c1;
+      const Ball gap = c.theta_reset - p;
+      wc = c.dp0 + c.k * gap * ir - c.k * c.a_hom * cr;
+      Om = dp + c.k * cr * gap - c.k * c.a_hom * ir;
+    };
+    double s = te, hs = 1.0 / 64;
+    while (s < s_hi) {
+      if (++ci.cells > 400000) {
+        ci.why = "cell limit reached in the tail";
+        return ci;
+      }
+      const double sb = std::min(s + hs, s_hi);
+      const Ball S = cell_ball(s, sb);
+      Ball wc, Om, wm, Omm, tmp;
+      at(S, wc, Om);
+      if (!intersect(wc, W, tmp) || Om.pos()) {
+        hs = std::min(2 * hs, h_max);
+        s = sb;
+        continue;
+      }
+      at(S.mid(), wm, Omm);
+      if (2 * Om.rad_d() > f_tol && Om.rad_d() > 2 * Omm.rad_d() && hs > h_min) {
+        hs *= 0.5;
+        continue;
+      }
+      if (!record(Om, s, sb)) return ci;
+      s = sb;
+    }
+  }
+  std::sort(out.begin(), out.end());
+  for (auto& iv : out) {
+    if (!ci.f.empty() && iv.first <= ci.f.back().second) ci.f.back().second = std::max(ci.f.back().second, iv.second);
+    else ci.f.push_back(iv);
+  }
+  if (!ci.f.empty() && !(ci.f.back().second < 0)) {
+    ci.why = "image not certainly < 0";
+    return ci;
+  }
+  ci.ok = true;
+  return ci;
 }
 
 }  // namespace fogcheck

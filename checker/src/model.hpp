@@ -20,6 +20,7 @@
 #include <arb_poly.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -162,6 +163,29 @@ struct StraddleBox {
   std::string why;
 };
 StraddleBox straddle_box(const Consts& c, const Ball& W, double t_max = 30.0);
+
+/// The images of a w ball along the crossing curve (docs/MODEL.md, "Crossing curve"): the flow is
+/// affine in w, so the one speed crossing theta_reset at time t is w_c(t) = p'(0) + k (theta_reset -
+/// p(t)) / sinh(kt) - k a coth(kt) and it crosses with Omega(t) = p'(t) + k coth(kt) (theta_reset -
+/// p(t)) - k a / sinh(kt), smooth in t (no e^{kt} growth in w). A stepping w of W (first crossing
+/// T, omega < 0 on [0, T]) has w = w_c(T) and f(w) = cos(theta_h) Omega(T) with Omega(T) <= 0.
+/// Time cells over [0, t_e], where for t >= t_e w_c(t) lies in the tail enclosure p'(0) - k a [1,
+/// coth(k t_e)] + k [-P, P] / sinh(k t_e) (P >= |theta_reset - p|), t_e = 4 doubled while the tail
+/// meets W (up to 8); if it still meets W, crossings after t_e are enclosed over one period of the
+/// forcing (f1 = f2 only: p(t) = p(s) for t = s + n 2 pi / W1, s in [t_e, t_e + 2 pi / W1]). A cell is
+/// dropped when theta > theta_reset on it for every w of W, or w_c(cell) misses W, or Omega(cell) > 0;
+/// w_c and Omega are enclosed by the mean-value form in t (order-2 series); a kept cell is halved
+/// until Omega(cell) is narrower than f_tol, or than twice Omega at the cell's midpoint (the spread
+/// a parameter box gives, which halving does not shrink), or the cell is 2^-20 s. Proven (ok): every w of W
+/// freezes, or steps with f(w) in the union of `f` (sorted, overlapping pieces merged); empty `f`:
+/// every w of W freezes.
+struct CrossingImages {
+  bool ok = false;
+  std::vector<std::pair<double, double>> f;  ///< outward-rounded double ends
+  long cells = 0;
+  std::string why;
+};
+CrossingImages crossing_images(const Consts& c, const Ball& W, double f_tol = 2e-3, double t_max = 30.0);
 
 /// The step from a point m of a ball W whose step is proven (sp): T(m) by interval Newton inside
 /// sp.T with the derivative enclosure sp.omT (valid for m as it is for all of W).

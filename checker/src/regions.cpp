@@ -16,7 +16,9 @@
 //   w0_freezes = 1: the walk from w0 freezes;
 //   period3 = 1: the stated period-3 enclosures contain a period-3 orbit (minimal period 3,
 //       attracting if stated, multiplier contained);
-//   window_freezes / no_survivor: not re-proven here: reported "not confirmed";
+//   window_freezes / no_survivor: every speed of W freezes (or freezes or leaves W) within
+//       window_steps, by the checker's own window-fate tiling (fate.hpp) seeded with [w_f, 0] when
+//       the row states freeze_from (the freeze at w_f is re-proven; the monotone-freeze lemma);
 //   class: must be the label the stated facts imply.
 #include <algorithm>
 #include <cmath>
@@ -25,6 +27,7 @@
 #include <map>
 #include <sstream>
 
+#include "fate.hpp"
 #include "model.hpp"
 #include "orbit.hpp"
 #include "parallel.hpp"
@@ -349,6 +352,15 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
     Report& rep = reps[ri];
     std::string box = plane == "phi" ? "phi in [" + r.at("phi_lo") + ", " + r.at("phi_hi") + "]"
                                      : "tau_l in [" + r.at("tau_l_lo") + ", " + r.at("tau_l_hi") + "] x tau_r in [" + r.at("tau_r_lo") + ", " + r.at("tau_r_hi") + "]";
+    // the decimal box ends are the exact hex ends printed round-trip: a reader takes them as the box
+    auto same = [&](const char* dec, const char* hx) { return std::strtod(r.at(dec).c_str(), nullptr) == std::strtod(r.at(hx).c_str(), nullptr); };
+    const bool ends_agree = plane == "phi" ? same("phi_lo", "phi_lo_hex") && same("phi_hi", "phi_hi_hex")
+                                           : same("tau_l_lo", "tau_l_lo_hex") && same("tau_l_hi", "tau_l_hi_hex") &&
+                                                 same("tau_r_lo", "tau_r_lo_hex") && same("tau_r_hi", "tau_r_hi_hex");
+    if (!ends_agree) {
+      rep.fail("region box", box, "the decimal box ends are not the exact hex ends");
+      return;
+    }
     const std::string cls = r.at("class");
     const int ap = std::atoi(r.at("attr_period").c_str());
     const bool p3 = r.at("period3") == "1";
@@ -594,8 +606,42 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
       }
     }
     if (ws > 0) {
-      rep.fail("region " + cls, box, "not confirmed: fog-check does not re-prove the window classes (window_freezes / no_survivor)");
-      ok = false;
+      // window_freezes: every w of W freezes within ws steps; no_survivor: every w of W freezes or
+      // leaves W within ws steps. The checker's own window-fate tiling (fate.hpp) over each
+      // parameter sub-box, seeded with [w_f, 0] (depth 1) when the row states freeze_from: the step
+      // from w_f freezes for every parameter (re-proven here), and then so does the step from every
+      // w in [w_f, 0) (monotone-freeze lemma, docs/MODEL.md: theta(t; w) is affine and increasing
+      // in w, so the trajectory from a larger w stays above the frozen one while omega < 0). For
+      // no_survivor the outside of W is a seed with 0 steps (open at W's ends: W.lo and W.hi belong
+      // to W).
+      double wf = 0;
+      if (!r.at("freeze_from_hex").empty()) {
+        wf = std::strtod(r.at("freeze_from_hex").c_str(), nullptr);
+        if (!(wf < 0) || !std::isfinite(wf)) {
+          rep.fail("region " + cls, box, "freeze_from_hex " + r.at("freeze_from_hex") + " is not a speed < 0");
+          ok = false;
+        }
+      }
+      const bool leave_ok = cls == "no_survivor";
+      std::vector<Seg> seeds;
+      if (wf < 0) seeds.push_back({wf, 0.0, 1});
+      if (leave_ok) {
+        seeds.push_back({-1e300, win_lo, 0, false, true});
+        seeds.push_back({win_hi, 1e300, 0, true, false});
+      }
+      if (ok && !try_split([&](const Params& q) {
+            if (wf < 0) {
+              StepBox s = step_box(make_consts(q), Ball::exact_d(wf), false, false);
+              if (s.status != StepStatus::freeze) {
+                why = "freeze_from: the step from w_f = " + r.at("freeze_from_hex") + " is " + to_string(s.status) + ": " + s.why;
+                return false;
+              }
+            }
+            return fate_within(q, win_lo, win_hi, seeds, true, ws, why, true);
+          })) {
+        rep.fail("region " + cls, box, why);
+        ok = false;
+      }
     }
     if (w0f) {
       int steps = std::atoi(r.at("w0_freeze_steps").c_str());

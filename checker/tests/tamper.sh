@@ -29,6 +29,8 @@ gen regions "$BIN/prove-regions" --plane phi --quick --threads 1 --out "$T/regio
 gen regtau  "$BIN/prove-regions" --plane tau --coarse 4x4 --max-depth 1 --threads 1 --out "$T/regions_tau.csv" --checkpoint none --quiet
 # four entropy rows (2-horseshoes of f^2) inside the chaotic band near phi = -1.98 of the default phi axis
 gen regent  "$BIN/prove-regions" --plane phi --phi-lo -1.9811 --phi-hi -1.9796 --coarse 4 --max-depth 1 --chaos-depth 1 --threads 1 --out "$T/regions_entropy.csv" --checkpoint none --quiet
+# six window_freezes rows (every speed of the window freezes within ~20 steps) near phi = -2 pi
+gen regwin  "$BIN/prove-regions" --plane phi --phi-lo -6.2 --phi-hi -5.9 --coarse 6 --max-depth 0 --window-classes --chaos-depth 0 --threads 1 --out "$T/regions_window.csv" --checkpoint none --quiet
 cp "$SRC/proofs/data/cascade_certificate_k6.json" "$T/k6.json"
 
 n_ok=0
@@ -49,6 +51,9 @@ accept "$T/regions_tau.csv"
 accept "$T/regions_entropy.csv"
 n_ent=$(grep -c "^confirmed: region entropy" "$T/acc.log")
 [ "$n_ent" -eq 4 ] || { cat "$T/acc.log"; fail "expected 4 confirmed entropy rows, got $n_ent"; }
+accept "$T/regions_window.csv"
+n_win=$(grep -c "^confirmed: region window_freezes" "$T/acc.log")
+[ "$n_win" -eq 6 ] || { cat "$T/acc.log"; fail "expected 6 confirmed window_freezes rows, got $n_win"; }
 
 # ---- tamperings: python edits the JSON object j; fog-check must reject (exit 1) ----
 n_rej=0
@@ -179,6 +184,17 @@ i = row("fast_walking"); setf(i, "w0_freezes", "1"); setf(i, "w0_freeze_steps", 
 tamper regions_w0_steps       "$T/regions_tau.csv" "$REG"'
 i = next(k for k, l in enumerate(lines) if l and l[0].isdigit() and getf(k, "w0_freezes") == "1")
 setf(i, "w0_freeze_steps", str(int(getf(i, "w0_freeze_steps")) + 3))'
+# window rows: fewer steps than needed, the lemma's freeze point moved into the walking speeds, the
+# row's phi box moved onto the attracting range (a fixed point walks in the window there)
+tamper regions_window_steps   "$T/regions_window.csv" "$REG"'
+i = row("window_freezes"); setf(i, "window_steps", "3")'
+tamper regions_window_wf      "$T/regions_window.csv" "$REG"'
+i = row("window_freezes"); setf(i, "freeze_from_hex", float.hex(-0.45))'
+tamper regions_window_box     "$T/regions_window.csv" "$REG"'
+i = row("window_freezes"); setf(i, "phi_lo_hex", float.hex(-4.8)); setf(i, "phi_hi_hex", float.hex(-4.79)); setf(i, "phi_lo", "-4.8"); setf(i, "phi_hi", "-4.79")
+setf(i, "freeze_from_hex", "")   # without the lemma seed: the tiling itself must fail'
+tamper regions_decimal_box    "$T/regions_window.csv" "$REG"'
+i = row("window_freezes"); setf(i, "phi_lo", "-4.8"); setf(i, "phi_hi", "-4.79")   # the display ends disagree with the exact ones'
 # entropy rows: the horseshoe field "n;low|high;u1;u2m;u2p;u3" and the bound log(2)/n
 HS="$REG"'
 i = row("entropy"); h = getf(i, "horseshoe").split(";")

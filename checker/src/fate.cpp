@@ -1,0 +1,279 @@
+// checker/src/fate.cpp -- the checker's own window-fate tiling (fate.hpp), built on its own model
+// (step_box, step_jet, straddle_box of model.cpp).
+#include "fate.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <utility>
+
+#include "ball.hpp"
+
+namespace fogcheck {
+
+StepBox step_over_box(const Params& q, const Consts& cb, const Ball& W) {
+  const bool bp = q.phi.rad_d() > 0, bl = q.tau_l.rad_d() > 0, br = q.tau_r.rad_d() > 0;
+  if (!bp && !bl && !br) return step_box(cb, W, true, false);
+  StepProof sb = prove_step(cb, W);
+  StepBox out;
+  out.status = sb.status;
+  out.why = sb.why;
+  if (sb.status != StepStatus::step) return out;
+  Params qc = q;
+  qc.phi = q.phi.mid();
+  qc.tau_l = q.tau_l.mid();
+  qc.tau_r = q.tau_r.mid();
+  StepBox sc = step_box(make_consts(qc), W, true, false);
+  if (sc.status != StepStatus::step) {  // cannot happen (the centre is in the box); the direct form
+    out.f = cb.cos_th * sb.omT;
+    return out;
+  }
+  Ball f = sc.f;
+  if (bp) f += step_jet(cb, W, sb, 2, 1).f.coeff(1) * (q.phi - qc.phi);
+  if (bl) f += step_jet(cb, W, sb, 2, 2).f.coeff(1) * (q.tau_l - qc.tau_l);
+  if (br) f += step_jet(cb, W, sb, 2, 3).f.coeff(1) * (q.tau_r - qc.tau_r);
+  Ball direct = cb.cos_th * sb.omT, t;
+  out.f = intersect(f, direct, t) ? t : f;
+  return out;
+}
+
+bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>& seeds, bool freeze_ok, int n0, int& steps,
+                 std::string& why, bool curve, bool halve_all) {
+  const Consts c = make_consts(q);
+  std::map<double, std::pair<double, int>> S;  // proven pieces of the window (disjoint up to shared ends)
+  // depth of the cover of [L, H] by the seeds and S, or -1 if not covered. `in`: the point reach
+  // itself is covered already (then an interval need only cover (reach, next]); seeds may have open
+  // ends (a seed (-inf, W.lo) does not contain W.lo).
+  auto covered = [&](double L, double H) -> int {
+    double reach = L;
+    bool in = false;
+    int d = 0;
+    for (;;) {
+      double next = reach;
+      bool next_open = false, found = false;
+      int dn = 0;
+      auto consider = [&](double lo, double hi, bool lo_open, bool hi_open, int depth) {
+        const bool ok_lo = in ? lo <= reach : (lo < reach || (lo == reach && !lo_open));
+        const bool ok_hi = in ? hi > reach : (hi > reach || (hi == reach && !hi_open));
+        if (!ok_lo || !ok_hi) return;
+        if (!found || hi > next || (hi == next && next_open && !hi_open)) {
+          next = hi;
+          next_open = hi_open;
+          dn = depth;
+          found = true;
+        }
+      };
+      for (auto& sd : seeds) consider(sd.lo, sd.hi, sd.lo_open, sd.hi_open, sd.depth);
+      auto it = S.upper_bound(reach);
+      if (it != S.begin()) {
+        --it;
+        consider(it->first, it->second.first, false, false, it->second.second);
+      }
+      if (!found) return -1;
+      d = std::max(d, dn);
+      if (next > H || (next == H && !next_open)) return d;
+      reach = next;  // progress: next > reach, or the point reach itself is now covered
+      in = !next_open;
+    }
+  };
+  struct Pc {
+    double a, b;
+    bool done = false, img = false, straddle = false, curve = false;
+    std::vector<std::pair<double, double>> f;  // img: every stepping point of P lands in their union
+    double flo = 0, fhi = 0;                    // img: the hull of f
+    int fdepth = 0;                             // a freezing piece: 1; a seeded one: the seeds' depth
+    bool seeded = false;                        // inside the seeds
+  };
+  std::vector<Pc> open;
+  const double min_w = (whi - wlo) * 0x1p-32;
+  auto set_images = [](Pc& p, std::vector<std::pair<double, double>> f) {
+    p.img = true;
+    p.f = std::move(f);
+    p.flo = p.f.front().first;
+    p.fhi = p.f.back().second;
+    for (auto& y : p.f) p.flo = std::min(p.flo, y.first), p.fhi = std::max(p.fhi, y.second);
+  };
+  auto prepare = [&](Pc& p) -> bool {  // false: a failure (why set)
+    const int sd = covered(p.a, p.b);
+    if (sd >= 0) {  // inside the seeds: the fate is known
+      p.seeded = true;
+      p.fdepth = sd;
+      return true;
+    }
+    Ball W = cell_ball(p.a, p.b);
+    StepBox s = step_over_box(q, c, W);
+    if (s.status == StepStatus::freeze) {
+      if (!freeze_ok) {
+        why = "the step from " + W.str(17) + " freezes";
+        return false;
+      }
+      p.fdepth = 1;
+      return true;
+    }
+    // near the freezing boundary the step is undecided, or its image is wide (|f'| grows like
+    // e^{kT}): there the crossing curve encloses the images (a union, narrow in w). It says
+    // "freezes or steps into", so only where freezing is an allowed fate.
+    const bool wide = s.status == StepStatus::step && 2 * s.f.rad_d() > std::max(1.5 * (p.b - p.a), 1e-3);
+    if (curve && freeze_ok && (s.status != StepStatus::step || wide)) {
+      CrossingImages ci = crossing_images(c, W);
+      if (debug_enabled())
+        std::fprintf(stderr, "    curve [%.17g, %.17g]: %s, %ld cells, %zu pieces%s\n", p.a, p.b, ci.ok ? "ok" : "failed", ci.cells, ci.f.size(),
+                     ci.ok ? "" : (": " + ci.why).c_str());
+      if (ci.ok) {
+        if (ci.f.empty()) {
+          p.fdepth = 1;
+          return true;
+        }
+        std::vector<std::pair<double, double>> f;
+        for (auto [lo, hi] : ci.f) {
+          if (s.status == StepStatus::step) lo = std::max(lo, s.f.lo_d()), hi = std::min(hi, s.f.hi_d());
+          if (lo <= hi) f.push_back({lo, hi});
+        }
+        if (!f.empty()) {
+          p.curve = true;
+          set_images(p, std::move(f));
+          return true;
+        }
+      }
+    }
+    if (s.status == StepStatus::step) {
+      set_images(p, {{s.f.lo_d(), s.f.hi_d()}});
+      return true;
+    }
+    if (freeze_ok && p.b - p.a < 2e-5) {
+      StraddleBox sb = straddle_box(c, W);
+      if (sb.ok) {
+        if (sb.all_freeze) p.fdepth = 1;
+        else {
+          p.straddle = true;
+          set_images(p, {{sb.f.lo_d(), sb.f.hi_d()}});
+        }
+      }
+    }
+    return true;
+  };
+  for (int i = 0; i < n0; ++i) {
+    Pc p;
+    p.a = i == 0 ? wlo : wlo + (whi - wlo) * i / n0;
+    p.b = i + 1 == n0 ? whi : wlo + (whi - wlo) * (i + 1) / n0;
+    if (!prepare(p)) return false;
+    open.push_back(p);
+  }
+  steps = 0;
+  long total = n0;
+  for (int round = 0;; ++round) {
+    bool changed = true;
+    for (int pass = 0; changed; ++pass) {
+      changed = false;
+      const size_t n = open.size();
+      for (size_t k = 0; k < n; ++k) {
+        Pc& p = open[pass % 2 ? n - 1 - k : k];
+        if (p.done) continue;
+        int st = -1;  // the steps within which every point of P has the fate
+        if (p.seeded) st = p.fdepth;
+        else if (p.fdepth) st = 1;
+        else if (p.img) {
+          int d = 0;
+          for (auto& y : p.f) {
+            const int cd = covered(y.first, y.second);
+            if (cd < 0) {
+              d = -1;
+              break;
+            }
+            d = std::max(d, cd);
+          }
+          if (d >= 0) st = 1 + d;
+        }
+        if (st < 0) continue;
+        p.done = true;
+        changed = true;
+        S[p.a] = {p.b, st};
+        steps = std::max(steps, st);
+      }
+    }
+    std::vector<Pc> next;
+    for (auto& p : open)
+      if (!p.done) next.push_back(p);
+    if (next.empty()) return true;
+    if (debug_enabled()) {
+      std::fprintf(stderr, "  window_fate round %d: %zu open of %ld; first [%.17g, %.17g] %s [%.17g, %.17g]\n", round, next.size(), total,
+                   next[0].a, next[0].b, next[0].img ? (next[0].curve ? "curve" : "image") : "undecided", next[0].flo, next[0].fhi);
+    }
+    for (auto& p : next)
+      if (p.img && !p.straddle && !p.curve && p.a <= p.flo && p.fhi <= p.b && covered(p.a, p.b) < 0) {
+        // every point of P steps (verified) and f(P) lies inside P: by Brouwer f has a fixed point in
+        // P, a speed that walks forever inside P, never freezing and never entering the seeds
+        char buf[256];
+        std::snprintf(buf, sizeof buf, "refuted: every w of [%.17g, %.17g] steps and f maps it into itself ([%.17g, %.17g]): a fixed point "
+                      "there walks forever (Brouwer), neither freezing nor entering J", p.a, p.b, p.flo, p.fhi);
+        why = buf;
+        return false;
+      }
+    for (auto& p : next)
+      if (p.straddle && p.flo <= p.b && p.fhi >= p.a) {
+        // straddle_box encloses the stepping points' images by the hull of its crossing cells, which
+        // does not shrink with the piece: an image meeting its own piece cannot be resolved by halving
+        char buf[256];
+        std::snprintf(buf, sizeof buf, "w in [%.17g, %.17g] straddles the freezing boundary and the enclosure [%.17g, %.17g] of its stepping "
+                      "points' images meets the piece itself (not resolvable by halving)", p.a, p.b, p.flo, p.fhi);
+        why = buf;
+        return false;
+      }
+    // Which pieces to halve: the undecided ones when there are any (every image reaching them is
+    // blocked); else the blocking ones: an image wider than 1.5 times its piece (halving narrows
+    // it), or an image that meets its own piece (a slow drift f(w) ~ w: only a split frees it); a
+    // crossing-curve piece below 2e-5 is not counted (its image width comes from the lingering
+    // time, not from its width). Without such pieces, or with halve_all, every open piece is halved.
+    auto undecided = [](const Pc& p) { return !p.img && !p.fdepth && !p.seeded; };
+    auto blocking = [](const Pc& p) {
+      if (p.curve && p.b - p.a < 2e-5) return false;
+      if (p.fhi - p.flo > 1.5 * (p.b - p.a)) return true;
+      for (auto& y : p.f)
+        if (y.first < p.b && y.second > p.a) return true;
+      return false;
+    };
+    const bool any_undecided = !halve_all && std::any_of(next.begin(), next.end(), undecided);
+    const bool any_blocking = !halve_all && !any_undecided && std::any_of(next.begin(), next.end(), blocking);
+    open.clear();
+    for (auto& p : next) {
+      if ((any_undecided && !undecided(p)) || (any_blocking && !blocking(p))) {
+        open.push_back(p);
+        continue;
+      }
+      const double m = 0.5 * (p.a + p.b);
+      // a cap on the pieces: the certificates' windows need a few hundred; a window holding a slow
+      // orbit would be halved without end
+      if (!(p.b - p.a > min_w) || !(m > p.a && m < p.b) || ++total > 4000) {
+        why = "no fate proven for w in [" + std::to_string(p.a) + ", " + std::to_string(p.b) + "] (" +
+              (p.img ? "image [" + std::to_string(p.flo) + ", " + std::to_string(p.fhi) + "] not covered" : std::string("step undecided")) + ")";
+        return false;
+      }
+      Pc l, r;
+      l.a = p.a;
+      l.b = m;
+      r.a = m;
+      r.b = p.b;
+      if (!prepare(l) || !prepare(r)) return false;
+      open.push_back(l);
+      open.push_back(r);
+    }
+  }
+}
+
+bool fate_within(const Params& q, double wlo, double whi, const std::vector<Seg>& seeds, bool freeze_ok, int max_steps,
+                 std::string& why, bool curve) {
+  int steps = 0;
+  // With the crossing curve, halving only the blocking pieces is cheapest; halving every open piece
+  // gives finer tilings and so lower counts; finer start tilings lower them further.
+  std::vector<std::pair<int, bool>> tries{{64, true}, {256, true}, {1024, true}};
+  if (curve) tries.insert(tries.begin(), {64, false});
+  for (auto [n0, all] : tries) {
+    if (!window_fate(q, wlo, whi, seeds, freeze_ok, n0, steps, why, curve, all)) return false;
+    if (steps <= max_steps) return true;
+  }
+  why = "the checker needs " + std::to_string(steps) + " steps, more than the stated " + std::to_string(max_steps) +
+        " (start tilings of 64, 256 and 1024 pieces)";
+  return false;
+}
+
+}  // namespace fogcheck
