@@ -29,6 +29,8 @@ gen regions "$BIN/prove-regions" --plane phi --quick --threads 1 --out "$T/regio
 gen regtau  "$BIN/prove-regions" --plane tau --coarse 4x4 --max-depth 1 --threads 1 --out "$T/regions_tau.csv" --checkpoint none --quiet
 # four entropy rows (2-horseshoes of f^2) inside the chaotic band near phi = -1.98 of the default phi axis
 gen regent  "$BIN/prove-regions" --plane phi --phi-lo -1.9811 --phi-hi -1.9796 --coarse 4 --max-depth 1 --chaos-depth 1 --threads 1 --out "$T/regions_entropy.csv" --checkpoint none --quiet
+# a fast-walking box (tau_r = 55: the fast period-1 orbit lies below the window)
+gen regfast "$BIN/prove-regions" --plane tau --tau-l-lo 5 --tau-l-hi 5.01 --tau-r-lo 55 --tau-r-hi 55.01 --coarse 1x1 --max-depth 0 --p3-depth 0 --threads 1 --out "$T/regions_fast.csv" --checkpoint none --quiet
 # six window_freezes rows (every speed of the window freezes within ~20 steps) near phi = -2 pi
 gen regwin  "$BIN/prove-regions" --plane phi --phi-lo -6.2 --phi-hi -5.9 --coarse 6 --max-depth 0 --window-classes --chaos-depth 0 --threads 1 --out "$T/regions_window.csv" --checkpoint none --quiet
 cp "$SRC/proofs/data/cascade_certificate_k6.json" "$T/k6.json"
@@ -54,6 +56,26 @@ n_ent=$(grep -c "^confirmed: region entropy" "$T/acc.log")
 accept "$T/regions_window.csv"
 n_win=$(grep -c "^confirmed: region window_freezes" "$T/acc.log")
 [ "$n_win" -eq 6 ] || { cat "$T/acc.log"; fail "expected 6 confirmed window_freezes rows, got $n_win"; }
+# no_survivor (every speed of W freezes or leaves W within window_steps) is not written where the
+# fast orbit is proven (fast_walking comes first); stated instead of the fast-walking facts of that box
+# it is true (the images leave W below, towards the fast orbit, or freeze) and must be confirmed: the
+# outside of W is the leave seed of the checker's window tiling
+python3 - "$T/regions_fast.csv" "$T/regions_nosurv.csv" <<'PY' || fail "no_survivor csv"
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+C = next(l for l in lines if l.startswith("cell,")).split(",")
+for k, l in enumerate(lines):
+    if l and l[0].isdigit():
+        f = l.split(",")
+        assert f[C.index("class")] == "fast_walking", l
+        for n, v in (("class", "no_survivor"), ("window_steps", "60"), ("attr_period", "0"), ("multiplier_lo", ""),
+                     ("multiplier_hi", ""), ("orbit", ""), ("band", "")):
+            f[C.index(n)] = v
+        lines[k] = ",".join(f)
+open(sys.argv[2], "w").write("\n".join(lines))
+PY
+accept "$T/regions_nosurv.csv"
+grep -q "^confirmed: region no_survivor" "$T/acc.log" || { cat "$T/acc.log"; fail "the no_survivor row is not confirmed"; }
 
 # ---- tamperings: python edits the JSON object j; fog-check must reject (exit 1) ----
 n_rej=0
@@ -193,6 +215,8 @@ i = row("window_freezes"); setf(i, "freeze_from_hex", float.hex(-0.45))'
 tamper regions_window_box     "$T/regions_window.csv" "$REG"'
 i = row("window_freezes"); setf(i, "phi_lo_hex", float.hex(-4.8)); setf(i, "phi_hi_hex", float.hex(-4.79)); setf(i, "phi_lo", "-4.8"); setf(i, "phi_hi", "-4.79")
 setf(i, "freeze_from_hex", "")   # without the lemma seed: the tiling itself must fail'
+tamper regions_nosurv_steps   "$T/regions_nosurv.csv" "$REG"'
+i = row("no_survivor"); setf(i, "window_steps", "1")   # w = -0.45 steps to -0.514, still in W'
 tamper regions_decimal_box    "$T/regions_window.csv" "$REG"'
 i = row("window_freezes"); setf(i, "phi_lo", "-4.8"); setf(i, "phi_hi", "-4.79")   # the display ends disagree with the exact ones'
 # entropy rows: the horseshoe field "n;low|high;u1;u2m;u2p;u3" and the bound log(2)/n
