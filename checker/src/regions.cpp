@@ -21,6 +21,7 @@
 //       the row states freeze_from (the freeze at w_f is re-proven; the monotone-freeze lemma);
 //   class: must be the label the stated facts imply.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -392,14 +393,23 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
       // 256 (phi) / 32 x 32 (tau) slices: every leaf sub-box must be proven, and they cover the box
       const int max_depth = plane == "phi" ? 8 : 5;
       std::vector<std::pair<Params, int>> todo{{P, 0}};
+      const auto t0 = std::chrono::steady_clock::now();
+      int calls = 0;
+      auto done = [&](bool res) {  // FOGCHECK_DEBUG: the sub-boxes a claim needed and their time
+        if (debug_enabled())
+          std::fprintf(stderr, "  try_split %s: %d proofs, %.3f s, %s%s\n", box.c_str(), calls,
+                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), res ? "ok" : "failed: ", res ? "" : why.c_str());
+        return res;
+      };
       while (!todo.empty()) {
         auto [q, d] = todo.back();
         todo.pop_back();
+        ++calls;
         if (proof(q)) continue;
-        if (d >= max_depth) return false;
+        if (d >= max_depth) return done(false);
         for (const Params& k : split_params(q, plane, 2)) todo.push_back({k, d + 1});
       }
-      return true;
+      return done(true);
     };
     // a period-per orbit inside the stated enclosures E for every parameter of q
     auto confirm_orbit = [&](const Params& q, const std::vector<Interval>& E, int per, bool attracting, const Interval* M) {
