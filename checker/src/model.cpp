@@ -564,6 +564,15 @@ bool omega_negative_on(const Consts& c, const Ball& W, double a, double b) {
 
 namespace {
 
+/// omega and theta over W x the time cell (mean-value forms, intersected with the direct ones).
+void flow_on_cell(const Consts& c, const Ball& W, const Ball& cell, Ball& om, Ball& th) {
+  FlowAt fc;
+  om = omega_cell(c, W, cell, &fc);
+  th = theta_cell(c, W, cell, om);
+  Ball tmp;
+  if (intersect(th, fc.theta, tmp)) th = tmp;
+}
+
 /// k sub-balls covering the ball W (for tests that fail on the whole of W).
 std::vector<Ball> sub_balls(const Ball& W, int k) {
   std::vector<Ball> sub;
@@ -624,10 +633,8 @@ StraddleBox straddle_box(const Consts& c, const Ball& W, double t_max) {
     }
     const double tb = t + h;
     const Ball cell = cell_ball(t, tb);
-    FlowAt fc;
-    const Ball om = omega_cell(c, W, cell, &fc);
-    Ball th = theta_cell(c, W, cell, om), tmp;
-    if (intersect(th, fc.theta, tmp)) th = tmp;
+    Ball om, th;
+    flow_on_cell(c, W, cell, om, th);
     const Ball g = th - c.theta_reset;
     if (!g.pos() && !om.pos()) {  // a crossing with omega <= 0 (a step) is possible in the cell
       if (h > h_cross) {  // finer cells where a crossing is possible: the hull of their omega is the image
@@ -669,7 +676,6 @@ StraddleBox straddle_box(const Consts& c, const Ball& W, double t_max) {
   arf_clear(x);
   return sb;
 }
-
 
 CrossingImages crossing_images(const Consts& c, const Ball& W, double f_tol, double t_max) {
   CrossingImages ci;
@@ -750,10 +756,8 @@ CrossingImages crossing_images(const Consts& c, const Ball& W, double f_tol, dou
     }
     const double tb = std::min(t + h, te);
     const Ball cell = cell_ball(t, tb);
-    FlowAt fc;
-    const Ball om = omega_cell(c, W, cell, &fc);
-    Ball th = theta_cell(c, W, cell, om), tmp;
-    if (intersect(th, fc.theta, tmp)) th = tmp;
+    Ball om, th, tmp;
+    flow_on_cell(c, W, cell, om, th);
     bool keep = !(th - c.theta_reset).pos() && !om.pos();
     if (keep && t > 0) {
       const Ball m = cell.mid();
