@@ -575,19 +575,14 @@ void flow_on_cell(const Consts& c, const Ball& W, const Ball& cell, Ball& om, Ba
 
 /// k sub-balls covering the ball W (for tests that fail on the whole of W).
 std::vector<Ball> sub_balls(const Ball& W, int k) {
+  // the ends rounded outward (floor / ceiling): the sub-balls cover W (ARF_RND_DOWN / UP round
+  // towards / away from zero, which for w < 0 cut a sliver off the lower end)
   std::vector<Ball> sub;
-  arf_t a, b;
-  arf_init(a);
-  arf_init(b);
-  arb_get_lbound_arf(a, W.get(), prec());
-  arb_get_ubound_arf(b, W.get(), prec());
-  const double da = arf_get_d(a, ARF_RND_DOWN), db = arf_get_d(b, ARF_RND_UP);
+  const double da = W.lo_d(), db = W.hi_d();
   for (int i = 0; i < k; ++i) {
     const double u = i == 0 ? da : da + (db - da) * i / k, v = i + 1 == k ? db : da + (db - da) * (i + 1) / k;
     sub.push_back(cell_ball(u, v));
   }
-  arf_clear(a);
-  arf_clear(b);
   return sub;
 }
 
