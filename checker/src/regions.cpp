@@ -640,6 +640,10 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
         seeds.push_back({win_hi, 1e300, 0, true, false});
       }
       if (ok && !try_split([&](const Params& q) {
+            if (wf < 0 && q.model != Model::ip) {  // the lemma is a property of the small-angle flow
+              why = "freeze_from: the monotone-freeze lemma holds for the small-angle model only";
+              return false;
+            }
             if (wf < 0) {
               StepBox s = step_box(make_consts(q), Ball::exact_d(wf), false, false);
               if (s.status != StepStatus::freeze) {
