@@ -102,9 +102,11 @@ TEST(CantorShift, PerfectAndIrreducible) {
   EXPECT_FALSE(irr);
 }
 
-// The step-map proof names what it could not prove: with 1024 pieces at tau_l = 5.45 the
-// derivative bounds over the pieces are too coarse for rho(M_r(1)) < 1 (4096 pieces prove it,
-// see checker/tests/cantor.sh), while escape, Markov property and expansion are already proven.
+// The step-map proof names what it could not prove: at tau_l = 5.45 f itself is not expanding on
+// Lambda (f^2 is: |(f^2)'| >= 2.6, see checker/tests/cantor.sh), so with max_n = 1 the expansion
+// check fails while escape, the Markov property, perfectness and measure zero are proven.
+// (This test used rho(M_r(1)) < 1 failing at 1024 pieces; since the verified step encloses f'
+// without the cosh(kT) - alpha T' cancellation, 160 pieces prove that bound.)
 TEST(CantorProof, NamesTheFailedCheck) {
   fog::IPParams p;
   p.tau_l = fog::Value("5.45");
@@ -112,12 +114,13 @@ TEST(CantorProof, NamesTheFailedCheck) {
   p.phi = fog::Value("-pi/2");
   CantorOptions opt;
   opt.pieces = 1024;
+  opt.max_n = 1;
   CantorProof r = prove_cantor(fog::ip_constants<IntervalD>(p), parse_hex("-0x1.b310287dd9c31p-2"),
                                parse_hex("-0x1.88d12656ff255p-2"), opt);
   EXPECT_FALSE(r.proven);
-  EXPECT_TRUE(r.pieces_decided && r.markov && r.monotone && r.expansion && r.perfect);
-  EXPECT_FALSE(r.measure_zero);
-  EXPECT_NE(r.reason.find("rho(M_r(1)) < 1 not proven"), std::string::npos) << r.reason;
+  EXPECT_TRUE(r.pieces_decided && r.markov && r.monotone && r.measure_zero && r.perfect);
+  EXPECT_FALSE(r.expansion);
+  EXPECT_NE(r.reason.find("no n <= 1 with inf |(f^n)'| > 1 proven"), std::string::npos) << r.reason;
   // a window that is not below 0 is refused with a reason
   EXPECT_FALSE(prove_cantor(fog::ip_constants<IntervalD>(p), -0.4, 0.1, opt).proven);
 }

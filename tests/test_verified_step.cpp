@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fog/rigorous/cascade.hpp"
 #include "fog/rigorous/certificate.hpp"
 #include "fog/rigorous/verified_step.hpp"
 
@@ -212,6 +213,52 @@ TEST_F(VerifiedStepTest, RandomBoxesContainReference) {
     EXPECT_LT(VD::width(r.f), 20 * rw + 1e3 * (rt + rp) + 1e-12) << "box " << i;
   }
   EXPECT_EQ(verified, n);
+}
+
+// A slow step near the freezing boundary (phi = -0.71, w near the attracting fixed point -0.41207:
+// T about 1.07 s; f' about -0.53 is the difference of cosh(kT) ~ 14 and alpha T' ~ -14.5). Over a
+// w box and over a phi box the enclosures must contain the reference and be tight. Before f' was
+// also enclosed in the form without that cancellation, f' on this w box was [-5.1, 3.7] and f
+// [-0.4131, -0.4111] (ten times the reference spread); before BoxedStepMap tightened T by its
+// parameter mean value form, f at one w over this phi box was 6e-3 wide where the reference moves
+// by 2e-5. Those enclosures were valid but too wide to prove a trapping band around the fixed point.
+TEST_F(VerifiedStepTest, SlowStepNearTheFreezingBoundaryIsTight) {
+  fog::IPParams P;
+  P.phi = fog::Value("-0.71");
+  const double wl = -0.4122, wh = -0.4118;
+  auto r = fr::verified_step<IntervalD>(fog::ip_constants<IntervalD>(P), VD::from_bounds(wl, wh));
+  ASSERT_EQ(r.status, VStatus::verified) << r.reason;
+  const Ref ref(R(5), R(-71) / 100);
+  R fmin(1), fmax(-1), dmin(1e9), dmax(-1e9);
+  for (int k = 0; k <= 4; ++k) {
+    const R w = R(wl) + (R(wh) - R(wl)) * k / 4;
+    const RefJet j = ref_jet(ref, w);
+    ASSERT_EQ(j.s.kind, RefStep::step);
+    EXPECT_TRUE(in(j.s.T, r.T)) << "T " << VD::str(r.T);
+    EXPECT_TRUE(in(j.s.f, r.f)) << "f " << VD::str(r.f);
+    EXPECT_TRUE(in(j.df, r.df_dw)) << "f' " << VD::str(r.df_dw);
+    fmin = std::min(fmin, j.s.f), fmax = std::max(fmax, j.s.f), dmin = std::min(dmin, j.df), dmax = std::max(dmax, j.df);
+  }
+  EXPECT_LT(VD::width(r.df_dw), 4 * static_cast<double>(dmax - dmin)) << VD::str(r.df_dw);
+  EXPECT_LT(VD::width(r.f), 2 * static_cast<double>(fmax - fmin)) << VD::str(r.f);
+
+  fr::ParamBox box;
+  const double pl = -0.7125, ph = -0.709375;
+  box.phi = fr::ParamBounds{pl, ph};
+  const fr::BoxedStepMap map(fog::IPParams{}, box);
+  const double w0 = -0.412;
+  const auto vs = map.step(IntervalD(w0));
+  ASSERT_EQ(vs.status, VStatus::verified) << vs.reason;
+  R gmin(1), gmax(-1);
+  for (int k = 0; k <= 4; ++k) {
+    const R phi = R(pl) + (R(ph) - R(pl)) * k / 4;
+    const RefStep st = Ref(R(5), phi).step(R(w0));
+    ASSERT_EQ(st.kind, RefStep::step);
+    EXPECT_TRUE(in(st.T, vs.T)) << "T " << VD::str(vs.T);
+    EXPECT_TRUE(in(st.f, vs.f)) << "f " << VD::str(vs.f);
+    gmin = std::min(gmin, st.f), gmax = std::max(gmax, st.f);
+  }
+  EXPECT_LT(VD::width(vs.f), 10 * static_cast<double>(gmax - gmin)) << VD::str(vs.f);
 }
 
 // LONG (CTest label "long", run by long_containment; DISABLED_ keeps it out of the unit run):

@@ -46,9 +46,10 @@ tamper f_moved       'p = j["pieces"][100]; p[4] = h(f(p[5]) + 1e-6); p[5] = h(f
 tamper round_changed 'p = next(p for p in j["pieces"] if p[2] == "verified" and p[3] >= 3); p[3] = 1'
 # a survivor declared removed (the escape claim would then be false)
 tamper survivor_removed 'p = next(p for p in j["pieces"] if p[3] == 0); p[3] = 2'
-# dimension upper bound lowered by 0.01, lower bound raised by 0.01, kappa narrowed, entropy raised
-tamper dim_hi_low    'd = j["claims"]["dimension"]; d[1] = h(f(d[1]) - 0.01)'
-tamper dim_lo_high   'd = j["claims"]["dimension"]; d[0] = h(f(d[0]) + 0.01)'
+# dimension upper bound lowered, lower bound raised (each to the middle of the proven interval;
+# it is about 0.006 wide), kappa narrowed, entropy raised
+tamper dim_hi_low    'd = j["claims"]["dimension"]; d[1] = h(0.5 * (f(d[0]) + f(d[1])))'
+tamper dim_lo_high   'd = j["claims"]["dimension"]; d[0] = h(0.5 * (f(d[0]) + f(d[1])))'
 tamper kappa_narrow  'k = j["claims"]["kappa"]; k[1] = h(f(k[0]) + 1e-4)'
 tamper entropy_high  'e = j["claims"]["log_entropy"]; e[0] = h(f(e[0]) + 0.01); e[1] = h(f(e[1]) + 0.01)'
 tamper lambda_high   'j["claims"]["expansion_lambda"] = h(f(j["claims"]["expansion_lambda"]) * 1.5)'

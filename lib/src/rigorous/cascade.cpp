@@ -165,9 +165,23 @@ VerifiedStep<IntervalD> BoxedStepMap::step(const IntervalD& w) const {
   try {
     VerifiedStep<IntervalD> vc = verified_step(cc_, w, so_);
     if (vc.status != VStatus::verified) return vs;
-    IntervalD img = vc.f, out;
-    for (std::size_t k = 0; k < seeded_.size(); ++k) img += cascade::step_jet(seeded_[k], w, vs.T).fphi * dpar_[k];
-    if (V::intersect(vs.f, img, out)) vs.f = out;
+    // Mean value form in the parameters q: T(w, q) in T(w, q_c) + T_q (q - q_c) and likewise f,
+    // with T_q, f_q enclosed over W x box at T. The plain box step's T is loose here (the phase
+    // enters the homogeneous part, which grows like e^{kT}, and cancels only in exact
+    // arithmetic), and f_q evaluated over a loose T is loose again; so T is tightened by its own
+    // mean value form first and f_q is evaluated over the tightened T (stable jet formulas).
+    IntervalD T = vs.T, out;
+    for (int pass = 0; pass < 2; ++pass) {
+      IntervalD Tn = vc.T, img = vc.f;
+      for (std::size_t k = 0; k < seeded_.size(); ++k) {
+        const cascade::StepJet<IntervalD> j = cascade::step_jet_stable(seeded_[k], w, T);
+        Tn += j.T_phi * dpar_[k];
+        img += j.fphi * dpar_[k];
+      }
+      if (V::intersect(vs.f, img, out)) vs.f = out;
+      if (V::intersect(T, Tn, out)) T = out;
+    }
+    vs.T = T;
   } catch (const std::exception&) {
     // the plain enclosure stands
   }

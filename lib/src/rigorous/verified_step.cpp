@@ -17,6 +17,7 @@
 #include "fog/rigorous/verified_step.hpp"
 
 #include "fog/io.hpp"
+#include "fog/rigorous/cascade_point.hpp"
 #include "fog/rigorous/nonlinear_step.hpp"
 
 #include <algorithm>
@@ -422,6 +423,10 @@ VerifiedStep<I> impl(const IPConstants<I>& c, const I& w, const VerifiedStepOpti
         j.f = om * c.cos_th;
         j.dT_dw = -j.at_T.sh / (c.k * om);
         j.df_dw = c.cos_th * (j.at_T.ch + j.at_T.alpha * j.dT_dw);
+        // the same f' in the form without the cancellation of cosh(kT) against alpha T'
+        // (cascade_point.hpp, stable_map_jet): over a wide T the two differ a lot
+        const I df_stable = c.cos_th * (c.k2 * flow.b + c.k * j.at_T.dp * j.at_T.ch - j.at_T.ddp * j.at_T.sh) / (c.k * om);
+        if (V::intersect(j.df_dw, df_stable, tmp)) j.df_dw = tmp;
       }
       if (!V::is_finite(j.f) || !V::is_finite(j.df_dw) || !V::is_finite(j.dT_dw))
         return fail(VStatus::not_verified, "non-finite jet enclosure at T = " + V::str(T));
@@ -514,6 +519,10 @@ VerifiedStep<I> impl_box(const IPConstants<I>& c, const I& w, const VerifiedStep
     MapJet<D> jd = ip_map_jet(cd, D(w, Math<I>::from_int(1)), D(r.T, r.dT_dw));
     if (V::is_finite(jd.dT_dw.d) && V::intersect(r.dT_dw, pm.dT_dw + jd.dT_dw.d * dw, tmp)) r.dT_dw = tmp;
     if (V::is_finite(jd.df_dw.d) && V::intersect(r.df_dw, pm.df_dw + jd.df_dw.d * dw, tmp)) r.df_dw = tmp;
+    // and f'' from the cancellation-free form of f' (stable_map_jet)
+    D f, dT, df, th, om;
+    cascade::stable_map_jet(cd, D(w, Math<I>::from_int(1)), D(r.T, r.dT_dw), f, dT, df, th, om);
+    if (V::is_finite(df.d) && V::intersect(r.df_dw, pm.df_dw + df.d * dw, tmp)) r.df_dw = tmp;
   };
   return step_detail::box_step<I>(core, w, refine);
 }

@@ -124,8 +124,10 @@ VerifiedStep<I> box_step(const Core& core, const I& w, const Refine& refine, boo
   if (pm.status != VStatus::verified) return r;
   I dw = w - wm, tmp;
   if (V::intersect(r.T, pm.T + r.dT_dw * dw, tmp)) r.T = tmp;
-  if (V::intersect(r.f, pm.f + r.df_dw * dw, tmp)) r.f = tmp;
   refine(r, pm, dw);
+  // the mean value forms with the refined derivative enclosures (refine tightens T', f')
+  if (V::intersect(r.T, pm.T + r.dT_dw * dw, tmp)) r.T = tmp;
+  if (V::intersect(r.f, pm.f + r.df_dw * dw, tmp)) r.f = tmp;
   r.cells += pm.cells;
   r.newton_iterations += pm.newton_iterations;
   return r;
