@@ -404,12 +404,17 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
       why.push_back("period-" + std::to_string(cand) + " orbit proven, stability not (multiplier " + IV<IntervalD>::str(po.multiplier) + ")");
       continue;
     }
-    TrappingBand tb = prove_trapping_band(P, pb, po.x, trapping_band_radii(po.x, 1.0), ko.step);
-    bool inside = tb.status == ProofStatus::verified;
-    for (const auto& j : tb.J) inside = inside && j.first >= cfg.win_lo && j.second <= cfg.win_hi;
+    // The class says where the ORBIT lies (inside W); its band is a trapping interval with no
+    // freeze and may reach past W's ends (a fixed point near W.lo has a band straddling it).
+    bool inside = true;
+    for (const IntervalD& x : po.x) inside = inside && x.lower() >= cfg.win_lo && x.upper() <= cfg.win_hi;
     if (!inside) {
-      why.push_back("period-" + std::to_string(cand) + " attracting; band: " +
-                    (tb.status == ProofStatus::verified ? "not inside the window" : tb.reason));
+      why.push_back("period-" + std::to_string(cand) + " attracting; the orbit is not inside the window");
+      continue;
+    }
+    TrappingBand tb = prove_trapping_band(P, pb, po.x, trapping_band_radii(po.x, 1.0), ko.step);
+    if (tb.status != ProofStatus::verified) {
+      why.push_back("period-" + std::to_string(cand) + " attracting; band: " + tb.reason);
       continue;
     }
     r.attr_period = po.period;
@@ -453,8 +458,9 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
         // band radius relative to the speed (fast orbits reach hundreds of rad/s)
         const double sc = std::max(1.0, std::fabs(IV<IntervalD>::mid(po.x[0]).lower()));
         TrappingBand tb = prove_trapping_band(P, pb, po.x, trapping_band_radii(po.x, sc), ko.step);
+        // as for the slow attractors: the orbit lies below W, its band may reach into W
         bool outside = tb.status == ProofStatus::verified;
-        for (const auto& j : tb.J) outside = outside && j.second < cfg.win_lo;
+        for (const IntervalD& x : po.x) outside = outside && x.upper() < cfg.win_lo;
         if (outside) {
           r.cls = "fast_walking";
           r.attr_period = po.period;
@@ -462,7 +468,7 @@ BoxResult classify(const IPParams& P, const Config& cfg, const Box& box, const P
           r.orbit = po.x;
           r.band = tb.J;
         } else {
-          why.push_back("fast period-" + std::to_string(cand) + ": band: " + (tb.status == ProofStatus::verified ? "not below the window" : tb.reason));
+          why.push_back("fast period-" + std::to_string(cand) + ": " + (tb.status == ProofStatus::verified ? "the orbit is not below the window" : "band: " + tb.reason));
         }
       } else {
         why.push_back("fast period-" + std::to_string(cand) + ": " + (po.status == ProofStatus::verified ? "not proven attracting/minimal" : po.reason));

@@ -540,6 +540,36 @@ std::vector<double> trapping_band_radii(const std::vector<IntervalD>& x, double 
   return r;
 }
 
+namespace {
+// The images f(J_i) over the box, each as the hull of the images of 8 pieces of J_i (over a
+// parameter box the orbit moves by about (1 - f') of its spread per step, so one wide evaluation,
+// overestimating f' J, would not fit inside J; pieces keep the overestimation small). Empty, with
+// the reason in `why`, if a J_i is not certainly < 0 or a step is not verified.
+std::vector<IntervalD> image_of(const std::vector<IntervalD>& J, const BoxedStepMap& map, long& calls, std::string& why) {
+  using V = IV<IntervalD>;
+  std::vector<IntervalD> F(J.size());
+  for (std::size_t i = 0; i < J.size(); ++i) {
+    if (!V::certainly_neg(J[i])) {
+      why = "band " + V::str(J[i]) + " not certainly < 0";
+      return {};
+    }
+    const int npieces = 8;
+    const double jl = J[i].lower(), jh = J[i].upper();
+    for (int k = 0; k < npieces; ++k) {
+      const double a = k == 0 ? jl : jl + (jh - jl) * k / npieces, b = k == npieces - 1 ? jh : jl + (jh - jl) * (k + 1) / npieces;
+      const VerifiedStep<IntervalD> vs = map.step(IntervalD(a, b));
+      ++calls;
+      if (vs.status != VStatus::verified) {
+        why = "step from band piece [" + hex(a) + ", " + hex(b) + "]: " + to_string(vs.status) + ": " + vs.reason;
+        return {};
+      }
+      F[i] = k == 0 ? vs.f : V::hull(F[i], vs.f);
+    }
+  }
+  return F;
+}
+}  // namespace
+
 TrappingBand prove_trapping_band(const IPParams& P, const ParamBox& box, const std::vector<IntervalD>& orbit,
                                  const std::vector<double>& radii, const VerifiedStepOptions& so) {
   using V = IV<IntervalD>;
@@ -558,31 +588,8 @@ TrappingBand prove_trapping_band(const IPParams& P, const ParamBox& box, const s
       for (std::size_t i = 0; i < p; ++i) J[i] = IntervalD(orbit[i].lower() - r, orbit[i].upper() + r);
       bool ok = false;
       for (int round = 0; round < 8 && !ok; ++round) {
-        bool stepped = true;
-        for (std::size_t i = 0; i < p && stepped; ++i) {
-          if (!V::certainly_neg(J[i])) {
-            last = "band " + V::str(J[i]) + " not certainly < 0";
-            stepped = false;
-            break;
-          }
-          // the image as the hull of the images of 8 pieces: over a parameter box the orbit moves
-          // by about (1 - f') of its spread per step, so one wide evaluation (overestimating
-          // f' J) would not fit inside J; pieces keep the overestimation small
-          const int npieces = 8;
-          const double jl = J[i].lower(), jh = J[i].upper();
-          for (int k = 0; k < npieces && stepped; ++k) {
-            const double a = k == 0 ? jl : jl + (jh - jl) * k / npieces, b = k == npieces - 1 ? jh : jl + (jh - jl) * (k + 1) / npieces;
-            const VerifiedStep<IntervalD> vs = map.step(IntervalD(a, b));
-            ++tb.step_calls;
-            if (vs.status != VStatus::verified) {
-              last = "step from band piece [" + hex(a) + ", " + hex(b) + "]: " + to_string(vs.status) + ": " + vs.reason;
-              stepped = false;
-            } else {
-              F[i] = k == 0 ? vs.f : V::hull(F[i], vs.f);
-            }
-          }
-        }
-        if (!stepped) break;
+        F = image_of(J, map, tb.step_calls, last);
+        if (F.size() != p) break;
         ok = true;
         for (std::size_t i = 0; i < p; ++i) {
           IntervalD& nxt = J[(i + 1) % p];
@@ -596,6 +603,34 @@ TrappingBand prove_trapping_band(const IPParams& P, const ParamBox& box, const s
         if (!ok) last = "images not inside the band after " + std::to_string(round + 1) + " rounds";
       }
       if (ok) {
+        // Slack for re-checking: where an image ends within 2% of J's width of J's end (the proof
+        // holds, but a re-check in another arithmetic, or over sub-boxes, would need finer
+        // pieces), J is widened there by 2% of its width and the images are re-proven; the
+        // widened band is kept only if it is proven too.
+        const double kSlack = 0.02;
+        std::vector<IntervalD> J2 = J;
+        bool widen = false;
+        for (std::size_t i = 0; i < p; ++i) {
+          const std::size_t n = (i + 1) % p;
+          const double wj = V::width(J[n]), lo = J2[n].lower(), hi = J2[n].upper();
+          const bool at_lo = F[i].lower() - J[n].lower() < kSlack * wj, at_hi = J[n].upper() - F[i].upper() < kSlack * wj;
+          if (at_lo || at_hi) {
+            widen = true;
+            J2[n] = IntervalD(at_lo ? lo - kSlack * wj : lo, at_hi ? hi + kSlack * wj : hi);
+          }
+        }
+        if (widen) {
+          std::vector<IntervalD> F2 = image_of(J2, map, tb.step_calls, last);
+          bool fits = F2.size() == p;
+          for (std::size_t i = 0; i < p && fits; ++i) {
+            const IntervalD& nxt = J2[(i + 1) % p];
+            fits = F2[i].lower() >= nxt.lower() && F2[i].upper() <= nxt.upper();
+          }
+          if (fits) {
+            J = J2;
+            F = F2;
+          }
+        }
         tb.status = ProofStatus::verified;
         tb.radius = r;
         tb.image = F;
