@@ -492,26 +492,39 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
       why = "the checker's orbit enclosure does not lie inside the stated one";
       return false;
     };
-    // the image of the band piece J_i (8 pieces, own verified steps) lies in J_{i+1}
+    // the image of the band piece J_i (own verified steps over 8 pieces; a piece whose step is
+    // not proven or whose image is not inside is halved, up to 4 times) lies in J_{i+1}
     auto confirm_band = [&](const Params& q, const std::vector<Interval>& J) {
       Consts c = make_consts(q);
       for (size_t i = 0; i < J.size(); ++i) {
         const Interval& nxt = J[(i + 1) % J.size()];
         Ball lo = J[i].lo_ball(), hi = J[i].hi_ball();
-        const int n = 8;
-        for (int k = 0; k < n; ++k) {
-          Ball a = k == 0 ? lo : lo + (hi - lo) * Ball(k) / Ball(n), b = k == n - 1 ? hi : lo + (hi - lo) * Ball(k + 1) / Ball(n);
-          Ball piece = union_of(a, b);
+        const int n = 8, max_halvings = 4;
+        struct Piece {
+          Ball a, b;
+          int depth;
+        };
+        std::vector<Piece> todo;
+        for (int k = n - 1; k >= 0; --k)
+          todo.push_back({k == 0 ? lo : lo + (hi - lo) * Ball(k) / Ball(n), k == n - 1 ? hi : lo + (hi - lo) * Ball(k + 1) / Ball(n), 0});
+        while (!todo.empty()) {
+          Piece pc = todo.back();
+          todo.pop_back();
+          Ball piece = union_of(pc.a, pc.b);
           StepBox sb = step_box(c, piece, true, false);
-          if (sb.status != StepStatus::step) {
-            why = "band piece " + piece.str(12) + ": step not proven: " + sb.why;
-            return false;
+          const bool stepped = sb.status == StepStatus::step, inside = stepped && nxt.contains(sb.f);
+          if (inside) continue;
+          if (pc.depth < max_halvings) {
+            Ball m = (pc.a + pc.b) / Ball(2);
+            todo.push_back({m, pc.b, pc.depth + 1});
+            todo.push_back({pc.a, m, pc.depth + 1});
+            continue;
           }
-          if (!nxt.contains(sb.f)) {
+          if (!stepped) why = "band piece " + piece.str(12) + ": step not proven: " + sb.why;
+          else
             why = "band: the image " + sb.f.str(12) + " of a piece of J_" + std::to_string(i) + " is not inside J_" +
                   std::to_string((i + 1) % J.size()) + " = " + nxt.str();
-            return false;
-          }
+          return false;
         }
       }
       return true;
