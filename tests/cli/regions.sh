@@ -6,7 +6,10 @@
 #     a missing shard is refused;
 #  3. a checkpoint of another run is refused (exit 1);
 #  4. --undecided-depth refines only the undecided boxes;
-#  5. bad input exits 2 with a message naming the parameter.
+#  5. an attracting fixed point inside W whose band reaches past W's lower end (phi near -4.2,
+#     fixed point -0.762, band down to about -0.81) is classified attracting_p1 (the class follows
+#     the orbit; its band is only required to trap), and fog-check confirms the row;
+#  6. bad input exits 2 with a message naming the parameter.
 # --no-timing writes 0 in the seconds column so that reruns are byte-identical.
 # Usage: bash regions.sh <bin-dir>
 set -u
@@ -122,6 +125,21 @@ printf 'prove-regions checkpoint 2\nfingerprint 1234\n' > "$T/other.csv.ckpt"
 [ $? -eq 1 ] || fail "foreign checkpoint did not exit 1"
 grep -q "belongs to another run" "$T/other.err" || fail "foreign checkpoint message: $(cat "$T/other.err")"
 [ -e "$T/other.csv" ] && fail "run with a foreign checkpoint wrote output"
+
+# --- an attracting orbit in W with a band reaching past W.lo ---
+"$PR" --plane phi --phi-lo -4.2 --phi-hi -4.19 --coarse 1 --max-depth 0 --no-timing -q --checkpoint none \
+  --out "$T/straddle.csv" > /dev/null || fail "straddling-band box run failed"
+/usr/bin/python3 - "$T/straddle.csv" <<'PY' || fail "straddling-band box not attracting_p1 with a band below -0.8"
+import csv, sys
+r = next(csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith("#")))
+assert r["class"] == "attracting_p1", r["class"] + ": " + r["reason"]
+lo, hi = (float.fromhex(x) for x in r["band"].split(":"))
+olo, ohi = (float.fromhex(x) for x in r["orbit"].split(":"))
+assert lo < -0.8 < olo and ohi < hi < -0.1, (lo, hi, olo, ohi)
+PY
+if [ -x "$BIN/fog-check" ]; then
+  "$BIN/fog-check" "$T/straddle.csv" > "$T/straddle.chk" 2>&1 || { cat "$T/straddle.chk" >&2; fail "fog-check did not confirm the straddling-band row"; }
+fi
 
 # --- bad input: exit 2, message names the parameter ---
 bad() {
