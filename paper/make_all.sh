@@ -181,7 +181,11 @@ fi
 # certified parameter regions: every box of the (tau_l, tau_r) plane of Fig. 14 and of the phi axis
 # of Fig. 9 classified by what is proven for every parameter in it (prove-regions; CSV, not JSON)
 proof prove-regions-tau prove-regions --plane tau "${REGIONS[@]}" --out "$OUT/regions_tau.csv" --checkpoint none --quiet
-proof prove-regions-phi prove-regions --plane phi "${REGIONS[@]}" --out "$OUT/regions_phi.csv" --checkpoint none --quiet
+# full mode: the phi axis with the window classes (every speed of W freezes / freezes or leaves W),
+# which decide most of the freezing stretch of the axis (about 1.9% undecided instead of 29%, about
+# 1.5 min more on 2 cores); quick mode's 16 coarse cells are too wide for window proofs
+PHI_WIN=(); [ $QUICK -eq 1 ] || PHI_WIN=(--window-classes)
+proof prove-regions-phi prove-regions --plane phi "${REGIONS[@]}" "${PHI_WIN[@]}" --out "$OUT/regions_phi.csv" --checkpoint none --quiet
 # the paper's closing hypothesis: at tau_l = 5.45 (candidate 11 of the committed cantor_search run,
 # proofs/data/cantor_candidates.json) the never-freezing low speeds form a Cantor set of measure zero,
 # every other speed of the window freezes; dim_H and the escape rate kappa enclosed. Coarser
