@@ -511,7 +511,7 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
           Piece pc = todo.back();
           todo.pop_back();
           Ball piece = union_of(pc.a, pc.b);
-          StepBox sb = step_box(c, piece, true, false);
+          StepBox sb = step_over_box(q, c, piece);  // f by the mean-value form in the boxed parameters
           const bool stepped = sb.status == StepStatus::step, inside = stepped && nxt.contains(sb.f);
           if (inside) continue;
           if (pc.depth < max_halvings) {
