@@ -1178,12 +1178,13 @@ def main():
             fig("figures/regions_depth.png", "regions_depth", "Undecided fraction of both tilings against the refinement depth (had the refinement "
                 "stopped at that depth), from the rows' `undecided_path`.")
         w("- Classes (README, 'prove-regions: the classes'): `attracting_pP` (an attracting orbit in the low-speed window with a certified safe-walking "
-          "band f(J) inside J), `entropy` (a horseshoe in the window), `fast_walking` (an attracting orbit faster than the window with a band), the "
+          "band f(J) inside J, which may reach past the window's ends), `entropy` (a horseshoe in the window), `fast_walking` (an attracting orbit "
+          "faster than the window with a band), the "
           "window classes `window_freezes` / `no_survivor` (every speed of the window freezes, or freezes or leaves it, within n steps; opt-in `--window-classes`, "
           "built on the monotone-freeze lemma of docs/MODEL.md: one proven freeze at w_f freezes all of [w_f, 0)), `undecided`. The walk from w0 is only an extra column: whether one fixed speed freezes changes fractally with the parameters "
           "in chaotic regions, so it is no class.\n")
         w("- The region CSVs record the exact hex endpoints of every box with its class's proof data (orbit enclosures, bands, horseshoe points); "
-          "`fog-check` re-proves every row from that data with its own Arb model (window classes: not confirmed); deterministic, `--shard i/N` + "
+          "`fog-check` re-proves every row from that data with its own Arb model (the window classes with its own window tiling); deterministic, `--shard i/N` + "
           "`--merge`, MPI for clusters.\n")
     else:
         w("- `prove-regions` not available in this run.\n")
