@@ -116,6 +116,7 @@ bool cover(const Ball& D, int n0, const std::function<Cv(const Ball&, std::strin
     for (const Ball& h : split_ball(W, 2)) st.push_back(h);
     std::swap(st[st.size() - 1], st[st.size() - 2]);
   }
+  if (debug_enabled()) std::fprintf(stderr, "  cover of %s: %ld pieces from %d\n", D.str(6).c_str(), pieces, n0);
   return true;
 }
 
@@ -291,7 +292,7 @@ void check_basin_result(const json& res, const std::string& where, const Ctx& x,
                for (size_t i = 0; i < J.size(); ++i) {
                  const Interval& img = Jimg[i];
                  if (!cover(J[i].ball(), 16, [&](const Ball& W, std::string& ww) {
-                       StepBox s = step_box(c, W, true, false);
+                       StepBox s = step_box(c, W, true, false, false);
                        if (s.status == StepStatus::freeze) { ww = "freezes"; return Cv::fail; }
                        if (s.status != StepStatus::step) { ww = "undecided: " + s.why; return Cv::split; }
                        if (!img.ball().overlaps(s.f)) { ww = "f = " + s.f.str(17) + " is outside the stated image " + img.str(); return Cv::fail; }
@@ -383,7 +384,7 @@ void check_basin_result(const json& res, const std::string& where, const Ctx& x,
       else if (!over_box(x, [&](const Params& q, std::string& w) {
                  const Consts c = make_consts(q);
                  return cover(S.ball(), 16, [&](const Ball& W, std::string& ww) {
-                   StepBox s = step_box(c, W, true, false);
+                   StepBox s = step_box(c, W, true, false, false);
                    if (s.status == StepStatus::freeze) return Cv::ok;
                    if (s.status == StepStatus::step) {
                      if (gt(s.f, Ehi) && s.f.neg()) return Cv::ok;

@@ -13,8 +13,8 @@ namespace fogcheck {
 
 StepBox step_over_box(const Params& q, const Consts& cb, const Ball& W) {
   const bool bp = q.phi.rad_d() > 0, bl = q.tau_l.rad_d() > 0, br = q.tau_r.rad_d() > 0;
-  if (!bp && !bl && !br) return step_box(cb, W, true, false);
-  StepProof sb = prove_step(cb, W);
+  if (!bp && !bl && !br) return step_box(cb, W, true, false, false);
+  StepProof sb = prove_step(cb, W, 30.0, false);
   StepBox out;
   out.status = sb.status;
   out.why = sb.why;
@@ -23,7 +23,7 @@ StepBox step_over_box(const Params& q, const Consts& cb, const Ball& W) {
   qc.phi = q.phi.mid();
   qc.tau_l = q.tau_l.mid();
   qc.tau_r = q.tau_r.mid();
-  StepBox sc = step_box(make_consts(qc), W, true, false);
+  StepBox sc = step_box(make_consts(qc), W, true, false, false);
   if (sc.status != StepStatus::step) {  // cannot happen (the centre is in the box); the direct form
     out.f = cb.cos_th * sb.omT;
     return out;
@@ -152,15 +152,36 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
     }
     return true;
   };
-  for (int i = 0; i < n0; ++i) {
-    Pc p;
-    p.a = i == 0 ? wlo : wlo + (whi - wlo) * i / n0;
-    p.b = i + 1 == n0 ? whi : wlo + (whi - wlo) * (i + 1) / n0;
-    if (!prepare(p)) return false;
-    open.push_back(p);
+  // The start tiling: n0 pieces over the part of the window the seeds leave uncovered (the gaps
+  // between the seeds' closures, each tiled evenly, by its share of the uncovered length; at least
+  // one piece each). The seeds' own parts need no pieces: `covered` counts them.
+  std::vector<std::pair<double, double>> gaps;
+  {
+    std::vector<std::pair<double, double>> sd;
+    for (auto& g : seeds)
+      if (g.hi > wlo && g.lo < whi) sd.push_back({std::max(g.lo, wlo), std::min(g.hi, whi)});
+    std::sort(sd.begin(), sd.end());
+    double at = wlo;
+    for (auto& g : sd) {
+      if (g.first > at) gaps.push_back({at, g.first});
+      at = std::max(at, g.second);
+    }
+    if (at < whi) gaps.push_back({at, whi});
+  }
+  double uncovered = 0;
+  for (auto& g : gaps) uncovered += g.second - g.first;
+  for (auto& g : gaps) {
+    const int n = std::max(1, int(std::lround(n0 * (g.second - g.first) / uncovered)));
+    for (int i = 0; i < n; ++i) {
+      Pc p;
+      p.a = i == 0 ? g.first : g.first + (g.second - g.first) * i / n;
+      p.b = i + 1 == n ? g.second : g.first + (g.second - g.first) * (i + 1) / n;
+      if (!prepare(p)) return false;
+      open.push_back(p);
+    }
   }
   steps = 0;
-  long total = n0;
+  long total = long(open.size());
   for (int round = 0;; ++round) {
     bool changed = true;
     for (int pass = 0; changed; ++pass) {
@@ -269,6 +290,7 @@ bool fate_within(const Params& q, double wlo, double whi, const std::vector<Seg>
   if (curve) tries.insert(tries.begin(), {64, false});
   for (auto [n0, all] : tries) {
     if (!window_fate(q, wlo, whi, seeds, freeze_ok, n0, steps, why, curve, all)) return false;
+    if (debug_enabled()) std::fprintf(stderr, "  fate_within: start tiling %d%s: %d steps (stated %d)\n", n0, all ? "" : " (blocking)", steps, max_steps);
     if (steps <= max_steps) return true;
   }
   why = "the checker needs " + std::to_string(steps) + " steps, more than the stated " + std::to_string(max_steps) +
