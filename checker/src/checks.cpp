@@ -423,7 +423,7 @@ void check_freezing_boundary(const json& j, Report& r) {
     const Ball& x = e == 0 ? a : b;
     const StepStatus want = e == 0 ? wa : wb;
     const std::string nm = e == 0 ? "outcome_a" : "outcome_b";
-    StepBox s = step_box(c, x, true, false);
+    StepBox s = step_box(c, x, true, false, false);
     if (s.status != want) {
       r.fail(nm, box, "stated " + (e == 0 ? sa : sb) + " at " + x.str(17) + " but fog-check finds " + to_string(s.status) +
                           (s.status == StepStatus::undecided ? " (" + s.why + ")" : ""));

@@ -246,11 +246,12 @@ Ball cell_ball(double a, double b) {
 namespace {
 
 /// omega over the cell (mean-value form around the exact midpoint, with the naive alpha).
-Ball omega_cell(const Consts& c, const Ball& W, const Ball& cell, FlowAt* at_cell = nullptr) {
+Ball omega_cell(const Consts& c, const Ball& W, const Ball& cell, FlowAt* at_cell = nullptr, FlowAt* at_mid = nullptr) {
   Ball m = cell.mid();
   FlowAt fm = flow_at(c, W, m);
   FlowAt fc = flow_at(c, W, cell);
   if (at_cell) *at_cell = fc;
+  if (at_mid) *at_mid = fm;
   Ball mv = fm.omega + fc.alpha * (cell - m), r;
   if (intersect(mv, fc.omega, r)) return r;
   return mv;
@@ -265,7 +266,77 @@ Ball theta_cell(const Consts& c, const Ball& W, const Ball& cell, const Ball& om
 
 }  // namespace
 
-StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
+namespace {
+
+/// T(W) for a wide w ball W whose every w crosses theta_reset exactly once in the bracket T, with
+/// omega < 0 there. theta(t; w) increases in w (w enters only through b = (w - p'(0))/k, with the
+/// coefficient sinh(kt)/k > 0 for t > 0), so T(w) increases in w: theta(a; W.lo) > theta_reset
+/// puts every T(w) after a, and theta(b; W.hi) < theta_reset puts every T(w) before b (theta
+/// decreases in t on the bracket). a and b come from a few Newton steps on the midpoints at the
+/// two ends of W, moved outward by the residual's radius; only the two sign tests prove anything.
+/// Where a test fails, that end is found by bisection on the ball W (theta(t; W) > theta_reset for
+/// every w means t < every T(w)).
+Ball crossing_bracket(const Consts& c, const Ball& W, const Ball& T0) {
+  arf_t x;
+  arf_init(x);
+  arb_get_lbound_arf(x, T0.get(), prec());
+  const double tlo = arf_get_d(x, ARF_RND_CEIL);
+  arb_get_ubound_arf(x, T0.get(), prec());
+  const double thi = arf_get_d(x, ARF_RND_FLOOR);
+  Ball ends[2];
+  for (int side = 0; side < 2; ++side) {
+    if (side == 0) arb_get_lbound_arf(x, W.get(), prec());
+    else arb_get_ubound_arf(x, W.get(), prec());
+    const Ball e = Ball::exact(x);
+    double t = 0.5 * (tlo + thi);
+    for (int it = 0; it < 12; ++it) {
+      FlowAt F = flow_at(c, e, Ball::exact_d(t));
+      const double om = F.omega.mid_d();
+      if (!(om < 0)) break;
+      const double dt = (F.theta - c.theta_reset).mid_d() / om;
+      const double tn = std::min(std::max(t - dt, tlo), thi);
+      const bool done = std::fabs(tn - t) <= 1e-15 * std::fabs(t);
+      t = tn;
+      if (done) break;
+    }
+    bool found = false;
+    double step = std::fabs(t) * 0x1p-50;
+    for (int tr = 0; tr < 4 && !found; ++tr) {
+      FlowAt F = flow_at(c, e, Ball::exact_d(t));
+      const Ball g = F.theta - c.theta_reset;
+      const double om = std::fabs(F.omega.mid_d());
+      const double d = om > 0 ? 2 * (std::fabs(g.mid_d()) + g.rad_d()) / om + step : 0;
+      const double te = side == 0 ? std::max(t - d, tlo) : std::min(t + d, thi);
+      const Ball ge = flow_at(c, e, Ball::exact_d(te)).theta - c.theta_reset;
+      if (side == 0 ? ge.pos() : ge.neg()) {
+        ends[side] = Ball::exact_d(te);
+        found = true;
+      }
+      step *= 1024;
+    }
+    if (found) continue;
+    // bisection on the ball W (14 halvings of the bracket, from its exact ends)
+    arb_get_lbound_arf(x, T0.get(), prec());
+    Ball a = Ball::exact(x);
+    arb_get_ubound_arf(x, T0.get(), prec());
+    Ball b = Ball::exact(x);
+    for (int it = 0; it < 14; ++it) {
+      Ball m = ((a + b) / Ball(2)).mid();
+      Ball g = flow_at(c, W, m).theta - c.theta_reset;
+      const bool out = side == 0 ? g.pos() : g.neg();
+      if (side == 0) (out ? a : b) = m;
+      else (out ? b : a) = m;
+    }
+    ends[side] = side == 0 ? a : b;
+  }
+  arf_clear(x);
+  Ball T = union_of(ends[0], ends[1]), r;
+  return intersect(T, T0, r) ? r : T0;
+}
+
+}  // namespace
+
+StepProof prove_step(const Consts& c, const Ball& W, double t_max, bool freeze_window) {
   if (c.model == Model::ip_nonlinear) {
     NlOptions o;
     o.t_max = t_max;
@@ -282,11 +353,15 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
   Ball om_hull;  // hull of omega over [tP, tA] (cells after the last certain theta > theta_reset)
   bool have_hull = false;
   long evals = 0;
+  // freeze probes already found without omega > 0 at this tA (the probes of a halved cell repeat
+  // most of the previous ones)
+  std::vector<double> no_probe;
+  double probed_at = -1;
   while (tA < t_max && evals < 200000) {
     double tB = tA + h;
     Ball cell = cell_ball(tA, tB);
-    FlowAt fc;
-    Ball om = omega_cell(c, W, cell, &fc);
+    FlowAt fc, fm;
+    Ball om = omega_cell(c, W, cell, &fc, &fm);
     evals += 3;
     if (om.neg()) {
       Ball gB = flow_at(c, W, Ball::exact_d(tB)).theta - c.theta_reset;
@@ -302,7 +377,8 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
       if (!gB.neg()) continue;  // the crossings of the w ball are not all before tB yet
       // every w crosses in (tP, tB], omega < 0 (in om_hull) there: interval Newton on theta - theta_reset
       Ball T = cell_ball(tP, tB);
-      for (int it = 0; it < 200; ++it) {
+      // (a wide w ball goes straight to crossing_bracket: interval Newton over it stalls at once)
+      for (int it = 0; it < 200 && W.rad_d() <= 1e-9; ++it) {
         Ball m = T.mid();
         Ball g = flow_at(c, W, m).theta - c.theta_reset;
         Ball d = om_hull, d2;
@@ -334,31 +410,7 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
           break;
         }
       }
-      if (T.rad_d() > 1e-9) {
-        // a wide root set (w box): theta is decreasing in t for every w, so theta(t) > theta_reset
-        // for all w means t < every T(w); shrink both ends of the bracket by bisection
-        arf_t lo, hi;
-        arf_init(lo);
-        arf_init(hi);
-        arb_get_lbound_arf(lo, T.get(), prec());
-        arb_get_ubound_arf(hi, T.get(), prec());
-        Ball L = Ball::exact(lo), U = Ball::exact(hi);
-        arf_clear(lo);
-        arf_clear(hi);
-        for (int side = 0; side < 2; ++side) {
-          Ball a = L, b = U;
-          for (int it = 0; it < 14; ++it) {
-            Ball m = ((a + b) / Ball(2)).mid();
-            Ball g = flow_at(c, W, m).theta - c.theta_reset;
-            bool out = side == 0 ? g.pos() : g.neg();
-            if (side == 0) (out ? a : b) = m;
-            else (out ? b : a) = m;
-          }
-          if (side == 0) L = a;
-          else U = b;
-        }
-        T = union_of(L, U);
-      }
+      if (T.rad_d() > 1e-9) T = crossing_bracket(c, W, T);
       Ball omT = omega_cell(c, W, T), tmp;
       if (intersect(omT, om_hull, tmp)) omT = tmp;
       if (!omT.neg()) {
@@ -376,9 +428,8 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
     if (tP == tA && W.neg()) {
       double probes[8];
       int np = 0;
-      Ball m = cell.mid();
-      FlowAt fm = flow_at(c, W, m);
-      double om_m = fm.omega.mid_d(), al_m = fm.alpha.mid_d(), tm = m.mid_d();
+      if (probed_at != tA) no_probe.clear(), probed_at = tA;
+      double om_m = fm.omega.mid_d(), al_m = fm.alpha.mid_d(), tm = cell.mid().mid_d();
       if (al_m > 0 && om_m < 0) {
         probes[np++] = tm - 1.05 * om_m / al_m;
         probes[np++] = tm - 2.0 * om_m / al_m;
@@ -387,15 +438,26 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
       for (int ip = 0; ip < np; ++ip) {
         double ts = probes[ip];
         if (!(ts > tA) || !(ts <= tA + 1.0)) continue;
+        if (std::find(no_probe.begin(), no_probe.end(), ts) != no_probe.end()) continue;
         FlowAt fs = flow_at(c, W, Ball::exact_d(ts));
         ++evals;
-        if (!fs.omega.pos()) continue;
+        if (!fs.omega.pos()) {
+          no_probe.push_back(ts);
+          continue;
+        }
         Ball sub = cell_ball(tA, ts);
         FlowAt fsub = flow_at(c, W, sub);
         Ball omsub = fsub.omega;
         Ball th = theta_cell(c, W, sub, omsub), tmp;
         if (intersect(th, fsub.theta, tmp)) th = tmp;
         if (!(th - c.theta_reset).pos()) break;
+        if (!freeze_window) {  // the freeze is proven; its first zero of omega lies in (tA, ts)
+          r.status = StepStatus::freeze;
+          r.t_freeze = sub;
+          r.why = "omega < 0 on [0, " + std::to_string(tA) + "], omega(" + std::to_string(ts) +
+                  ") > 0, theta > theta_reset on [0, " + std::to_string(ts) + "]";
+          return r;
+        }
         // tighten the window of the first zero of omega: the smallest probe with omega > 0 (bisection on
         // [tA, ts]), and omega < 0 proven on [tA, t'] for the largest t' found by bisection
         {
@@ -434,6 +496,15 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max) {
         r.t_freeze = Z;
         r.why = "omega < 0 on [0, " + std::to_string(tA) + "], omega(" + std::to_string(ts) +
                 ") > 0, theta > theta_reset on [0, " + std::to_string(ts) + "]";
+        return r;
+      }
+      // No probe proves a freeze of every w, and at the cell's midpoint no w has crossed yet while
+      // omega over W (exact in w up to rounding: its w coefficient is cosh(kt) > 0) takes both
+      // signs: some w of W freeze there, so no march proves a step for all of W; a finer cell only
+      // creeps up to that point. Undecided now (the caller splits W) instead of halving to h_min.
+      if (W.rad_d() > 0 && fm.omega.has_zero() && (fm.theta - c.theta_reset).pos()) {
+        r.why = "the w ball straddles the freezing boundary: omega over it takes both signs at t = " + std::to_string(tm) +
+                ", before any w crosses";
         return r;
       }
     }
@@ -504,10 +575,10 @@ StepProof refine_point(const Consts& c, const Ball& m, const StepProof& sp) {
   return r;
 }
 
-StepBox step_box(const Consts& c, const Ball& W, bool tight, bool derivs) {
+StepBox step_box(const Consts& c, const Ball& W, bool tight, bool derivs, bool freeze_window) {
   if (c.model == Model::ip_nonlinear) return nl_step_box(c, W);  // always tight, always with derivatives
   StepBox b;
-  StepProof sp = prove_step(c, W);
+  StepProof sp = prove_step(c, W, 30.0, freeze_window);
   b.status = sp.status;
   b.why = sp.why;
   if (sp.status == StepStatus::freeze) {

@@ -126,7 +126,9 @@ struct StepProof {
   Ball t_freeze;  ///< freeze: the first zero of omega lies here (omega < 0 before, theta > theta_reset up to its end)
   std::string why;
 };
-StepProof prove_step(const Consts& c, const Ball& W, double t_max = 30.0);
+/// `freeze_window`: on a freeze, tighten t_freeze (bisection and interval Newton on omega); without
+/// it t_freeze is the probe cell (tA, ts) the freeze was proven on, enough for a fate (cheaper).
+StepProof prove_step(const Consts& c, const Ball& W, double t_max = 30.0, bool freeze_window = true);
 
 /// Taylor coefficients (length n) along e: w = W + dw e, phi = Phi + dphi e; coefficient i of
 /// T, f, fp (= f'(w)) enclose d^i/de^i / i! over the balls. Needs the step proof (T0, omega(T0)).
@@ -142,8 +144,8 @@ struct StepBox {
   Ball T, f, df, dT, t_freeze;
   std::string why;
 };
-/// `derivs`: also f' and T' (else only T and f are tight).
-StepBox step_box(const Consts& c, const Ball& W, bool tight = true, bool derivs = true);
+/// `derivs`: also f' and T' (else only T and f are tight). `freeze_window`: as for prove_step.
+StepBox step_box(const Consts& c, const Ball& W, bool tight = true, bool derivs = true, bool freeze_window = true);
 
 /// omega < 0 on [a, b] for every w of W (and every parameter in the balls of c), by time cells
 /// (mean-value omega enclosures) halved down to width 2^-24 where not negative.

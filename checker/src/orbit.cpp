@@ -366,7 +366,7 @@ bool iterate(const Consts& c, Ball w, int n, Ball& out, std::string& why) {
       why = "iterate " + std::to_string(j) + " " + w.str(10) + " not certainly < 0";
       return false;
     }
-    StepBox s = step_box(c, w, true, false);
+    StepBox s = step_box(c, w, true, false, false);
     if (s.status != StepStatus::step) {
       why = "iterate " + std::to_string(j) + " from " + w.str(10) + ": " + to_string(s.status) + ": " + s.why;
       return false;
@@ -421,7 +421,7 @@ bool prove_all_freeze(const Consts& c, std::vector<Ball> start, int max_steps, i
       why = "iterate " + std::to_string(it.s) + " " + it.w.str(12) + " not certainly < 0";
       return false;
     }
-    StepBox b = step_box(c, it.w, true, false);
+    StepBox b = step_box(c, it.w, true, false, false);
     if (b.status == StepStatus::freeze) {
       if (!froze_at(it.s)) return false;
       continue;

@@ -580,7 +580,7 @@ void check_regions_csv(const std::string& text, const std::string& path, Report&
           auto fn = [&](const Consts& c, Ball w, Ball& out) {
             for (int j = 0; j < en; ++j) {
               if (!w.neg()) return false;
-              StepBox sb = step_box(c, w, true, false);
+              StepBox sb = step_box(c, w, true, false, false);
               if (sb.status != StepStatus::step) return false;
               w = sb.f;
             }
