@@ -81,7 +81,46 @@ int self_test() {
       }
     }
   }
-  std::printf("self-test: %s (closed-form flow: ODE residual in Arb, RK4 comparison; %d failure(s))\n", bad ? "FAILED" : "passed", bad);
+  // (c) the step over a w ball (T bracketed from the ends of W, mean-value f) against the point
+  // steps (interval Newton at a point w) at 9 points of the ball: a proven verdict of the ball must
+  // be every point's, and the ball's T and f must contain every point's. A ball straddling the
+  // freezing boundary (at the defaults near w = -0.3803) must stay undecided.
+  int boxes = 0, n_verdict[3] = {0, 0, 0}, straddles = 0;
+  for (const char* ph : {"-pi/2", "-1.37", "0.3"}) {
+    pj["phi"] = ph;
+    Consts c = make_consts(params_from_json(pj, true));
+    for (double w0 : {-0.3803, -0.42, -0.8, -1.5, -2.5})
+      for (double half : {0.1, 1e-3, 1e-7}) {
+        const Ball W = cell_ball(w0 - half, w0 + half);
+        const StepBox b = step_box(c, W, true, true, true);
+        ++boxes;
+        int n_step = 0, n_freeze = 0;
+        for (int i = 0; i <= 8; ++i) {
+          const double w = w0 - half + 2 * half * i / 8;
+          const StepBox pt = step_box(c, Ball::exact_d(w), true, false);
+          n_step += pt.status == StepStatus::step;
+          n_freeze += pt.status == StepStatus::freeze;
+          if (b.status == StepStatus::step && (pt.status != StepStatus::step || !b.T.contains(pt.T) || !b.f.contains(pt.f))) {
+            std::printf("self-test: phi=%s w ball %s: T %s f %s do not contain the point step at w=%.17g (%s, T %s, f %s)\n", ph,
+                        W.str(17).c_str(), b.T.str(17).c_str(), b.f.str(17).c_str(), w, to_string(pt.status).c_str(), pt.T.str(17).c_str(),
+                        pt.f.str(17).c_str());
+            ++bad;
+          }
+          if (b.status == StepStatus::freeze && pt.status != StepStatus::freeze) {
+            std::printf("self-test: phi=%s w ball %s freezes but the point w=%.17g is %s\n", ph, W.str(17).c_str(), w, to_string(pt.status).c_str());
+            ++bad;
+          }
+        }
+        n_verdict[b.status == StepStatus::step ? 0 : b.status == StepStatus::freeze ? 1 : 2]++;
+        straddles += n_step > 0 && n_freeze > 0;
+        if (n_step > 0 && n_freeze > 0 && b.status != StepStatus::undecided) {
+          std::printf("self-test: phi=%s w ball %s straddles the freezing boundary but is %s\n", ph, W.str(17).c_str(), to_string(b.status).c_str());
+          ++bad;
+        }
+      }
+  }
+  std::printf("self-test: %s (closed-form flow: ODE residual in Arb, RK4 comparison; %d w balls against 9 point steps each: %d step, %d freeze, %d undecided, %d straddling; %d failure(s))\n",
+              bad ? "FAILED" : "passed", boxes, n_verdict[0], n_verdict[1], n_verdict[2], straddles, bad);
   return bad ? 1 : 0;
 }
 
