@@ -49,7 +49,7 @@ double hexd(const json& v, const std::string& where) {
 
 /// Own step proof over [lo, hi]: the status must match and the stated enclosures must contain the
 /// checker's (pieces split up to `max_split` times until they do).
-bool reprove_piece(const Consts& c, const Pc& p, std::string& why) {
+bool reprove_piece(const Consts& c, const Pc& p, std::string& why, int* n_evals = nullptr) {
   Interval F, D;
   if (!p.freeze) {
     arf_set_d(F.lo(), p.Flo);
@@ -68,6 +68,8 @@ bool reprove_piece(const Consts& c, const Pc& p, std::string& why) {
     }
     Ball W = union_of(Ball::exact_d(a), Ball::exact_d(b));
     StepBox s = step_box(c, W, true, !p.freeze);
+    // the stated F, D are about f and f' over the piece [a, b] (monotone there): its exact ends
+    if (!p.freeze) tighten_by_ends(c, Ball::exact_d(a), Ball::exact_d(b), s);
     bool ok = p.freeze ? s.status == StepStatus::freeze
                        : (s.status == StepStatus::step && F.contains(s.f) && D.contains(s.df));
     if (!ok && s.status != StepStatus::undecided && s.status != (p.freeze ? StepStatus::freeze : StepStatus::step)) {
@@ -83,6 +85,7 @@ bool reprove_piece(const Consts& c, const Pc& p, std::string& why) {
     stack.push_back({m, b});
     stack.push_back({a, m});
   }
+  if (n_evals) *n_evals = evals;
   return true;
 }
 
@@ -259,7 +262,13 @@ void check_cantor(const json& j, Report& r) {
     // the pieces are independent: re-proven in parallel; the first failing piece (in order) is named
     std::vector<std::string> whys(static_cast<size_t>(n));
     std::vector<char> good(static_cast<size_t>(n), 0);
-    parallel_for(static_cast<size_t>(n), [&](std::size_t i) { good[i] = reprove_piece(c, ps[i], whys[i]); });
+    std::vector<int> evals(static_cast<size_t>(n), 0);
+    parallel_for(static_cast<size_t>(n), [&](std::size_t i) { good[i] = reprove_piece(c, ps[i], whys[i], &evals[i]); });
+    if (debug_enabled()) {
+      long tot = 0, split = 0, most = 0;
+      for (int e : evals) tot += e, split += e > 1, most = std::max<long>(most, e);
+      std::fprintf(stderr, "  pieces: %ld step proofs for %d pieces (%ld split, at most %ld for one)\n", tot, n, split, most);
+    }
     for (int i = 0; i < n; ++i) {
       if (good[static_cast<size_t>(i)]) continue;
       char box[128];

@@ -83,21 +83,30 @@ int self_test() {
   }
   // (c) the step over a w ball (T bracketed from the ends of W, mean-value f) against the point
   // steps (interval Newton at a point w) at 9 points of the ball: a proven verdict of the ball must
-  // be every point's, and the ball's T and f must contain every point's. A ball straddling the
-  // freezing boundary (at the defaults near w = -0.3803) must stay undecided.
+  // be every point's, and the ball's T and f must contain every point's, also after f and f' are
+  // taken from the ends (tighten_by_ends). A ball straddling the freezing boundary (at the
+  // defaults near w = -0.3803) must stay undecided.
   int boxes = 0, n_verdict[3] = {0, 0, 0}, straddles = 0;
   for (const char* ph : {"-pi/2", "-1.37", "0.3"}) {
     pj["phi"] = ph;
     Consts c = make_consts(params_from_json(pj, true));
     for (double w0 : {-0.3803, -0.42, -0.8, -1.5, -2.5})
       for (double half : {0.1, 1e-3, 1e-7}) {
-        const Ball W = cell_ball(w0 - half, w0 + half);
+        const double lo = w0 - half, hi = w0 + half;
+        const Ball W = cell_ball(lo, hi);
         const StepBox b = step_box(c, W, true, true, true);
+        StepBox be = b;  // f, f' over [lo, hi] from the ends where monotone
+        tighten_by_ends(c, Ball::exact_d(lo), Ball::exact_d(hi), be);
         ++boxes;
         int n_step = 0, n_freeze = 0;
         for (int i = 0; i <= 8; ++i) {
-          const double w = w0 - half + 2 * half * i / 8;
-          const StepBox pt = step_box(c, Ball::exact_d(w), true, false);
+          const double w = std::min(hi, std::max(lo, lo + (hi - lo) * i / 8));
+          const StepBox pt = step_box(c, Ball::exact_d(w), true, true);
+          if (b.status == StepStatus::step && pt.status == StepStatus::step && (!be.f.contains(pt.f) || !be.df.contains(pt.df))) {
+            std::printf("self-test: phi=%s [%.17g, %.17g]: f %s f' %s from the ends do not contain the point step at w=%.17g (f %s, f' %s)\n",
+                        ph, lo, hi, be.f.str(17).c_str(), be.df.str(17).c_str(), w, pt.f.str(17).c_str(), pt.df.str(17).c_str());
+            ++bad;
+          }
           n_step += pt.status == StepStatus::step;
           n_freeze += pt.status == StepStatus::freeze;
           if (b.status == StepStatus::step && (pt.status != StepStatus::step || !b.T.contains(pt.T) || !b.f.contains(pt.f))) {

@@ -590,9 +590,14 @@ StepBox step_box(const Consts& c, const Ball& W, bool tight, bool derivs, bool f
   const bool mv = tight && !point;
   Jet J = step_jet(c, W, sp, (mv && derivs) ? 3 : 2);
   b.T = sp.T;
+  b.omT = sp.omT;
   b.f = J.f.coeff(0);
   b.df = J.fp.coeff(0);
   b.dT = J.T.coeff(1);
+  if (mv && derivs) {
+    b.d2f = Ball(2) * J.f.coeff(2);
+    b.has_d2f = true;
+  }
   if (!mv) return b;
   Ball m = W.mid();
   StepProof sm = refine_point(c, m, sp);
@@ -613,6 +618,28 @@ StepBox step_box(const Consts& c, const Ball& W, bool tight, bool derivs, bool f
   Ball dT_mv = Jm.T.coeff(1) + Ball(2) * J.T.coeff(2) * dW;
   if (intersect(dT_mv, b.dT, tmp)) b.dT = tmp;
   return b;
+}
+
+void tighten_by_ends(const Consts& c, const Ball& lo, const Ball& hi, StepBox& b) {
+  if (c.model == Model::ip_nonlinear || b.status != StepStatus::step) return;
+  const bool f_mono = b.df.pos() || b.df.neg();
+  const bool df_mono = b.has_d2f && (b.d2f.pos() || b.d2f.neg());
+  if (!f_mono && !df_mono) return;
+  StepProof sp;
+  sp.status = StepStatus::step;
+  sp.T = b.T;
+  sp.omT = b.omT;
+  Ball fe[2], dfe[2];
+  for (int side = 0; side < 2; ++side) {
+    const Ball& e = side == 0 ? lo : hi;
+    const StepProof se = refine_point(c, e, sp);
+    if (se.status != StepStatus::step) return;
+    fe[side] = c.cos_th * se.omT;
+    if (df_mono) dfe[side] = step_jet(c, e, se, 2).fp.coeff(0);
+  }
+  Ball t;
+  if (f_mono && intersect(union_of(fe[0], fe[1]), b.f, t)) b.f = t;
+  if (df_mono && intersect(union_of(dfe[0], dfe[1]), b.df, t)) b.df = t;
 }
 
 bool omega_negative_on(const Consts& c, const Ball& W, double a, double b) {

@@ -142,10 +142,21 @@ Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, int d
 struct StepBox {
   StepStatus status = StepStatus::undecided;
   Ball T, f, df, dT, t_freeze;
+  Ball omT;               ///< step: omega over (W, T) (proven < 0)
+  Ball d2f;               ///< step with derivs over a ball: f'' over W
+  bool has_d2f = false;
   std::string why;
 };
 /// `derivs`: also f' and T' (else only T and f are tight). `freeze_window`: as for prove_step.
 StepBox step_box(const Consts& c, const Ball& W, bool tight = true, bool derivs = true, bool freeze_window = true);
+
+/// A step b proven over a ball W that contains the real interval [lo, hi] (lo, hi exact points),
+/// with f' of one sign on W: f is monotone on [lo, hi], so f([lo, hi]) lies in the hull of the point
+/// steps' f at lo and hi (exact up to rounding; the mean-value form overestimates by about
+/// (max f' - min f') rad W); with f'' of one sign (b.has_d2f) likewise f'([lo, hi]). The point steps
+/// are Newton refinements inside b's T bracket. Afterwards b.f and b.df enclose f, f' over [lo, hi]
+/// (not over all of W); they are only ever narrowed.
+void tighten_by_ends(const Consts& c, const Ball& lo, const Ball& hi, StepBox& b);
 
 /// omega < 0 on [a, b] for every w of W (and every parameter in the balls of c), by time cells
 /// (mean-value omega enclosures) halved down to width 2^-24 where not negative.
