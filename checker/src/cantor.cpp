@@ -263,11 +263,48 @@ void check_cantor(const json& j, Report& r) {
     std::vector<std::string> whys(static_cast<size_t>(n));
     std::vector<char> good(static_cast<size_t>(n), 0);
     std::vector<int> evals(static_cast<size_t>(n), 0);
-    parallel_for(static_cast<size_t>(n), [&](std::size_t i) { good[i] = reprove_piece(c, ps[i], whys[i], &evals[i]); });
+    // runs of up to 64 consecutive stepping pieces share one march and their tile points' steps
+    // (step_tiling); a piece it leaves undecided, or whose stated F, D do not contain its enclosures,
+    // and every freezing piece, is proven alone (reprove_piece)
+    std::vector<std::pair<int, int>> runs;  // [first, last)
+    for (int i = 0; i < n;) {
+      int j = i + 1;
+      if (!ps[static_cast<size_t>(i)].freeze)
+        while (j < n && j - i < 64 && !ps[static_cast<size_t>(j)].freeze) ++j;
+      runs.push_back({i, j});
+      i = j;
+    }
+    std::vector<char> tiled(static_cast<size_t>(n), 0);
+    parallel_for(runs.size(), [&](std::size_t r) {
+      const auto [a, b] = runs[r];
+      if (!ps[static_cast<size_t>(a)].freeze && b - a > 1) {
+        std::vector<double> xs;
+        for (int i = a; i < b; ++i) xs.push_back(ps[static_cast<size_t>(i)].lo);
+        xs.push_back(ps[static_cast<size_t>(b - 1)].hi);
+        std::vector<StepBox> out;
+        step_tiling(c, xs, out);
+        for (int i = a; i < b; ++i) {
+          const Pc& p = ps[static_cast<size_t>(i)];
+          const StepBox& sb = out[static_cast<size_t>(i - a)];
+          if (sb.status != StepStatus::step) continue;
+          Interval F, D;
+          arf_set_d(F.lo(), p.Flo);
+          arf_set_d(F.hi(), p.Fhi);
+          arf_set_d(D.lo(), p.Dlo);
+          arf_set_d(D.hi(), p.Dhi);
+          if (F.contains(sb.f) && D.contains(sb.df)) good[static_cast<size_t>(i)] = tiled[static_cast<size_t>(i)] = 1;
+        }
+      }
+      for (int i = a; i < b; ++i)
+        if (!tiled[static_cast<size_t>(i)]) good[static_cast<size_t>(i)] = reprove_piece(c, ps[static_cast<size_t>(i)], whys[static_cast<size_t>(i)], &evals[static_cast<size_t>(i)]);
+    });
     if (debug_enabled()) {
       long tot = 0, split = 0, most = 0;
+      long shared = 0;
       for (int e : evals) tot += e, split += e > 1, most = std::max<long>(most, e);
-      std::fprintf(stderr, "  pieces: %ld step proofs for %d pieces (%ld split, at most %ld for one)\n", tot, n, split, most);
+      for (char t : tiled) shared += t;
+      std::fprintf(stderr, "  pieces: %ld by shared marches (%zu runs), %ld step proofs for the other %ld (%ld split, at most %ld for one)\n",
+                   shared, runs.size(), tot, n - shared, split, most);
     }
     for (int i = 0; i < n; ++i) {
       if (good[static_cast<size_t>(i)]) continue;

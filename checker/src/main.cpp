@@ -84,9 +84,10 @@ int self_test() {
   // (c) the step over a w ball (T bracketed from the ends of W, mean-value f) against the point
   // steps (interval Newton at a point w) at 9 points of the ball: a proven verdict of the ball must
   // be every point's, and the ball's T and f must contain every point's, also after f and f' are
-  // taken from the ends (tighten_by_ends). A ball straddling the freezing boundary (at the
-  // defaults near w = -0.3803) must stay undecided.
-  int boxes = 0, n_verdict[3] = {0, 0, 0}, straddles = 0;
+  // taken from the ends (tighten_by_ends), and so must those of its 8 pieces by one shared march
+  // (step_tiling). A ball straddling the freezing boundary (at the defaults near w = -0.3803)
+  // must stay undecided.
+  int boxes = 0, n_verdict[3] = {0, 0, 0}, straddles = 0, tiled = 0;
   for (const char* ph : {"-pi/2", "-1.37", "0.3"}) {
     pj["phi"] = ph;
     Consts c = make_consts(params_from_json(pj, true));
@@ -97,6 +98,26 @@ int self_test() {
         const StepBox b = step_box(c, W, true, true, true);
         StepBox be = b;  // f, f' over [lo, hi] from the ends where monotone
         tighten_by_ends(c, Ball::exact_d(lo), Ball::exact_d(hi), be);
+        // the same interval as 8 pieces of one shared march (step_tiling), against the point steps
+        // at the pieces' ends and midpoints
+        std::vector<double> xs;
+        for (int i = 0; i <= 8; ++i) xs.push_back(i == 8 ? hi : std::min(hi, std::max(lo, lo + (hi - lo) * i / 8)));
+        std::vector<StepBox> tiles;
+        step_tiling(c, xs, tiles);
+        for (int i = 0; i < 8; ++i) {
+          if (tiles[size_t(i)].status != StepStatus::step) continue;
+          ++tiled;
+          for (double w : {xs[size_t(i)], 0.5 * (xs[size_t(i)] + xs[size_t(i) + 1]), xs[size_t(i) + 1]}) {
+            const StepBox pt = step_box(c, Ball::exact_d(w), true, true);
+            const StepBox& tb = tiles[size_t(i)];
+            if (pt.status != StepStatus::step || !tb.T.contains(pt.T) || !tb.f.contains(pt.f) || !tb.df.contains(pt.df)) {
+              std::printf("self-test: phi=%s piece [%.17g, %.17g] of a shared march: T %s f %s f' %s do not contain the point step at "
+                          "w=%.17g (%s, T %s, f %s, f' %s)\n", ph, xs[size_t(i)], xs[size_t(i) + 1], tb.T.str(17).c_str(), tb.f.str(17).c_str(),
+                          tb.df.str(17).c_str(), w, to_string(pt.status).c_str(), pt.T.str(17).c_str(), pt.f.str(17).c_str(), pt.df.str(17).c_str());
+              ++bad;
+            }
+          }
+        }
         ++boxes;
         int n_step = 0, n_freeze = 0;
         for (int i = 0; i <= 8; ++i) {
@@ -128,8 +149,9 @@ int self_test() {
         }
       }
   }
-  std::printf("self-test: %s (closed-form flow: ODE residual in Arb, RK4 comparison; %d w balls against 9 point steps each: %d step, %d freeze, %d undecided, %d straddling; %d failure(s))\n",
-              bad ? "FAILED" : "passed", boxes, n_verdict[0], n_verdict[1], n_verdict[2], straddles, bad);
+  std::printf("self-test: %s (closed-form flow: ODE residual in Arb, RK4 comparison; %d w balls against 9 point steps each: %d step, %d freeze, %d undecided, %d straddling; %d pieces of shared marches against 3 "
+              "point steps each; %d failure(s))\n",
+              bad ? "FAILED" : "passed", boxes, n_verdict[0], n_verdict[1], n_verdict[2], straddles, tiled, bad);
   return bad ? 1 : 0;
 }
 

@@ -642,6 +642,97 @@ void tighten_by_ends(const Consts& c, const Ball& lo, const Ball& hi, StepBox& b
   if (df_mono && intersect(union_of(dfe[0], dfe[1]), b.df, t)) b.df = t;
 }
 
+bool step_tiling(const Consts& c, const std::vector<double>& x, std::vector<StepBox>& out) {
+  const size_t n = x.size() < 2 ? 0 : x.size() - 1;
+  out.assign(n, StepBox{});
+  if (n == 0 || c.model == Model::ip_nonlinear) return false;
+  for (size_t k = 0; k < n; ++k)
+    if (!(x[k] < x[k + 1])) return false;
+  const StepProof su = prove_step(c, cell_ball(x.front(), x.back()), 30.0, false);
+  if (su.status != StepStatus::step) return false;
+  // the tile points' steps: T, f = cos_th omega(T), f' (Newton inside the march's bracket)
+  struct Pt {
+    bool ok = false;
+    Ball T, f, df;
+  };
+  std::vector<Pt> pt(n + 1);
+  for (size_t k = 0; k <= n; ++k) {
+    const Ball e = Ball::exact_d(x[k]);
+    // interval Newton on theta(t; e) - theta_reset in the march's bracket, with omega over the
+    // bracket as the derivative (the march's enclosure first, then the point's over the current
+    // bracket: quadratic), until the bracket is 2^-80 (relative) or stops shrinking
+    StepProof se;
+    {
+      Ball T = su.T, d = su.omT;
+      bool ok = true;
+      for (int it = 0; it < 40; ++it) {
+        if (it >= 2) {
+          Ball dn = omega_cell(c, e, T), t;
+          if (dn.neg() && intersect(dn, su.omT, t)) d = t;
+        }
+        const Ball m = T.mid();
+        const Ball N = m - (flow_at(c, e, m).theta - c.theta_reset) / d;
+        Ball Tn;
+        if (!intersect(N, T, Tn)) {
+          ok = false;
+          break;
+        }
+        const bool stalled = !(Tn.rad_d() < 0.9 * T.rad_d());
+        T = Tn;
+        if (stalled || T.rad_d() < 0x1p-80 * std::fabs(T.mid_d())) break;
+      }
+      if (!ok) continue;
+      Ball om = omega_cell(c, e, T), t;
+      if (intersect(om, su.omT, t)) om = t;
+      if (!om.neg()) continue;
+      se.status = StepStatus::step;
+      se.T = T;
+      se.omT = om;
+    }
+    pt[k].ok = true;
+    pt[k].T = se.T;
+    pt[k].f = c.cos_th * se.omT;
+    pt[k].df = step_jet(c, e, se, 2).fp.coeff(0);
+  }
+  for (size_t k = 0; k < n; ++k) {
+    StepBox& b = out[k];
+    if (!pt[k].ok || !pt[k + 1].ok) {
+      b.why = "no point step at a tile point";
+      continue;
+    }
+    const Ball W = cell_ball(x[k], x[k + 1]);
+    StepProof sp;
+    sp.status = StepStatus::step;
+    sp.T = union_of(pt[k].T, pt[k + 1].T);  // T increases in w
+    Ball om = omega_cell(c, W, sp.T), t;
+    if (intersect(om, su.omT, t)) om = t;
+    if (!om.neg()) {
+      b.why = "omega(T) over the piece not proven < 0";
+      continue;
+    }
+    sp.omT = om;
+    const Jet J = step_jet(c, W, sp, 3);
+    const Ball d2f = Ball(2) * J.f.coeff(2);
+    const Ball& df = J.fp.coeff(0);
+    if (!(df.pos() || df.neg()) || !(d2f.pos() || d2f.neg())) {
+      b.why = "f' or f'' not of one sign on the piece";
+      continue;
+    }
+    b.status = StepStatus::step;
+    b.T = sp.T;
+    b.omT = om;
+    b.f = union_of(pt[k].f, pt[k + 1].f);
+    if (intersect(b.f, J.f.coeff(0), t)) b.f = t;
+    b.df = union_of(pt[k].df, pt[k + 1].df);
+    if (intersect(b.df, df, t)) b.df = t;
+    b.dT = J.T.coeff(1);
+    b.d2f = d2f;
+    b.has_d2f = true;
+    b.why = su.why;
+  }
+  return true;
+}
+
 bool omega_negative_on(const Consts& c, const Ball& W, double a, double b) {
   if (c.model == Model::ip_nonlinear) return false;  // closed form only: nothing is claimed
   double t = a, h = std::min(1.0 / 64, b - a);

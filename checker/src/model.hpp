@@ -158,6 +158,17 @@ StepBox step_box(const Consts& c, const Ball& W, bool tight = true, bool derivs 
 /// (not over all of W); they are only ever narrowed.
 void tighten_by_ends(const Consts& c, const Ball& lo, const Ball& hi, StepBox& b);
 
+/// Steps over the consecutive pieces [x_0, x_1], ..., [x_{n-1}, x_n] of a tiling (exact doubles,
+/// increasing) with one march: the step proven over the whole [x_0, x_n] (every w steps, its
+/// crossing unique in one bracket with omega < 0) holds for every piece; each tile point gets its
+/// point step by Newton in that bracket (shared by the two pieces it ends). T(w) increases in w
+/// (theta increases in w), so a piece's T lies in the hull of its ends' T; with f' of one sign on
+/// the piece f lies in the hull of its ends' f, with f'' of one sign f' in the hull of their f'.
+/// out[k] is the step of piece k with T, f, f' over [x_k, x_{k+1}], or `undecided` where the march,
+/// a point step, omega < 0 over the piece, or a sign could not be proven (the caller proves that
+/// piece alone). Returns false if the march over [x_0, x_n] failed (every piece undecided).
+bool step_tiling(const Consts& c, const std::vector<double>& x, std::vector<StepBox>& out);
+
 /// omega < 0 on [a, b] for every w of W (and every parameter in the balls of c), by time cells
 /// (mean-value omega enclosures) halved down to width 2^-24 where not negative.
 bool omega_negative_on(const Consts& c, const Ball& W, double a, double b);
