@@ -174,6 +174,12 @@ StepResult TabulatedStepper::step(double w, const StepForcing& q) {
     if (i >= static_cast<int>(basis_.size())) grow_basis(i);
     return f.cell(i);
   };
+  // a speed whose omega provably stays < 0: one crossing, found without the walk
+  {
+    StepResult r;
+    auto grow = [&](double t) { grow_basis(std::min(n_cells_, static_cast<int>(t / opt_.h + 0.5) + 1)); };
+    if (detail::monotone_crossing(f, opt_.t_max, opt_.max_newton, grow, r)) return r;
+  }
   // Skip blocks of 16, then 4 cells that are provably quiet for the walk (same decisions, same
   // result as visiting every cell; BasisFlow::quiet_block). Once a block of 4 is not quiet the
   // walk is near an event: the remaining cells are visited one by one.

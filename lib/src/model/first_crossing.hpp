@@ -200,7 +200,12 @@ struct BasisFlow {
     double shd, chd, s1d, c1d, s2d, c2d;
     small_sinhcosh(c.k * d, shd, chd);
     small_sincos(c.W1 * d, s1d, c1d);
-    small_sincos(c.W2 * d, s2d, c2d);
+    if (c.W2 == c.W1) {  // f1 = f2 (the paper's default): the same offsets
+      s2d = s1d;
+      c2d = c1d;
+    } else {
+      small_sincos(c.W2 * d, s2d, c2d);
+    }
     double e = q.e * (chd + shd), ei = q.ei * (chd - shd);
     sh = 0.5 * (e - ei);
     ch = 0.5 * (e + ei);
@@ -266,6 +271,87 @@ double polish_root(F&& g_dg, double lo, double hi, double glo, double ghi, int m
   return 0.5 * (lo + hi);
 }
 
+/// A step's result from its crossing time T and the flow p (with sinh, cosh of k x) at the last
+/// evaluation x = T - dx: f, T', f' by the implicit-function formulas of ip_map_jet, first order
+/// in dx (|dx| <= a few ulps), or with `second` second order in dx for omega, sinh, cosh and
+/// first order for alpha (|dx| up to about 1e-6 x; the neglected terms are O(dx^3), O(dx^2)).
+inline void set_crossing(StepResult& r, const IPConstants<double>& c, const FlowPoint& p, double sh, double ch, double T,
+                         double dx, bool second = false) {
+  const double k = c.k;
+  double omT = p.omega + p.alpha * dx, shT = sh + k * ch * dx, chT = ch + k * sh * dx, alT = p.alpha;
+  if (second) {
+    const double h2 = 0.5 * dx * dx;
+    omT += p.jerk * h2;
+    shT += c.k2 * sh * h2;
+    chT += c.k2 * ch * h2;
+    alT += p.jerk * dx;
+  }
+  r.status = StepStatus::step;
+  r.T = T;
+  r.w_next = omT * c.cos_th;
+  r.dT_dw = -shT / (k * omT);
+  r.df_dw = c.cos_th * (chT + alT * r.dT_dw);
+}
+
+/// The fast path of the tabulated step, for speeds whose omega stays negative for all t >= 0 by
+/// a closed-form bound: omega(t) = h(t) + p'(t) with h(t) = k (P e^{kt} - Q e^{-kt}),
+/// P = (a + b)/2 < 0, Q = (a - b)/2, and |p'| <= |a1| W1 + |b2| W2. h' = k^2 (P e^{kt} + Q e^{-kt})
+/// vanishes only at e^{2kt*} = -Q/P: for -Q/P > 1 (t* > 0) the maximum of h over t >= 0 is
+/// h(t*) = -2k sqrt(-P Q), else h decreases and its maximum is h(0) = k (P - Q). When that maximum
+/// plus the bound on |p'| is below -1e-12 (the margin of BasisFlow::quiet_block) theta decreases
+/// strictly from theta(0) = -theta_reset > theta_reset to -infinity: no freeze and exactly one
+/// crossing, the decisions first_crossing would take. The crossing is then found by bracketed
+/// Halley iteration on the closed form from a guess that depends only on this step's inputs (the
+/// root of P E + Q / E = theta_reset - p(0) in E = e^{kT}), so the result is a pure function of
+/// (w, forcing), like the walk's. Returns false (nothing set) where the bound does not hold or the
+/// iteration leaves [0, t_max]: the caller walks the cells. grow(t) makes f's table reach t.
+template <class Grow>
+bool monotone_crossing(const BasisFlow& f, double t_max, int max_it, Grow&& grow, StepResult& r) {
+  const IPConstants<double>& c = f.c;
+  const double k = c.k, th_r = c.theta_reset;
+  if (!(f.P < 0)) return false;
+  const double ratio = -f.Q / f.P;
+  const double h_max = ratio > 1 ? -2 * k * std::sqrt(-f.P * f.Q) : k * (f.P - f.Q);
+  const double om_ub = h_max + std::fabs(f.a1W1) + std::fabs(f.b2W2);
+  if (!(om_ub < -1e-12)) return false;
+  // guess: P E^2 - R E + Q = 0 with R = theta_reset - p(0), the root E > 1 of the growing mode
+  const double R = th_r - (f.pconst - f.a1 * f.sphi);
+  const double disc = R * R - 4 * f.P * f.Q;
+  double x = 0.5;
+  if (disc >= 0) {
+    const double E = (R - std::sqrt(disc)) / (2 * f.P);
+    if (E > 1 && std::isfinite(E)) x = std::log(E) / k;
+  }
+  if (!(x > 0 && x < t_max)) x = 0.5 * std::min(t_max, 1.0);
+  double lo = 0, hi = t_max, sh = 0, ch = 0;
+  for (int it = 0; it < max_it; ++it) {
+    grow(x);
+    const FlowPoint p = f.at(x, sh, ch);
+    ++r.evaluations;
+    const double g = p.theta - th_r;
+    if (!std::isfinite(g) || !(p.omega < 0)) return false;
+    if (g == 0) {
+      set_crossing(r, c, p, sh, ch, x, 0.0);
+      return true;
+    }
+    if (g > 0) lo = x; else hi = x;
+    const double st = g / p.omega;  // the Newton step (omega < 0)
+    const double den = 1 - 0.5 * st * p.alpha / p.omega;  // Halley: x - st / (1 - g g'' / (2 g'^2))
+    const double step = (den > 0.5 && den < 2) ? st / den : st;
+    if (std::fabs(st) <= 1e-6 * std::fabs(x)) {
+      // x is within about |st| of the root: the Halley step's error is O(st^3), below 1e-17 x
+      // (|theta'''/theta'| is about k^2); the jet from x to second order
+      if (!(x - step < t_max)) return false;
+      set_crossing(r, c, p, sh, ch, x - step, -step, true);
+      return true;
+    }
+    double xn = x - step;
+    if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
+    x = xn;
+  }
+  return false;
+}
+
 /// One step of the map from omega(0) = w (already in f, via f.set_velocity(w); w checked by the
 /// caller). cell(i) returns the flow at t_i = i h; it is called once for each i = 0, 1, 2, ...
 /// in increasing order (so a source may use recurrences). n_cells = ceil(t_max / h).
@@ -279,7 +365,6 @@ StepResult first_crossing(const Flow& f, Cells&& cell, const StepOptions& opt, i
   StepResult r;
   const IPConstants<double>& c = f.c;
   const double th_r = c.theta_reset;
-  const double k = c.k;
   auto omega_fn = [&](double t, double& g, double& dg) {
     FlowPoint p = f.at(t);
     g = p.omega;
@@ -406,14 +491,7 @@ StepResult first_crossing(const Flow& f, Cells&& cell, const StepOptions& opt, i
           p = f.at(T, sh, ch);
           dx = 0;
         }
-        // f, T', f' by the implicit-function formulas of ip_map_jet, from the last evaluation
-        // at x = T - dx (|dx| <= a few ulps): first order in dx
-        double omT = p.omega + p.alpha * dx, shT = sh + k * ch * dx, chT = ch + k * sh * dx;
-        r.status = StepStatus::step;
-        r.T = T;
-        r.w_next = omT * c.cos_th;
-        r.dT_dw = -shT / (k * omT);
-        r.df_dw = c.cos_th * (chT + p.alpha * r.dT_dw);
+        set_crossing(r, c, p, sh, ch, T, dx);
         return r;
       }
       if (freezes) {
