@@ -270,6 +270,57 @@ TEST(Dynamics, TabulatedStepperWithPerStepForcingAgreesWithReferenceStep) {
               max_dT, max_dw);
 }
 
+// The per-step-forcing step near the freezing boundary, where its closed-form test for
+// "omega < 0 for all t" (which skips the cell walk) is closest to failing: for random forcings,
+// the boundary w_c of fog::step is bisected to 1e-9, and at w_c + d for d = +-1e-7 ... +-0.3 the
+// two steps must agree in status (a freeze the test missed would be a step here) and in T.
+TEST(Dynamics, TabulatedStepperWithPerStepForcingNearTheFreezingBoundary) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> U(0, 1);
+  int checked = 0, steps = 0, freezes = 0;
+  for (int bi = 0; bi < 12; ++bi) {
+    IPParams base;
+    set_param(base, Param::f1, 0.6 + 1.0 * U(rng));
+    set_param(base, Param::f2, bi % 2 ? base.f1.approx() : 0.6 + 1.0 * U(rng));  // f1 = f2 in half of them
+    TabulatedStepper st(ip_constants<double>(base));
+    for (int j = 0; j < 4; ++j) {
+      IPParams p = base;
+      set_param(p, Param::phi, -6.3 * U(rng));
+      set_param(p, Param::tau_l, 8 * U(rng));
+      set_param(p, Param::tau_r, 20 + 40 * U(rng));
+      auto c = ip_constants<double>(p);
+      double lo = -3, hi = -1e-3;  // lo steps, hi freezes (checked), bisect
+      if (step(c, lo).status != StepStatus::step || step(c, hi).status != StepStatus::freeze) continue;
+      for (int it = 0; it < 40 && hi - lo > 1e-9; ++it) {
+        double m = 0.5 * (lo + hi);
+        (step(c, m).status == StepStatus::step ? lo : hi) = m;
+      }
+      for (double d : {1e-7, 1e-5, 1e-3, 1e-2, 0.1, 0.3})
+        for (double sgn : {-1.0, 1.0}) {
+          double w = 0.5 * (lo + hi) + sgn * d;
+          if (!(w < 0)) continue;
+          StepResult a = st.step(w, StepForcing{c.phi, c.A, c.B}), b = step(c, w);
+          ++checked;
+          ASSERT_EQ(a.status, b.status) << "w = " << w << " (boundary " << lo << ") base " << bi << " forcing " << j;
+          if (a.status == StepStatus::step) {
+            ++steps;
+            // fog::step's a cosh(kt) + b sinh(kt) loses about e^{kT} eps to cancellation (the lingering
+            // steps next to the boundary take T ~ 3 s: e^{kT} ~ 1e5); the per-step-forcing flow
+            // P e^{kt} + Q e^{-kt} does not
+            const double tol = 1e-12 * std::max(1.0, 1e-4 * std::exp(c.k * b.T));
+            EXPECT_NEAR(a.T, b.T, tol * (1 + b.T)) << "w = " << w;
+            EXPECT_NEAR(a.w_next, b.w_next, tol * (1 + std::fabs(b.w_next))) << "w = " << w << ", T = " << b.T;
+          } else {
+            freezes += a.status == StepStatus::freeze;
+          }
+        }
+    }
+  }
+  EXPECT_GT(steps, 50);
+  EXPECT_GT(freezes, 50);
+  std::printf("near the freezing boundary: %d speeds, %d steps, %d freezes agree\n", checked, steps, freezes);
+}
+
 // A stepper given its own phi, A, B as the forcing reproduces its plain step(w).
 TEST(Dynamics, TabulatedStepperForcingOfItsOwnParametersIsThePlainStep) {
   IPParams p;
