@@ -177,7 +177,7 @@ StepResult TabulatedStepper::step(double w, const StepForcing& q) {
   // a speed whose omega provably stays < 0: one crossing, found without the walk
   {
     StepResult r;
-    auto grow = [&](double t) { grow_basis(std::min(n_cells_, static_cast<int>(t / opt_.h + 0.5) + 1)); };
+    auto grow = [&](double t) { grow_basis(std::min(n_cells_, static_cast<int>(t * f.inv_h + 0.5) + 1)); };
     if (detail::monotone_crossing(f, opt_.t_max, opt_.max_newton, grow, r)) return r;
   }
   // Skip blocks of 16, then 4 cells that are provably quiet for the walk (same decisions, same

@@ -271,6 +271,19 @@ double polish_root(F&& g_dg, double lo, double hi, double glo, double ghi, int m
   return 0.5 * (lo + hi);
 }
 
+/// log(x) for x > 0, absolute error below 3e-8 (an initial guess only): x = m 2^e with m in
+/// [1/sqrt 2, sqrt 2), log m = 2 atanh(s), s = (m - 1)/(m + 1), |s| < 0.172, to s^7.
+inline double fast_log(double x) {
+  int e;
+  double m = std::frexp(x, &e);  // m in [0.5, 1)
+  if (m < 0.7071067811865476) {
+    m *= 2;
+    --e;
+  }
+  const double s = (m - 1) / (m + 1), s2 = s * s;
+  return e * 0.6931471805599453 + 2 * s * (1 + s2 * (1.0 / 3 + s2 * (1.0 / 5 + s2 * (1.0 / 7))));
+}
+
 /// A step's result from its crossing time T and the flow p (with sinh, cosh of k x) at the last
 /// evaluation x = T - dx: f, T', f' by the implicit-function formulas of ip_map_jet, first order
 /// in dx (|dx| <= a few ulps), or with `second` second order in dx for omega, sinh, cosh and
@@ -310,17 +323,17 @@ bool monotone_crossing(const BasisFlow& f, double t_max, int max_it, Grow&& grow
   const IPConstants<double>& c = f.c;
   const double k = c.k, th_r = c.theta_reset;
   if (!(f.P < 0)) return false;
-  const double ratio = -f.Q / f.P;
-  const double h_max = ratio > 1 ? -2 * k * std::sqrt(-f.P * f.Q) : k * (f.P - f.Q);
+  const double h_max = f.Q > -f.P ? -2 * k * std::sqrt(-f.P * f.Q) : k * (f.P - f.Q);  // -Q/P > 1, P < 0
   const double om_ub = h_max + std::fabs(f.a1W1) + std::fabs(f.b2W2);
   if (!(om_ub < -1e-12)) return false;
   // guess: P E^2 - R E + Q = 0 with R = theta_reset - p(0), the root E > 1 of the growing mode
+  // (a guess only: log by fast_log, absolute error below 3e-8)
   const double R = th_r - (f.pconst - f.a1 * f.sphi);
   const double disc = R * R - 4 * f.P * f.Q;
   double x = 0.5;
   if (disc >= 0) {
     const double E = (R - std::sqrt(disc)) / (2 * f.P);
-    if (E > 1 && std::isfinite(E)) x = std::log(E) / k;
+    if (E > 1 && E < 1e300) x = fast_log(E) / k;
   }
   if (!(x > 0 && x < t_max)) x = 0.5 * std::min(t_max, 1.0);
   double lo = 0, hi = t_max, sh = 0, ch = 0;
@@ -328,19 +341,20 @@ bool monotone_crossing(const BasisFlow& f, double t_max, int max_it, Grow&& grow
     grow(x);
     const FlowPoint p = f.at(x, sh, ch);
     ++r.evaluations;
-    const double g = p.theta - th_r;
-    if (!std::isfinite(g) || !(p.omega < 0)) return false;
+    const double g = p.theta - th_r, om = p.omega;
+    if (!std::isfinite(g) || !(om < 0)) return false;
     if (g == 0) {
       set_crossing(r, c, p, sh, ch, x, 0.0);
       return true;
     }
     if (g > 0) lo = x; else hi = x;
-    const double st = g / p.omega;  // the Newton step (omega < 0)
-    const double den = 1 - 0.5 * st * p.alpha / p.omega;  // Halley: x - st / (1 - g g'' / (2 g'^2))
-    const double step = (den > 0.5 && den < 2) ? st / den : st;
-    if (std::fabs(st) <= 1e-6 * std::fabs(x)) {
-      // x is within about |st| of the root: the Halley step's error is O(st^3), below 1e-17 x
-      // (|theta'''/theta'| is about k^2); the jet from x to second order
+    // Halley, x - 2 g g' / (2 g'^2 - g g''), where its denominator is within a factor 2 of 2 g'^2
+    // (else Newton, x - g / g'): one division
+    const double om2 = om * om, D = 2 * om2 - g * p.alpha;
+    const double step = (D > om2 && D < 4 * om2) ? 2 * g * om / D : g / om;
+    if (std::fabs(g) <= 1e-6 * std::fabs(x * om)) {
+      // x is within about |g / g'| <= 1e-6 x of the root: the Halley step's error is O((g/g')^3),
+      // below 1e-17 x (|theta'''/theta'| is about k^2); the jet from x to second order
       if (!(x - step < t_max)) return false;
       set_crossing(r, c, p, sh, ch, x - step, -step, true);
       return true;
