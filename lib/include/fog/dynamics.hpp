@@ -80,6 +80,7 @@ class TabulatedStepper {
   std::vector<Row> rows_;
   std::vector<detail::BasisRow> basis_;
   double last_phi_ = 0, sin_phi_ = 0, cos_phi_ = 1;
+  double base_sin_phi_ = 0, base_cos_phi_ = 1;  ///< sin, cos of c_.phi
 };
 
 /// Which implementation of the step map the dynamics routines use.

@@ -108,6 +108,8 @@ TabulatedStepper::TabulatedStepper(const IPConstants<double>& c, const StepOptio
   dp0_ = f.dp0;
   n_cells_ = static_cast<int>(std::ceil(opt_.t_max / opt_.h));
   rows_.reserve(64);
+  base_sin_phi_ = std::sin(c_.phi);
+  base_cos_phi_ = std::cos(c_.phi);
 }
 
 const TabulatedStepper::Row& TabulatedStepper::row(int i) {
@@ -164,8 +166,18 @@ StepResult TabulatedStepper::step(double w, const StepForcing& q) {
   if (!std::isfinite(q.B)) throw ParamError("tau_r", "finite", fmt_double(q.B));
   if (basis_.empty() || q.phi != last_phi_) {
     last_phi_ = q.phi;
-    sin_phi_ = std::sin(q.phi);
-    cos_phi_ = std::cos(q.phi);
+    // a phase jittered around the base phase (|d| <= 0.5): sin, cos by the addition theorems and
+    // small_sincos(d) (to an ulp or two, no libm call), else by libm
+    const double d = q.phi - c_.phi;
+    if (std::fabs(d) <= 0.5) {
+      double sd, cd;
+      detail::small_sincos(d, sd, cd);
+      sin_phi_ = base_sin_phi_ * cd + base_cos_phi_ * sd;
+      cos_phi_ = base_cos_phi_ * cd - base_sin_phi_ * sd;
+    } else {
+      sin_phi_ = std::sin(q.phi);
+      cos_phi_ = std::cos(q.phi);
+    }
   }
   grow_basis(0);
   detail::BasisFlow f(c_, basis_, opt_.h, sin_phi_, cos_phi_, q.A, q.B);
