@@ -222,6 +222,15 @@ TEST(Dynamics, TabulatedStepperAgreesWithReferenceStep) {
   EXPECT_GT(freezes, n / 10);
 }
 
+/// p with a random forcing: phi in (-6.3, 0], tau_l in [0, 8), tau_r in [20, 60) (drawn in this order).
+IPParams with_random_forcing(IPParams p, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> U(0, 1);
+  set_param(p, Param::phi, -6.3 * U(rng));
+  set_param(p, Param::tau_l, 8 * U(rng));
+  set_param(p, Param::tau_r, 20 + 40 * U(rng));
+  return p;
+}
+
 // The per-step-forcing step (table of t-only basis functions, addition theorems inside a cell)
 // against fog::step at the same (phi, tau_l, tau_r) built as ordinary parameters: one stepper
 // per base parameter set, reused over many steps whose forcing differs from the base (so the
@@ -238,16 +247,10 @@ TEST(Dynamics, TabulatedStepperWithPerStepForcingAgreesWithReferenceStep) {
     set_param(base, Param::f1, 0.6 + 1.0 * U(rng));
     set_param(base, Param::f2, 0.6 + 1.0 * U(rng));
     set_param(base, Param::l, 0.5 + 0.3 * U(rng));
-    set_param(base, Param::phi, -6.3 * U(rng));
-    set_param(base, Param::tau_l, 8 * U(rng));
-    set_param(base, Param::tau_r, 20 + 40 * U(rng));
+    base = with_random_forcing(base, rng);
     TabulatedStepper st(ip_constants<double>(base));
     for (int j = 0; j < 100; ++j) {
-      IPParams p = base;
-      set_param(p, Param::phi, -6.3 * U(rng));
-      set_param(p, Param::tau_l, 8 * U(rng));
-      set_param(p, Param::tau_r, 20 + 40 * U(rng));
-      auto c = ip_constants<double>(p);
+      auto c = ip_constants<double>(with_random_forcing(base, rng));
       double w = -0.05 - 1.5 * U(rng);
       StepResult a = st.step(w, StepForcing{c.phi, c.A, c.B}), b = step(c, w);
       ASSERT_EQ(a.status, b.status) << "w = " << w << " base " << bi << " step " << j;
@@ -284,11 +287,7 @@ TEST(Dynamics, TabulatedStepperWithPerStepForcingNearTheFreezingBoundary) {
     set_param(base, Param::f2, bi % 2 ? base.f1.approx() : 0.6 + 1.0 * U(rng));  // f1 = f2 in half of them
     TabulatedStepper st(ip_constants<double>(base));
     for (int j = 0; j < 4; ++j) {
-      IPParams p = base;
-      set_param(p, Param::phi, -6.3 * U(rng));
-      set_param(p, Param::tau_l, 8 * U(rng));
-      set_param(p, Param::tau_r, 20 + 40 * U(rng));
-      auto c = ip_constants<double>(p);
+      auto c = ip_constants<double>(with_random_forcing(base, rng));
       double lo = -3, hi = -1e-3;  // lo steps, hi freezes (checked), bisect
       if (step(c, lo).status != StepStatus::step || step(c, hi).status != StepStatus::freeze) continue;
       for (int it = 0; it < 40 && hi - lo > 1e-9; ++it) {
