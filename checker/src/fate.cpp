@@ -38,7 +38,7 @@ StepBox step_over_box(const Params& q, const Consts& cb, const Ball& W) {
 }
 
 bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>& seeds, bool freeze_ok, int n0, int& steps,
-                 std::string& why, bool curve, bool halve_all) {
+                 std::string& why, bool curve, bool halve_all, bool tile_gaps) {
   const Consts c = make_consts(q);
   std::map<double, std::pair<double, int>> S;  // proven pieces of the window (disjoint up to shared ends)
   // depth of the cover of [L, H] by the seeds and S, or -1 if not covered. `in`: the point reach
@@ -167,6 +167,7 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
       at = std::max(at, g.second);
     }
     if (at < whi) gaps.push_back({at, whi});
+    if (!tile_gaps) gaps = {{wlo, whi}};
   }
   double uncovered = 0;
   for (auto& g : gaps) uncovered += g.second - g.first;
@@ -285,16 +286,27 @@ bool fate_within(const Params& q, double wlo, double whi, const std::vector<Seg>
                  std::string& why, bool curve) {
   int steps = 0;
   // With the crossing curve, halving only the blocking pieces is cheapest; halving every open piece
-  // gives finer tilings and so lower counts; finer start tilings lower them further.
-  std::vector<std::pair<int, bool>> tries{{64, true}, {256, true}, {1024, true}};
-  if (curve) tries.insert(tries.begin(), {64, false});
-  for (auto [n0, all] : tries) {
-    if (!window_fate(q, wlo, whi, seeds, freeze_ok, n0, steps, why, curve, all)) return false;
-    if (debug_enabled()) std::fprintf(stderr, "  fate_within: start tiling %d%s: %d steps (stated %d)\n", n0, all ? "" : " (blocking)", steps, max_steps);
+  // gives finer tilings and so usually lower counts; finer start tilings lower them further. Each
+  // start tiling over the seeds' gaps first (finer where the fates are decided), then over the
+  // whole window (the two counts differ either way).
+  struct Try {
+    int n0;
+    bool all, gaps;
+  };
+  std::vector<Try> tries{{64, true, true}, {64, true, false}, {256, true, true}, {256, true, false}, {1024, true, true}, {1024, true, false}};
+  if (curve) tries.insert(tries.begin(), {{64, false, true}, {64, false, false}});
+  int best = -1;
+  for (const Try& t : tries) {
+    if (!window_fate(q, wlo, whi, seeds, freeze_ok, t.n0, steps, why, curve, t.all, t.gaps)) return false;
+    if (debug_enabled())
+      std::fprintf(stderr, "  fate_within: start tiling %d%s%s: %d steps (stated %d)\n", t.n0, t.all ? "" : " (blocking)",
+                   t.gaps ? " over the gaps" : " over the window", steps, max_steps);
     if (steps <= max_steps) return true;
+    best = best < 0 ? steps : std::min(best, steps);
   }
+  steps = best;
   why = "the checker needs " + std::to_string(steps) + " steps, more than the stated " + std::to_string(max_steps) +
-        " (start tilings of 64, 256 and 1024 pieces)";
+        " (start tilings of 64, 256 and 1024 pieces, over the seeds' gaps and over the whole window)";
   return false;
 }
 

@@ -41,13 +41,16 @@ StepBox step_over_box(const Params& q, const Consts& cb, const Ball& W);
 /// induction on the order pieces join S, every point of the window has the fate within `steps`
 /// (returned) steps. A stepping piece mapped into itself refutes the fate (Brouwer: a fixed point
 /// there walks forever); `why` says so, or what could not be proven.
+/// `gaps`: the n0 start pieces tile only the part of the window the seeds leave uncovered (else
+/// the whole window, seeded pieces included).
 bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>& seeds, bool freeze_ok, int n0, int& steps,
-                 std::string& why, bool curve = false, bool halve_all = true);
+                 std::string& why, bool curve = false, bool halve_all = true, bool gaps = true);
 
-/// window_fate with a stated bound on the steps: a tiling's count is an upper bound that a finer
-/// start tiling lowers (a piece inherits 1 + the largest count of the pieces its image meets), so
-/// where the count exceeds the stated bound the window is tiled again from finer start tilings (64,
-/// 256, 1024 pieces, halving every open piece; with `curve` first 64 halving only the blocking
+/// window_fate with a stated bound on the steps: a tiling's count is an upper bound that depends
+/// on the tiling (a piece inherits 1 + the largest count of the pieces its image meets; a finer
+/// start tiling usually lowers it, not always), so where the count exceeds the stated bound the
+/// window is tiled again (64, 256, 1024 start pieces, halving every open piece, each first over the
+/// seeds' gaps and then over the whole window; with `curve` first 64 halving only the blocking
 /// ones) before the bound is called not confirmed.
 bool fate_within(const Params& q, double wlo, double whi, const std::vector<Seg>& seeds, bool freeze_ok, int max_steps,
                  std::string& why, bool curve = false);

@@ -87,15 +87,21 @@ int self_test() {
   // taken from the ends (tighten_by_ends), and so must those of its 8 pieces by one shared march
   // (step_tiling). A ball straddling the freezing boundary (at the defaults near w = -0.3803)
   // must stay undecided.
-  int boxes = 0, n_verdict[3] = {0, 0, 0}, straddles = 0, tiled = 0;
+  int boxes = 0, n_verdict[3] = {0, 0, 0}, straddles = 0, tiled = 0, n_fate_freeze = 0, n_lemma = 0;
   for (const char* ph : {"-pi/2", "-1.37", "0.3"}) {
     pj["phi"] = ph;
     Consts c = make_consts(params_from_json(pj, true));
-    for (double w0 : {-0.3803, -0.42, -0.8, -1.5, -2.5})
-      for (double half : {0.1, 1e-3, 1e-7}) {
-        const double lo = w0 - half, hi = w0 + half;
+    // balls (w0 - half, w0 + half), and two just above the defaults' freezing boundary whose lower
+    // end freezes late (the monotone-freeze lemma's case)
+    std::vector<std::pair<double, double>> balls{{-0.38029, -0.36}, {-0.3802, -0.33}};
+    for (double w0 : {-0.2, -0.3803, -0.42, -0.8, -1.5, -2.5})
+      for (double half : {0.1, 1e-3, 1e-7}) balls.push_back({w0 - half, w0 + half});
+    for (auto [lo, hi] : balls) {
         const Ball W = cell_ball(lo, hi);
         const StepBox b = step_box(c, W, true, true, true);
+        const StepBox bfate = step_box(c, W, true, false, false);
+        n_fate_freeze += bfate.status == StepStatus::freeze;
+        n_lemma += bfate.why.find("monotone-freeze lemma") != std::string::npos;
         StepBox be = b;  // f, f' over [lo, hi] from the ends where monotone
         tighten_by_ends(c, Ball::exact_d(lo), Ball::exact_d(hi), be);
         // the same interval as 8 pieces of one shared march (step_tiling), against the point steps
@@ -140,6 +146,12 @@ int self_test() {
             std::printf("self-test: phi=%s w ball %s freezes but the point w=%.17g is %s\n", ph, W.str(17).c_str(), w, to_string(pt.status).c_str());
             ++bad;
           }
+          // the fate-only proof (no freeze window: the monotone-freeze lemma from the ball's lower end)
+          if (bfate.status != StepStatus::undecided && pt.status != bfate.status) {
+            std::printf("self-test: phi=%s w ball %s is %s (fate only) but the point w=%.17g is %s\n", ph, W.str(17).c_str(),
+                        to_string(bfate.status).c_str(), w, to_string(pt.status).c_str());
+            ++bad;
+          }
         }
         n_verdict[b.status == StepStatus::step ? 0 : b.status == StepStatus::freeze ? 1 : 2]++;
         straddles += n_step > 0 && n_freeze > 0;
@@ -149,9 +161,9 @@ int self_test() {
         }
       }
   }
-  std::printf("self-test: %s (closed-form flow: ODE residual in Arb, RK4 comparison; %d w balls against 9 point steps each: %d step, %d freeze, %d undecided, %d straddling; %d pieces of shared marches against 3 "
+  std::printf("self-test: %s (closed-form flow: ODE residual in Arb, RK4 comparison; %d w balls against 9 point steps each: %d step, %d freeze (%d fate only, %d of them by the monotone-freeze lemma from the lower end), %d undecided, %d straddling; %d pieces of shared marches against 3 "
               "point steps each; %d failure(s))\n",
-              bad ? "FAILED" : "passed", boxes, n_verdict[0], n_verdict[1], n_verdict[2], straddles, tiled, bad);
+              bad ? "FAILED" : "passed", boxes, n_verdict[0], n_verdict[1], n_fate_freeze, n_lemma, n_verdict[2], straddles, tiled, bad);
   return bad ? 1 : 0;
 }
 

@@ -500,12 +500,30 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max, bool freeze_w
       }
       // No probe proves a freeze of every w, and at the cell's midpoint no w has crossed yet while
       // omega over W (exact in w up to rounding: its w coefficient is cosh(kt) > 0) takes both
-      // signs: some w of W freeze there, so no march proves a step for all of W; a finer cell only
-      // creeps up to that point. Undecided now (the caller splits W) instead of halving to h_min.
-      if (W.rad_d() > 0 && fm.omega.has_zero() && (fm.theta - c.theta_reset).pos()) {
-        r.why = "the w ball straddles the freezing boundary: omega over it takes both signs at t = " + std::to_string(tm) +
-                ", before any w crosses";
-        return r;
+      // signs: some w of W freeze there, so no march proves a step for all of W (a finer cell
+      // only creeps up to that point). The fastest speed W.lo decides: if it steps, W straddles
+      // the freezing boundary (undecided now; the caller splits W, instead of halving the cell
+      // down to h_min); if it freezes, every w of W freezes by the monotone-freeze lemma
+      // (theta and omega increase in w: omega(t*; w) > 0 at W.lo's first zero t*, with theta above
+      // theta_reset up to t*, so omega(.; w) has its first zero in (0, t*)). Where the caller wants
+      // a tight freeze window, or W.lo is undecided, the march goes on.
+      if (W.rad_d() > 0 && W.neg() && fm.omega.has_zero() && (fm.theta - c.theta_reset).pos()) {
+        arf_t x;
+        arf_init(x);
+        arb_get_lbound_arf(x, W.get(), prec());
+        const StepProof lo = prove_step(c, Ball::exact(x), t_max, false);
+        arf_clear(x);
+        if (lo.status == StepStatus::step) {
+          r.why = "the w ball straddles the freezing boundary: omega over it takes both signs at t = " + std::to_string(tm) +
+                  " before any w crosses, and its lower end steps";
+          return r;
+        }
+        if (lo.status == StepStatus::freeze && !freeze_window) {
+          r.status = StepStatus::freeze;
+          r.t_freeze = union_of(Ball(0), lo.t_freeze);  // every w's first zero of omega: in (0, t*]
+          r.why = "the lower end of the w ball freezes (" + lo.why + "); every w above it freezes (monotone-freeze lemma)";
+          return r;
+        }
       }
     }
     if (h * 0.5 >= h_min) {
