@@ -1,5 +1,5 @@
 // proofs/common/guess_search.hpp -- NON-RIGOROUS double-precision helpers of the proof programs:
-// the model's double step map (fog::step, in fog_model: the proofs do not link fog_explore), orbit iteration,
+// the model's double step map (dstep of fog/rigorous/guess_step.hpp), orbit iteration,
 // a periodic-orbit guess and the critical points of f. Their output is only ever used as a
 // guess that the interval code then proves or rejects; nothing here is trusted.
 #pragma once
@@ -11,33 +11,13 @@
 #include <vector>
 
 #include "fog/ip_model.hpp"
-#include "fog/step_map.hpp"
+#include "fog/rigorous/guess_step.hpp"
 
 namespace fog::proofs {
 
-struct DStep {
-  bool ok = false;  ///< heel strike found (false: freeze or no event)
-  double T = 0, f = 0, df = 0;
-};
-
-/// One double step of the model's map (fog::step, fog_model: first crossing by the grid march with
-/// cells split at the maxima of omega); untrusted. h: the march's cell width.
-inline DStep dstep(const IPConstants<double>& c, double w, double t_max = 30.0, double h = 0.02,
-                   StepModel model = StepModel::small_angle) {
-  DStep r;
-  if (!(std::isfinite(w) && w < 0)) return r;
-  StepOptions o;
-  o.model = model;
-  o.t_max = t_max;
-  o.h = h;
-  const StepResult s = step(c, w, o);
-  if (s.status != StepStatus::step) return r;
-  r.ok = true;
-  r.T = s.T;
-  r.f = s.w_next;
-  r.df = s.df_dw;
-  return r;
-}
+// the untrusted double step (fog/rigorous/guess_step.hpp)
+using fog::DStep;
+using fog::dstep;
 
 /// Iterate n steps from w0; stops at the first failure. Returns the visited points (w0 first).
 inline std::vector<double> dorbit(const IPConstants<double>& c, double w0, int n,

@@ -4,7 +4,8 @@
 #     rigorous side) or exploration (fog_explore: double-precision algorithms, NOT rigorous), so a
 #     new header cannot escape the rule;
 #  2. no file of the rigorous library (lib/include/fog/rigorous/, lib/src/rigorous/) and no proof
-#     program (proofs/) includes an exploration header;
+#     program (proofs/) includes an exploration header, and the double step map fog/step_map.hpp
+#     only through fog/rigorous/guess_step.hpp (untrusted guesses);
 #  3. no proof or checker executable links fog_explore (read from CMake's link lines in the build).
 # Usage: bash layering.sh <bin-dir>   (the build directory is its parent)
 set -u
@@ -33,6 +34,11 @@ for b in $MODEL; do
     grep -q "#include \"fog/$e\"" "$ROOT/lib/include/fog/$b" && { echo "model header fog/$b includes exploration fog/$e" >&2; bad=1; }
   done
 done
+# the double step map (fog::step, a model header) reaches the rigorous side through one bridge,
+# fog/rigorous/guess_step.hpp (untrusted guesses), and no other file there includes it
+hits=$(grep -rln --include='*.hpp' --include='*.cpp' '#include "fog/step_map.hpp"' "$ROOT/lib/include/fog/rigorous" "$ROOT/lib/src/rigorous" \
+  "$ROOT/proofs" 2>/dev/null | grep -v '/lib/include/fog/rigorous/guess_step.hpp$')
+if [ -n "$hits" ]; then echo "fog/step_map.hpp (the double step map) included outside fog/rigorous/guess_step.hpp by: $hits" >&2; bad=1; fi
 [ $bad -eq 0 ] || fail "the rigorous side includes exploration code"
 
 n=0

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "fog/io.hpp"
-#include "fog/step_map.hpp"
+#include "fog/rigorous/guess_step.hpp"
 
 namespace fog::rigorous {
 
@@ -80,16 +80,6 @@ ParamBox intervention_box(Intervention i, double lo, double hi) {
 
 namespace {
 
-// The double map (untrusted guesses only).
-bool dstep(const IPConstants<double>& c, double w, double& f, double* df = nullptr) {
-  if (!(std::isfinite(w) && w < 0)) return false;
-  StepResult s = step(c, w, StepOptions{});
-  if (s.status != StepStatus::step) return false;
-  f = s.w_next;
-  if (df) *df = s.df_dw;
-  return std::isfinite(f);
-}
-
 // Double constants at the centre of the box (guesses only): the boxed raw parameters' midpoints.
 IPConstants<double> centre_constants(const IPParams& P, const ParamBox& b) {
   const IPRaw<IntervalD> raw = boxed_raw<IntervalD>(P, b);
@@ -151,7 +141,9 @@ std::vector<FixedPointGuess> scan_fixed_points(const IPConstants<double>& c, dou
   if (!(lo < hi) || n < 2) return out;
   auto g = [&](double w, double& v) {
     double f;
-    if (!dstep(c, w, f)) return false;
+    const DStep d = dstep(c, w);  // untrusted
+    if (!d.ok) return false;
+    f = d.f;
     v = f - w;
     return true;
   };
@@ -176,8 +168,11 @@ std::vector<FixedPointGuess> scan_fixed_points(const IPConstants<double>& c, dou
       }
       FixedPointGuess fp;
       fp.w = 0.5 * (a + b);
-      double f;
-      if (dstep(c, fp.w, f, &fp.slope)) out.push_back(fp);
+      const DStep d = dstep(c, fp.w);  // untrusted
+      if (d.ok) {
+        fp.slope = d.df;
+        out.push_back(fp);
+      }
     }
     wa = wb;
     ga = gb;
@@ -344,7 +339,7 @@ BasinBoundary prove_basin_boundary(const IPParams& P, const ParamBox& box, const
       for (const auto& [a, b] : tile(r.U.second, opt.w_hi, 200)) {
         double w = 0.5 * (a + b), f = 0;
         int n = 0;
-        for (; n < 400 && dstep(cd, w, f) && f > E.upper(); ++n) w = f;
+        for (DStep d; n < 400 && (d = dstep(cd, w)).ok && (f = d.f) > E.upper(); ++n) w = f;
         if (n == 400) {
           slow_seen = true;
           seen_at = 0.5 * (a + b);
@@ -389,7 +384,7 @@ LowSpeedOrbit prove_low_speed_orbit(const IPParams& P, double w_from, double w_t
       double w = 0.5 * (a + b), f = 0;
       std::vector<double> orb;
       int n = 0;
-      for (; n < 3000 && dstep(cd, w, f) && f >= w_from && f <= w_to; ++n) {
+      for (DStep d; n < 3000 && (d = dstep(cd, w)).ok && (f = d.f) >= w_from && f <= w_to; ++n) {
         w = f;
         if (n >= 3000 - 2 * max_period - 1) orb.push_back(w);
       }
