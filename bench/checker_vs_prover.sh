@@ -8,7 +8,8 @@
 #
 # Default: every kind at the sizes the tests use (about 3 min on 2 cores). --full adds the
 # make_all full-mode certificates that take minutes (12-level cascade, 262144-piece Cantor proof,
-# the default tau plane and the phi axis with the window classes; about 25 min more).
+# the default tau plane, the 20-box push-off certificate and the phi axis with the window classes;
+# about 27 min more).
 # fog-check runs with its default threads (2); the provers with theirs.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
@@ -59,6 +60,7 @@ if [ $FULL -eq 1 ]; then
     "cascade, 12 levels (levels only)|$W/cascade12.json|$BIN/prove-cascade --guess $GUESS --levels 12 --no-windows --no-chaos --out $W/cascade12.json --quiet"
     "Cantor set, 262144 pieces|$W/cantor_full.json|$BIN/prove-cantor --candidates $CAND --index 11 --pieces 262144 --certificate $W/cantor_full.json"
     "regions, default tau plane|$W/rtau.csv|$BIN/prove-regions --plane tau --out $W/rtau.csv --checkpoint none --quiet"
+    "no slow walking: push-off tau_r in [46.1, 46.2], 20 boxes (make_all full mode)|$W/po20.json|$BIN/prove-interventions --intervention push-off --box-lo 46.1 --box-hi 46.2 --pieces 20 --witness 46 --certificate $W/po20.json"
     "regions, phi axis --window-classes|$W/rphi.csv|$BIN/prove-regions --plane phi --window-classes --out $W/rphi.csv --checkpoint none --quiet"
   )
 fi

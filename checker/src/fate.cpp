@@ -3,6 +3,7 @@
 #include "fate.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <utility>
@@ -38,7 +39,7 @@ StepBox step_over_box(const Params& q, const Consts& cb, const Ball& W) {
 }
 
 bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>& seeds, bool freeze_ok, int n0, int& steps,
-                 std::string& why, bool curve, bool halve_all, bool tile_gaps) {
+                 std::string& why, bool curve, bool halve_all, bool tile_gaps, int target) {
   const Consts c = make_consts(q);
   std::map<double, std::pair<double, int>> S;  // proven pieces of the window (disjoint up to shared ends)
   // depth of the cover of [L, H] by the seeds and S, or -1 if not covered. `in`: the point reach
@@ -83,8 +84,9 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
     double flo = 0, fhi = 0;                    // img: the hull of f
     int fdepth = 0;                             // a freezing piece: 1; a seeded one: the seeds' depth
     bool seeded = false;                        // inside the seeds
+    int st = -1;                                // joined: its steps
   };
-  std::vector<Pc> open;
+  std::vector<Pc> open;  // every piece of the tiling, joined (done) or open
   const double min_w = (whi - wlo) * 0x1p-32;
   auto set_images = [](Pc& p, std::vector<std::pair<double, double>> f) {
     p.img = true;
@@ -93,7 +95,7 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
     p.fhi = p.f.back().second;
     for (auto& y : p.f) p.flo = std::min(p.flo, y.first), p.fhi = std::max(p.fhi, y.second);
   };
-  auto prepare = [&](Pc& p) -> bool {  // false: a failure (why set)
+  auto prepare = [&](Pc& p, bool with_curve = false) -> bool {  // false: a failure (why set)
     const int sd = covered(p.a, p.b);
     if (sd >= 0) {  // inside the seeds: the fate is known
       p.seeded = true;
@@ -114,7 +116,7 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
     // e^{kT}): there the crossing curve encloses the images (a union, narrow in w). It says
     // "freezes or steps into", so only where freezing is an allowed fate.
     const bool wide = s.status == StepStatus::step && 2 * s.f.rad_d() > std::max(1.5 * (p.b - p.a), 1e-3);
-    if (curve && freeze_ok && (s.status != StepStatus::step || wide)) {
+    if ((curve || with_curve) && freeze_ok && (s.status != StepStatus::step || wide)) {
       CrossingImages ci = crossing_images(c, W);
       if (debug_enabled())
         std::fprintf(stderr, "    curve [%.17g, %.17g]: %s, %ld cells, %zu pieces%s\n", p.a, p.b, ci.ok ? "ok" : "failed", ci.cells, ci.f.size(),
@@ -183,6 +185,41 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
   }
   steps = 0;
   long total = long(open.size());
+  int best = -1, refinements = 0, stale = 0;  // best: the count of the last complete tiling
+  // The walk-back from the pieces over the target: a joined piece's steps are 1 + the largest
+  // steps of the pieces its images meet; those attaining it are its critical pieces. Along such
+  // chains the count gains about one step per piece crossed where a piece (or its image) is not
+  // small against its drift |mid f(P) - mid P|: its image then reaches into the next, deeper,
+  // piece. Those pieces are halved, the rest keep their images.
+  auto critical_splits = [&]() {
+    std::map<double, size_t> at;  // joined piece start -> index
+    for (size_t i = 0; i < open.size(); ++i)
+      if (open[i].done) at[open[i].a] = i;
+    std::vector<char> seen(open.size(), 0), split(open.size(), 0);
+    std::vector<size_t> stack;
+    for (size_t i = 0; i < open.size(); ++i)
+      if (open[i].done && open[i].st > target) stack.push_back(i), seen[i] = 1;
+    while (!stack.empty()) {
+      const size_t i = stack.back();
+      stack.pop_back();
+      const Pc& p = open[i];
+      if (!p.img || p.seeded) continue;
+      const double h = p.b - p.a, drift = std::abs(0.5 * (p.flo + p.fhi) - 0.5 * (p.a + p.b));
+      if (p.straddle && freeze_ok) split[i] = 2;  // its stepping points' images by the crossing curve
+      else if (!p.straddle && !(p.curve && h < 2e-5) && std::max(h, p.fhi - p.flo) > 0.25 * drift && h > 2 * min_w) split[i] = 1;
+      for (auto& y : p.f) {
+        auto it = at.upper_bound(y.first);
+        if (it != at.begin()) --it;
+        for (; it != at.end() && it->first <= y.second; ++it) {
+          const Pc& r = open[it->second];
+          if (r.b < y.first || r.st != p.st - 1 || seen[it->second]) continue;
+          seen[it->second] = 1;
+          stack.push_back(it->second);
+        }
+      }
+    }
+    return split;
+  };
   for (int round = 0;; ++round) {
     bool changed = true;
     for (int pass = 0; changed; ++pass) {
@@ -208,15 +245,77 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
         }
         if (st < 0) continue;
         p.done = true;
+        p.st = st;
         changed = true;
         S[p.a] = {p.b, st};
         steps = std::max(steps, st);
       }
     }
+    // a failure after a complete tiling (in its refinement) leaves that tiling's count standing
+    auto fail = [&](std::string w) {
+      if (best < 0) {
+        why = std::move(w);
+        return false;
+      }
+      if (debug_enabled()) std::fprintf(stderr, "  window_fate: refinement stopped (%s); the count %d of the last complete tiling stands\n", w.c_str(), best);
+      steps = best;
+      return true;
+    };
     std::vector<Pc> next;
     for (auto& p : open)
       if (!p.done) next.push_back(p);
-    if (next.empty()) return true;
+    if (next.empty()) {
+      if (best < 0 || steps < best) stale = 0;
+      else ++stale;
+      if (best < 0 || steps < best) best = steps;
+      if (target < 0 || best <= target || stale >= 2 || refinements >= 16) {
+        steps = best;
+        return true;
+      }
+      const std::vector<char> split = critical_splits();
+      const long n_split = long(split.size()) - std::count(split.begin(), split.end(), 0);
+      if (debug_enabled()) std::fprintf(stderr, "  window_fate: complete tiling, %d steps (best %d, stale %d), %ld to split\n", steps, best, stale, n_split);
+      if (n_split == 0 || total + n_split > 4000) {
+        steps = best;
+        return true;
+      }
+      ++refinements;
+      S.clear();  // (before the halves are prepared: the seeds alone decide which are seeded)
+      std::vector<Pc> tiles;
+      for (size_t i = 0; i < open.size(); ++i) {
+        Pc p = open[i];
+        p.done = false;
+        p.st = -1;
+        if (!split[i]) {
+          tiles.push_back(p);
+          continue;
+        }
+        if (split[i] == 2) {
+          Pc c;
+          c.a = p.a;
+          c.b = p.b;
+          if (!prepare(c, true)) return fail(why);
+          tiles.push_back(c);
+          continue;
+        }
+        const double m = 0.5 * (p.a + p.b);
+        Pc l, r;
+        l.a = p.a;
+        l.b = m;
+        r.a = m;
+        r.b = p.b;
+        if (!prepare(l) || !prepare(r)) return fail(why);
+        tiles.push_back(l);
+        tiles.push_back(r);
+        ++total;
+      }
+      if (debug_enabled())
+        std::fprintf(stderr, "  window_fate refinement %d: %d steps over the target %d; %ld critical pieces halved (%zu pieces)\n", refinements,
+                     steps, target, n_split, tiles.size());
+      open.swap(tiles);
+      steps = 0;
+      continue;
+    }
     if (debug_enabled()) {
       std::fprintf(stderr, "  window_fate round %d: %zu open of %ld; first [%.17g, %.17g] %s [%.17g, %.17g]\n", round, next.size(), total,
                    next[0].a, next[0].b, next[0].img ? (next[0].curve ? "curve" : "image") : "undecided", next[0].flo, next[0].fhi);
@@ -228,8 +327,7 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
         char buf[256];
         std::snprintf(buf, sizeof buf, "refuted: every w of [%.17g, %.17g] steps and f maps it into itself ([%.17g, %.17g]): a fixed point "
                       "there walks forever (Brouwer), neither freezing nor entering J", p.a, p.b, p.flo, p.fhi);
-        why = buf;
-        return false;
+        return fail(buf);
       }
     for (auto& p : next)
       if (p.straddle && p.flo <= p.b && p.fhi >= p.a) {
@@ -238,8 +336,7 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
         char buf[256];
         std::snprintf(buf, sizeof buf, "w in [%.17g, %.17g] straddles the freezing boundary and the enclosure [%.17g, %.17g] of its stepping "
                       "points' images meets the piece itself (not resolvable by halving)", p.a, p.b, p.flo, p.fhi);
-        why = buf;
-        return false;
+        return fail(buf);
       }
     // Which pieces to halve: the undecided ones when there are any (every image reaching them is
     // blocked); else the blocking ones: an image wider than 1.5 times its piece (halving narrows
@@ -256,29 +353,28 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
     };
     const bool any_undecided = !halve_all && std::any_of(next.begin(), next.end(), undecided);
     const bool any_blocking = !halve_all && !any_undecided && std::any_of(next.begin(), next.end(), blocking);
-    open.clear();
-    for (auto& p : next) {
-      if ((any_undecided && !undecided(p)) || (any_blocking && !blocking(p))) {
-        open.push_back(p);
+    std::vector<Pc> tiles;
+    for (auto& p : open) {
+      if (p.done || (any_undecided && !undecided(p)) || (any_blocking && !blocking(p))) {
+        tiles.push_back(p);
         continue;
       }
       const double m = 0.5 * (p.a + p.b);
       // a cap on the pieces: the certificates' windows need a few hundred; a window holding a slow
       // orbit would be halved without end
-      if (!(p.b - p.a > min_w) || !(m > p.a && m < p.b) || ++total > 4000) {
-        why = "no fate proven for w in [" + std::to_string(p.a) + ", " + std::to_string(p.b) + "] (" +
-              (p.img ? "image [" + std::to_string(p.flo) + ", " + std::to_string(p.fhi) + "] not covered" : std::string("step undecided")) + ")";
-        return false;
-      }
+      if (!(p.b - p.a > min_w) || !(m > p.a && m < p.b) || ++total > 4000)
+        return fail("no fate proven for w in [" + std::to_string(p.a) + ", " + std::to_string(p.b) + "] (" +
+                    (p.img ? "image [" + std::to_string(p.flo) + ", " + std::to_string(p.fhi) + "] not covered" : std::string("step undecided")) + ")");
       Pc l, r;
       l.a = p.a;
       l.b = m;
       r.a = m;
       r.b = p.b;
-      if (!prepare(l) || !prepare(r)) return false;
-      open.push_back(l);
-      open.push_back(r);
+      if (!prepare(l) || !prepare(r)) return fail(why);
+      tiles.push_back(l);
+      tiles.push_back(r);
     }
+    open.swap(tiles);
   }
 }
 
@@ -297,7 +393,7 @@ bool fate_within(const Params& q, double wlo, double whi, const std::vector<Seg>
   if (curve) tries.insert(tries.begin(), {{64, false, true}, {64, false, false}});
   int best = -1;
   for (const Try& t : tries) {
-    if (!window_fate(q, wlo, whi, seeds, freeze_ok, t.n0, steps, why, curve, t.all, t.gaps)) return false;
+    if (!window_fate(q, wlo, whi, seeds, freeze_ok, t.n0, steps, why, curve, t.all, t.gaps, max_steps)) return false;
     if (debug_enabled())
       std::fprintf(stderr, "  fate_within: start tiling %d%s%s: %d steps (stated %d)\n", t.n0, t.all ? "" : " (blocking)",
                    t.gaps ? " over the gaps" : " over the window", steps, max_steps);

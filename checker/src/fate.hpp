@@ -43,15 +43,23 @@ StepBox step_over_box(const Params& q, const Consts& cb, const Ball& W);
 /// there walks forever); `why` says so, or what could not be proven.
 /// `gaps`: the n0 start pieces tile only the part of the window the seeds leave uncovered (else
 /// the whole window, seeded pieces included).
+/// `target` (>= 0): once every piece has joined with a count above it, the count is lowered by
+/// refinement: from each piece over the target, back along its critical pieces (those its images
+/// meet that attain its count), the pieces not small against their drift |mid f(P) - mid P| are
+/// halved, and a straddling piece gets its stepping points' images from the crossing curve (with
+/// freeze_ok); the others keep their images, and the tiling joins again from the seeds. Stops at
+/// the target, after two refinements without a lower count, or at the piece cap; the lowest
+/// complete count is returned (a failure during a refinement leaves it standing).
 bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>& seeds, bool freeze_ok, int n0, int& steps,
-                 std::string& why, bool curve = false, bool halve_all = true, bool gaps = true);
+                 std::string& why, bool curve = false, bool halve_all = true, bool gaps = true, int target = -1);
 
 /// window_fate with a stated bound on the steps: a tiling's count is an upper bound that depends
 /// on the tiling (a piece inherits 1 + the largest count of the pieces its image meets; a finer
 /// start tiling usually lowers it, not always), so where the count exceeds the stated bound the
-/// window is tiled again (64, 256, 1024 start pieces, halving every open piece, each first over the
-/// seeds' gaps and then over the whole window; with `curve` first 64 halving only the blocking
-/// ones) before the bound is called not confirmed.
+/// window is refined toward the bound (window_fate's `target`) and, if that is not enough, tiled
+/// again (64, 256, 1024 start pieces, halving every open piece, each first over the seeds' gaps and
+/// then over the whole window; with `curve` first 64 halving only the blocking ones) before the
+/// bound is called not confirmed.
 bool fate_within(const Params& q, double wlo, double whi, const std::vector<Seg>& seeds, bool freeze_ok, int max_steps,
                  std::string& why, bool curve = false);
 

@@ -13,9 +13,12 @@ BIN=${1:?usage: basin.sh <bin-dir>}
 PI="$BIN/prove-interventions"
 gen basin   "$PI" --certificate "$T/basin.json"
 gen pushoff "$PI" --intervention push-off --box-lo 46.1 --box-hi 46.105 --pieces 1 --witness 46 --certificate "$T/pushoff.json"
+# a box whose first tiling counts more steps than the prover states (55 against 51): confirmed only
+# through the critical-chain refinement of the count (fate.cpp), which the debug trace shows
+gen pushoff6 "$PI" --intervention push-off --box-lo 46.125 --box-hi 46.13 --pieces 1 --witness 46 --certificate "$T/pushoff6.json"
 gen steplen "$PI" --intervention step-length --box-lo -0.0545 --box-hi -0.0545 --witness -0.0552 --certificate "$T/steplen.json"
 
-for f in basin steplen pushoff; do
+for f in basin steplen pushoff pushoff6; do
   "$CHECK" "$T/$f.json" > "$T/acc_$f.log" 2>&1 || { cat "$T/acc_$f.log"; fail "untampered $f.json not confirmed"; }
   grep -q "^CONFIRMED:" "$T/acc_$f.log" || fail "no CONFIRMED line for $f.json"
   if grep -q "^not confirmed" "$T/acc_$f.log"; then fail "not-confirmed line in an accepted run ($f.json)"; fi
@@ -32,6 +35,12 @@ for c in inputs.box fast_orbit band w_hi_freezes no_slow_walking witness verdict
   grep -q "^confirmed: $c: " "$T/acc_pushoff.log" || fail "pushoff.json: $c not confirmed"
 done
 
+FOGCHECK_DEBUG=1 "$CHECK" "$T/pushoff6.json" > /dev/null 2> "$T/dbg_pushoff6.log" || fail "pushoff6.json not confirmed with the debug trace"
+grep -q "window_fate refinement 1:" "$T/dbg_pushoff6.log" || fail "pushoff6.json: the step count was not refined"
+stated=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["results"][0]["no_slow_walking"]["max_steps"])' "$T/pushoff6.json")
+first=$(sed -n 's/.*fate_within: start tiling 64 over the gaps: \([0-9]*\) steps.*/\1/p' "$T/dbg_pushoff6.log" | head -1)
+[ -n "$first" ] && [ "$first" -le "$stated" ] || fail "pushoff6.json: the refined first tiling counts ${first:-?} steps, over the stated $stated"
+echo "pushoff6.json: the first tiling, refined, counts $first steps (stated $stated)"
 
 # past the fold no box has a basin boundary: a side claim stated proven there is vacuous, not confirmed
 tamper pushoff_slow_side_vacuous "$T/pushoff.json" 1 'j["checks"]["slow_side"] = "proven"'
@@ -53,6 +62,9 @@ tamper slow_fate_window_gap    "$T/basin.json" 1 "$B"'; w = r["slow_fate"]["wind
 tamper no_slow_walking_false   "$T/basin.json" 1 "$B"'; r["checks"]["no_slow_walking"] = "proven"; r["no_slow_walking"] = {"form": "every speed slower than w* freezes", "window": r["slow_fate"]["window"], "max_steps": 1000, "pieces": 1, "froze": 1, "left_high": 0}; j["checks"]["no_slow_walking"] = "proven"   # slow walking exists at the defaults'
 tamper tau_r_36                "$T/basin.json" 1 'j["inputs"]["params"]["tau_r"] = "36"'
 tamper unknown_check           "$T/basin.json" 1 'j["checks"]["chaos"] = "proven"'
+# a step bound below the truth: the double orbit from w0 = -0.38846 at tau_r = 46.1 (fog orbit) first
+# enters J (w <= J.hi) after 44 steps, so "within 40 steps" is false
+tamper pushoff_steps_too_few   "$T/pushoff.json" 1 'j["results"][0]["no_slow_walking"]["max_steps"] = 40'
 tamper param_box_widened       "$T/pushoff.json" 1 'p = j["results"][0]["param_box"]["tau_r"]; p[1] = add(p[1], 0.1)'
 tamper witness_repelling       "$T/steplen.json" 1 'j["witness"]["stability"] = "repelling"'
 tamper witness_value           "$T/steplen.json" 1 'j["witness"]["value"] = "-0.0545"   # no slow orbit there'
