@@ -126,6 +126,27 @@ void BM_OrbitNoisy(benchmark::State& st) {
 }
 BENCHMARK(BM_OrbitNoisy);
 
+// The same walkers two at a time (run_walker_pair: their steps interleaved, as `fog noise` runs
+// them; each walker's result is the same as alone).
+void BM_OrbitNoisyPairs(benchmark::State& st) {
+  fog::noise::Config cfg;
+  cfg.steps = kOrbit;
+  cfg.level = fog::noise::Level{0.02, 0.2, 1.0};
+  auto c = fog::ip_constants<double>(cfg.base);
+  auto fs = fog::dyn::forcing_scale(cfg.base);
+  fog::dyn::TabulatedStepper s(c, cfg.step);
+  long steps = 0, j = 0;
+  for (auto _ : st) {
+    fog::noise::Walker r[2];
+    fog::noise::run_walker_pair(s, fs, cfg, cfg.level, j, j + 1, r);
+    j += 2;
+    for (const auto& x : r) steps += x.steps_walked + (x.freeze_step > 0);
+    benchmark::DoNotOptimize(r[0].walking_time);
+  }
+  st.SetItemsProcessed(steps);
+}
+BENCHMARK(BM_OrbitNoisyPairs);
+
 // The same deterministic orbit as BM_OrbitTabulated, through step(w, forcing) with the
 // parameters' own forcing (the per-step-forcing step without the random numbers).
 void BM_OrbitForcingStep(benchmark::State& st) {

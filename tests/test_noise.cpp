@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <utility>
 #include <vector>
 
 #include "fog/dynamics.hpp"
@@ -91,4 +93,39 @@ TEST(Noise, NormalsAreStandardAndKeyedByEveryCounter) {
   EXPECT_NE(noise::normal(1, 2, 3, 0), noise::normal(1, 2, 3, 2));
   EXPECT_EQ(noise::normal(1, 2, 3, 1), noise::normal(1, 2, 3, 1));
   EXPECT_THROW(noise::normal(1, 2, 3, 3), ParamError);
+}
+
+// Two walkers stepped in lockstep (run_walker_pair, TabulatedStepper::step2) give each the row it
+// gets alone (run_walker): every field to the last bit, over levels where partners freeze at
+// different steps (the survivor goes on alone) and a level without noise in tau_r (pair 1 unused).
+TEST(Noise, WalkersInPairsEqualWalkersAlone) {
+  noise::Config cfg;
+  cfg.steps = 400;
+  cfg.transient = 10;
+  cfg.seed = 2027;
+  IPParams base = cfg.base;
+  const auto c = ip_constants<double>(base);
+  const auto fs = dyn::forcing_scale(base);
+  int pairs = 0, unequal_ends = 0;
+  for (const noise::Level lv : {noise::Level{0.005, 0.05, 0.2}, noise::Level{0.08, 0.3, 2.0}, noise::Level{0.03, 0, 0}}) {
+    dyn::TabulatedStepper s1(c, cfg.step), s2(c, cfg.step);
+    for (long j = 0; j < 60; j += 2, ++pairs) {
+      noise::Walker pr[2];
+      noise::run_walker_pair(s2, fs, cfg, lv, j, j + 1, pr);
+      for (int i = 0; i < 2; ++i) {
+        const noise::Walker a = noise::run_walker(s1, fs, cfg, lv, j + i);
+        const noise::Walker& b = pr[i];
+        EXPECT_EQ(a.outcome, b.outcome) << "walker " << j + i;
+        EXPECT_EQ(a.freeze_step, b.freeze_step) << "walker " << j + i;
+        EXPECT_EQ(a.steps_walked, b.steps_walked);
+        EXPECT_EQ(a.cv_n, b.cv_n);
+        for (auto [x, y] : {std::pair{a.walking_time, b.walking_time}, {a.w_last, b.w_last}, {a.mean_T, b.mean_T},
+                            {a.m2_T, b.m2_T}, {a.mean_v, b.mean_v}, {a.m2_v, b.m2_v}})
+          EXPECT_EQ(std::memcmp(&x, &y, sizeof x), 0) << "walker " << j + i << ": " << x << " vs " << y;
+      }
+      unequal_ends += pr[0].steps_walked != pr[1].steps_walked;
+    }
+  }
+  // the survivor-alone path is exercised
+  EXPECT_GT(unequal_ends, 10) << pairs << " pairs";
 }

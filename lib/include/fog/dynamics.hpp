@@ -65,6 +65,10 @@ class TabulatedStepper {
   /// One step with this step's forcing (c's A, B, phi are ignored). Throws ParamError on a
   /// non-finite forcing or w not finite and < 0.
   StepResult step(double w, const StepForcing& q);
+  /// Two independent steps, out[i] = step(w[i], q[i]) to the last bit: their closed-form
+  /// searches run interleaved, so that one's latency hides the other's (the noisy walkers are
+  /// stepped in pairs).
+  void step2(const double w[2], const StepForcing q[2], StepResult out[2]);
   const IPConstants<double>& constants() const { return c_; }
 
  private:
@@ -73,11 +77,14 @@ class TabulatedStepper {
   };
   const Row& row(int i);
   void grow_basis(int i);
+  void phase_sincos(double phi, double& s, double& c) const;
+  static void check_forcing(double w, const StepForcing& q);
   IPConstants<double> c_;
   StepOptions opt_;
   double a_ = 0, dp0_ = 0, a1_ = 0, b2_ = 0, pconst_ = 0;
   int n_cells_ = 0;
   std::vector<Row> rows_;
+  detail::BasisInverses inverses_;
   std::vector<detail::BasisRow> basis_;
   double last_phi_ = 0, sin_phi_ = 0, cos_phi_ = 1;
   double base_sin_phi_ = 0, base_cos_phi_ = 1;  ///< sin, cos of c_.phi

@@ -71,12 +71,16 @@ struct Walker {
   double walking_time = 0;  ///< sum of T (time of the last heel strike)
   double w_last = 0;        ///< velocity after the last heel strike
   long cv_n = 0;            ///< steps in the CV accumulators
-  double mean_T = 0, m2_T = 0, mean_v = 0, m2_v = 0;  ///< Welford accumulators
+  double mean_T = 0, m2_T = 0, mean_v = 0, m2_v = 0;  ///< mean and M2 (sum of squared deviations) of T and v
 };
 
 /// Runs walker j at level lv with a caller-owned stepper (built from ip_constants(cfg.base)).
 Walker run_walker(dyn::TabulatedStepper& st, const dyn::ForcingScale& fs, const Config& cfg, const Level& lv,
                   long j);
+/// Walkers j0 and j1 stepped in lockstep (TabulatedStepper::step2 while both walk; then the one
+/// left alone): out[0], out[1] equal run_walker(.., j0) and run_walker(.., j1) to the last bit.
+void run_walker_pair(dyn::TabulatedStepper& st, const dyn::ForcingScale& fs, const Config& cfg, const Level& lv,
+                     long j0, long j1, Walker out[2]);
 
 /// The sweep over (level, chunk of walkers): one CSV row per walker (fog/sweep.hpp: threads,
 /// shards, checkpoint, progress). Columns: index (point),level,sigma_phi,sigma_tau_l,

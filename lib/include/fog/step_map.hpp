@@ -61,6 +61,14 @@ namespace detail {
 struct BasisRow {
   double e, ei, s1, c1, s2, c2;
 };
+/// Reciprocals of a table's grid width h and of the constants D1, D2, k^2, k, computed once per
+/// table: the per-step-forcing flow is built every step, with multiplications, not divisions.
+struct BasisInverses {
+  double h = 1, D1 = 1, D2 = 1, k2 = 1, k = 1;
+  BasisInverses() = default;
+  BasisInverses(const IPConstants<double>& c, double h_)
+      : h(1.0 / h_), D1(1.0 / c.D1), D2(1.0 / c.D2), k2(1.0 / c.k2), k(1.0 / c.k) {}
+};
 }  // namespace detail
 
 /// One step of the map in double precision. Precondition: w finite and < 0 (throws ParamError).

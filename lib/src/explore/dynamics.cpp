@@ -99,7 +99,8 @@ Stepper parse_stepper(const std::string& s) {
   throw ParamError("stepper", "one of {tabulated, reference}", s);
 }
 
-TabulatedStepper::TabulatedStepper(const IPConstants<double>& c, const StepOptions& opt) : c_(c), opt_(opt) {
+TabulatedStepper::TabulatedStepper(const IPConstants<double>& c, const StepOptions& opt)
+    : c_(c), opt_(opt), inverses_(c_, opt_.h) {
   detail::ClosedFormFlow f(c_);
   a1_ = f.a1;
   b2_ = f.b2;
@@ -159,28 +160,36 @@ void TabulatedStepper::grow_basis(int i) {
     basis_.push_back(detail::basis_row(c_, static_cast<double>(basis_.size()) * opt_.h));
 }
 
-StepResult TabulatedStepper::step(double w, const StepForcing& q) {
+void TabulatedStepper::phase_sincos(double phi, double& s, double& c) const {
+  // a phase jittered around the base phase (|d| <= 0.5): sin, cos by the addition theorems and
+  // small_sincos(d) (to an ulp or two, no libm call), else by libm
+  const double d = phi - c_.phi;
+  if (std::fabs(d) <= 0.5) {
+    double sd, cd;
+    detail::small_sincos(d, sd, cd);
+    s = base_sin_phi_ * cd + base_cos_phi_ * sd;
+    c = base_cos_phi_ * cd - base_sin_phi_ * sd;
+  } else {
+    s = std::sin(phi);
+    c = std::cos(phi);
+  }
+}
+
+void TabulatedStepper::check_forcing(double w, const StepForcing& q) {
   check_initial_velocity(w);
   if (!std::isfinite(q.phi)) throw ParamError("phi", "finite", fmt_double(q.phi));
   if (!std::isfinite(q.A)) throw ParamError("tau_l", "finite", fmt_double(q.A));
   if (!std::isfinite(q.B)) throw ParamError("tau_r", "finite", fmt_double(q.B));
+}
+
+StepResult TabulatedStepper::step(double w, const StepForcing& q) {
+  check_forcing(w, q);
   if (basis_.empty() || q.phi != last_phi_) {
     last_phi_ = q.phi;
-    // a phase jittered around the base phase (|d| <= 0.5): sin, cos by the addition theorems and
-    // small_sincos(d) (to an ulp or two, no libm call), else by libm
-    const double d = q.phi - c_.phi;
-    if (std::fabs(d) <= 0.5) {
-      double sd, cd;
-      detail::small_sincos(d, sd, cd);
-      sin_phi_ = base_sin_phi_ * cd + base_cos_phi_ * sd;
-      cos_phi_ = base_cos_phi_ * cd - base_sin_phi_ * sd;
-    } else {
-      sin_phi_ = std::sin(q.phi);
-      cos_phi_ = std::cos(q.phi);
-    }
+    phase_sincos(q.phi, sin_phi_, cos_phi_);
   }
   grow_basis(0);
-  detail::BasisFlow f(c_, basis_, opt_.h, sin_phi_, cos_phi_, q.A, q.B);
+  detail::BasisFlow f(c_, basis_, opt_.h, inverses_, sin_phi_, cos_phi_, q.A, q.B);
   f.set_velocity(w);
   auto cell = [&](int i) {
     if (i >= static_cast<int>(basis_.size())) grow_basis(i);
@@ -212,6 +221,34 @@ StepResult TabulatedStepper::step(double w, const StepForcing& q) {
     return moved;
   };
   return detail::first_crossing(f, cell, opt_, n_cells_, skip);
+}
+
+void TabulatedStepper::step2(const double w[2], const StepForcing q[2], StepResult out[2]) {
+  check_forcing(w[0], q[0]);
+  check_forcing(w[1], q[1]);
+  grow_basis(0);
+  double sp[2], cp[2];
+  phase_sincos(q[0].phi, sp[0], cp[0]);
+  phase_sincos(q[1].phi, sp[1], cp[1]);
+  detail::BasisFlow f0(c_, basis_, opt_.h, inverses_, sp[0], cp[0], q[0].A, q[0].B);
+  detail::BasisFlow f1(c_, basis_, opt_.h, inverses_, sp[1], cp[1], q[1].A, q[1].B);
+  f0.set_velocity(w[0]);
+  f1.set_velocity(w[1]);
+  auto grow0 = [&](double t) { grow_basis(std::min(n_cells_, static_cast<int>(t * f0.inv_h + 0.5) + 1)); };
+  auto grow1 = [&](double t) { grow_basis(std::min(n_cells_, static_cast<int>(t * f1.inv_h + 0.5) + 1)); };
+  // the two searches, one iteration of each in turn (independent: their latencies overlap; a
+  // generic n-lane loop measured slower than this unrolled pair, and 4 lanes slower than 2);
+  // state 0 = searching, 1 = found, -1 = the walk of step(w, q) decides
+  detail::MonotoneSearch m0, m1;
+  int s0 = detail::monotone_start(f0, opt_.t_max, m0) ? 0 : -1;
+  int s1 = detail::monotone_start(f1, opt_.t_max, m1) ? 0 : -1;
+  StepResult r0, r1;
+  while (s0 == 0 || s1 == 0) {
+    if (s0 == 0) s0 = detail::monotone_iterate(f0, opt_.t_max, opt_.max_newton, grow0, m0, r0);
+    if (s1 == 0) s1 = detail::monotone_iterate(f1, opt_.t_max, opt_.max_newton, grow1, m1, r1);
+  }
+  out[0] = s0 > 0 ? r0 : step(w[0], q[0]);
+  out[1] = s1 > 0 ? r1 : step(w[1], q[1]);
 }
 
 // ------------------------------------------------------------------------------------------

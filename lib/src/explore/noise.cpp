@@ -1,5 +1,6 @@
 #include "fog/noise.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -21,16 +22,22 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586;  // a sampling constant, not a model quantity
 constexpr double kTwo53 = 1.0 / 9007199254740992.0;
 
-/// The Box-Muller pair `pair` (0 or 1) of step `step` of walker `walker`.
-inline void normal_pair(std::uint64_t seed, std::uint64_t walker, std::uint64_t step, int pair, double& z0,
-                        double& z1) {
-  std::uint64_t h1 = splitmix64(splitmix64(splitmix64(seed) ^ walker) ^ (step * 2 + static_cast<std::uint64_t>(pair)));
+/// The Box-Muller pair `pair` (0 or 1) of step `step` of the walker whose key is
+/// splitmix64(splitmix64(seed) ^ walker).
+inline void normal_pair_keyed(std::uint64_t key, std::uint64_t step, int pair, double& z0, double& z1) {
+  std::uint64_t h1 = splitmix64(key ^ (step * 2 + static_cast<std::uint64_t>(pair)));
   std::uint64_t h2 = splitmix64(h1);
   double u1 = (static_cast<double>(h1 >> 11) + 0.5) * kTwo53;  // (0, 1)
   double u2 = static_cast<double>(h2 >> 11) * kTwo53;          // [0, 1)
   double r = std::sqrt(-2.0 * std::log(u1));
   z0 = r * std::cos(kTwoPi * u2);
   z1 = r * std::sin(kTwoPi * u2);
+}
+
+/// The Box-Muller pair `pair` (0 or 1) of step `step` of walker `walker`.
+inline void normal_pair(std::uint64_t seed, std::uint64_t walker, std::uint64_t step, int pair, double& z0,
+                        double& z1) {
+  normal_pair_keyed(splitmix64(splitmix64(seed) ^ walker), step, pair, z0, z1);
 }
 
 std::string num(double x) { return fmt_double(x); }
@@ -101,40 +108,66 @@ Level Config::level_at(long j) const {
   return lv;
 }
 
-Walker run_walker(dyn::TabulatedStepper& st, const dyn::ForcingScale& fs, const Config& cfg, const Level& lv,
-                  long j) {
+namespace {
+
+/// One walker's run, a step at a time (run_walker steps one walker, run_walker_pair two in
+/// lockstep through TabulatedStepper::step2; the same operations either way). The CV sums are
+/// shifted by the first kept value (sums of d and d^2, d = x - x_first: no division per step);
+/// finish() turns them into Welford's mean and M2.
+struct WalkerRun {
+  const Config& cfg;
+  const Level& lv;
+  const dyn::ForcingScale& fs;
+  std::uint64_t key;  // splitmix64(splitmix64(seed) ^ walker): the walker's part of the hash
+  double phi0, tl0, tr0, step_length;
+  bool pair0, pair1;
   Walker r;
-  const double phi0 = cfg.base.phi.approx(), tl0 = cfg.base.tau_l.approx(), tr0 = cfg.base.tau_r.approx();
-  const double step_length = 2 * cfg.base.l.approx() * std::sin(std::fabs(cfg.base.theta_reset.approx()));
-  const bool pair0 = lv.sigma_phi > 0 || lv.sigma_tau_l > 0, pair1 = lv.sigma_tau_r > 0;
-  const auto wj = static_cast<std::uint64_t>(j);
-  double w = cfg.w0;
-  for (int n = 1; n <= cfg.steps; ++n) {
+  double w;
+  int n = 0;
+  bool live = true;
+  double kT = 0, kv = 0, sT = 0, sTT = 0, sv = 0, svv = 0;
+
+  WalkerRun(const dyn::ForcingScale& fs_, const Config& c, const Level& l, long j)
+      : cfg(c), lv(l), fs(fs_), key(splitmix64(splitmix64(c.seed) ^ static_cast<std::uint64_t>(j))),
+        phi0(c.base.phi.approx()), tl0(c.base.tau_l.approx()), tr0(c.base.tau_r.approx()),
+        step_length(2 * c.base.l.approx() * std::sin(std::fabs(c.base.theta_reset.approx()))),
+        pair0(l.sigma_phi > 0 || l.sigma_tau_l > 0), pair1(l.sigma_tau_r > 0), w(c.w0) {}
+
+  /// the forcing of the next step, n + 1 (a pure function of (seed, walker, n + 1))
+  dyn::StepForcing forcing() const {
+    const auto step = static_cast<std::uint64_t>(n + 1);
     double z0 = 0, z1 = 0, z2 = 0, unused;
-    if (pair0) normal_pair(cfg.seed, wj, static_cast<std::uint64_t>(n), 0, z0, z1);
-    if (pair1) normal_pair(cfg.seed, wj, static_cast<std::uint64_t>(n), 1, z2, unused);
-    dyn::StepForcing q{phi0 + lv.sigma_phi * z0, (tl0 + lv.sigma_tau_l * z1) * fs.a_per_tau_l,
-                       (tr0 + lv.sigma_tau_r * z2) * fs.b_per_tau_r};
-    StepResult s = st.step(w, q);
+    if (pair0) normal_pair_keyed(key, step, 0, z0, z1);
+    if (pair1) normal_pair_keyed(key, step, 1, z2, unused);
+    return dyn::StepForcing{phi0 + lv.sigma_phi * z0, (tl0 + lv.sigma_tau_l * z1) * fs.a_per_tau_l,
+                            (tr0 + lv.sigma_tau_r * z2) * fs.b_per_tau_r};
+  }
+
+  /// takes step n + 1's result; live becomes false when the walker's run has ended
+  void take(const StepResult& s) {
+    ++n;
     if (s.status == StepStatus::freeze) {
       r.outcome = Outcome::frozen;
       r.freeze_step = n;
-      break;
+      live = false;
+      return;
     }
     if (s.status == StepStatus::no_event) {
       r.outcome = Outcome::no_event;
-      break;
+      live = false;
+      return;
     }
     ++r.steps_walked;
     r.walking_time += s.T;
     if (n > cfg.transient) {
-      double v = step_length / s.T;
+      const double v = step_length / s.T;
+      if (r.cv_n == 0) kT = s.T, kv = v;
       ++r.cv_n;
-      double dT = s.T - r.mean_T, dv = v - r.mean_v;
-      r.mean_T += dT / static_cast<double>(r.cv_n);
-      r.mean_v += dv / static_cast<double>(r.cv_n);
-      r.m2_T += dT * (s.T - r.mean_T);
-      r.m2_v += dv * (v - r.mean_v);
+      const double dT = s.T - kT, dv = v - kv;
+      sT += dT;
+      sTT += dT * dT;
+      sv += dv;
+      svv += dv * dv;
     }
     w = s.w_next;
     r.w_last = w;
@@ -143,10 +176,48 @@ Walker run_walker(dyn::TabulatedStepper& st, const dyn::ForcingScale& fs, const 
         r.outcome = Outcome::frozen;
         r.freeze_step = n + 1;
       }
-      break;
+      live = false;
+      return;
     }
+    if (n >= cfg.steps) live = false;
   }
-  return r;
+
+  Walker finish() {
+    if (r.cv_n > 0) {
+      const double m = static_cast<double>(r.cv_n);
+      r.mean_T = kT + sT / m;
+      r.mean_v = kv + sv / m;
+      r.m2_T = std::max(0.0, sTT - sT * sT / m);
+      r.m2_v = std::max(0.0, svv - sv * sv / m);
+    }
+    return r;
+  }
+};
+
+}  // namespace
+
+Walker run_walker(dyn::TabulatedStepper& st, const dyn::ForcingScale& fs, const Config& cfg, const Level& lv,
+                  long j) {
+  WalkerRun a(fs, cfg, lv, j);
+  while (a.live) a.take(st.step(a.w, a.forcing()));
+  return a.finish();
+}
+
+void run_walker_pair(dyn::TabulatedStepper& st, const dyn::ForcingScale& fs, const Config& cfg, const Level& lv,
+                     long j0, long j1, Walker out[2]) {
+  WalkerRun a(fs, cfg, lv, j0), b(fs, cfg, lv, j1);
+  while (a.live && b.live) {
+    const double w[2] = {a.w, b.w};
+    const dyn::StepForcing q[2] = {a.forcing(), b.forcing()};
+    StepResult s[2];
+    st.step2(w, q, s);
+    a.take(s[0]);
+    b.take(s[1]);
+  }
+  while (a.live) a.take(st.step(a.w, a.forcing()));
+  while (b.live) b.take(st.step(b.w, b.forcing()));
+  out[0] = a.finish();
+  out[1] = b.finish();
 }
 
 sweep::SweepSpec walkers_spec(const Config& cfg, const std::string& command) {
@@ -189,12 +260,18 @@ sweep::SweepSpec walkers_spec(const Config& cfg, const std::string& command) {
     std::string rows, head = std::to_string(i) + "," + std::to_string(level) + "," + num(lv.sigma_phi) + "," +
                              num(lv.sigma_tau_l) + "," + num(lv.sigma_tau_r) + ",";
     const long from = chunk * c.chunk, to = std::min(c.walkers, from + c.chunk);
-    for (long j = from; j < to; ++j) {
-      Walker r = run_walker(st, fs, c, lv, j);
-      rows += head + std::to_string(j) + "," + to_string(r.outcome) + "," + std::to_string(r.freeze_step) + "," +
+    // walkers in pairs (their steps interleaved; each walker's row is the same as alone)
+    for (long j = from; j < to; j += 2) {
+      Walker pr[2];
+      if (j + 1 < to) run_walker_pair(st, fs, c, lv, j, j + 1, pr);
+      else pr[0] = run_walker(st, fs, c, lv, j);
+      for (long i = j; i < std::min(to, j + 2); ++i) {
+      const Walker& r = pr[i - j];
+      rows += head + std::to_string(i) + "," + to_string(r.outcome) + "," + std::to_string(r.freeze_step) + "," +
               std::to_string(r.steps_walked) + "," + num(r.walking_time) + "," + num(r.w_last) + "," +
               std::to_string(r.cv_n) + "," + num(r.mean_T) + "," + num(r.m2_T) + "," + num(r.mean_v) + "," +
               num(r.m2_v) + "\n";
+      }
     }
     return rows;
   };

@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -144,18 +146,19 @@ struct BasisFlow {
   static constexpr bool kFastPolish = true;
   const IPConstants<double>& c;
   const std::vector<BasisRow>& rows;
-  double h, inv_h;
+  double h, inv_h, inv_k;
   double a1, b2, pconst, cphi, sphi, a, dp0;
   double b = 0, P = 0, Q = 0;
   double a1W1, a1W1sq, a1W1cu, b2W2, b2W2sq, b2W2cu;
   double force_a, force_j;  ///< |a1| W1^2 + |b2| W2^2 and |a1| W1^3 + |b2| W2^3 (quiet_block)
 
-  BasisFlow(const IPConstants<double>& cst, const std::vector<BasisRow>& r, double h_, double sin_phi,
-            double cos_phi, double A, double B)
-      : c(cst), rows(r), h(h_), inv_h(1.0 / h_), cphi(cos_phi), sphi(sin_phi) {
-    a1 = A / c.D1;
-    b2 = B / c.D2;
-    pconst = -(A - B) / c.k2;
+
+  BasisFlow(const IPConstants<double>& cst, const std::vector<BasisRow>& r, double h_, const BasisInverses& inv,
+            double sin_phi, double cos_phi, double A, double B)
+      : c(cst), rows(r), h(h_), inv_h(inv.h), inv_k(inv.k), cphi(cos_phi), sphi(sin_phi) {
+    a1 = A * inv.D1;
+    b2 = B * inv.D2;
+    pconst = -(A - B) * inv.k2;
     double p0 = pconst - a1 * sphi;
     dp0 = -a1 * c.W1 * cphi + b2 * c.W2;
     a = -c.theta_reset - p0;
@@ -169,7 +172,7 @@ struct BasisFlow {
     force_j = std::fabs(a1W1cu) + std::fabs(b2W2cu);
   }
   void set_velocity(double w) {
-    b = (w - dp0) / c.k;
+    b = (w - dp0) * inv_k;
     P = 0.5 * (a + b);
     Q = 0.5 * (a - b);
   }
@@ -274,11 +277,16 @@ double polish_root(F&& g_dg, double lo, double hi, double glo, double ghi, int m
 /// log(x) for x > 0, absolute error below 3e-8 (an initial guess only): x = m 2^e with m in
 /// [1/sqrt 2, sqrt 2), log m = 2 atanh(s), s = (m - 1)/(m + 1), |s| < 0.172, to s^7.
 inline double fast_log(double x) {
-  int e;
-  double m = std::frexp(x, &e);  // m in [0.5, 1)
-  if (m < 0.7071067811865476) {
-    m *= 2;
-    --e;
+  // x = m 2^e with m in [1, 2) from the bits (x normal and finite, as the callers' E > 1)
+  std::uint64_t u;
+  std::memcpy(&u, &x, sizeof u);
+  int e = static_cast<int>((u >> 52) & 0x7ff) - 1023;
+  u = (u & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL;
+  double m;
+  std::memcpy(&m, &u, sizeof m);
+  if (m > 1.4142135623730951) {
+    m *= 0.5;
+    ++e;
   }
   const double s = (m - 1) / (m + 1), s2 = s * s;
   return e * 0.6931471805599453 + 2 * s * (1 + s2 * (1.0 / 3 + s2 * (1.0 / 5 + s2 * (1.0 / 7))));
@@ -318,8 +326,16 @@ inline void set_crossing(StepResult& r, const IPConstants<double>& c, const Flow
 /// root of P E + Q / E = theta_reset - p(0) in E = e^{kT}), so the result is a pure function of
 /// (w, forcing), like the walk's. Returns false (nothing set) where the bound does not hold or the
 /// iteration leaves [0, t_max]: the caller walks the cells. grow(t) makes f's table reach t.
-template <class Grow>
-bool monotone_crossing(const BasisFlow& f, double t_max, int max_it, Grow&& grow, StepResult& r) {
+/// The state of monotone_crossing's search (its bracket [lo, hi], iterate x, iterations), kept
+/// between calls so that a caller may interleave the searches of independent steps
+/// (TabulatedStepper::step2): each search runs the same operations as monotone_crossing's.
+struct MonotoneSearch {
+  double lo = 0, hi = 0, x = 0;
+  int it = 0;
+};
+
+/// monotone_crossing's bound and guess: false where the bound does not hold (the caller walks).
+inline bool monotone_start(const BasisFlow& f, double t_max, MonotoneSearch& m) {
   const IPConstants<double>& c = f.c;
   const double k = c.k, th_r = c.theta_reset;
   if (!(f.P < 0)) return false;
@@ -333,37 +349,61 @@ bool monotone_crossing(const BasisFlow& f, double t_max, int max_it, Grow&& grow
   double x = 0.5;
   if (disc >= 0) {
     const double E = (R - std::sqrt(disc)) / (2 * f.P);
-    if (E > 1 && E < 1e300) x = fast_log(E) / k;
+    if (E > 1 && E < 1e300) x = fast_log(E) * f.inv_k;
   }
   if (!(x > 0 && x < t_max)) x = 0.5 * std::min(t_max, 1.0);
-  double lo = 0, hi = t_max, sh = 0, ch = 0;
-  for (int it = 0; it < max_it; ++it) {
-    grow(x);
-    const FlowPoint p = f.at(x, sh, ch);
-    ++r.evaluations;
-    const double g = p.theta - th_r, om = p.omega;
-    if (!std::isfinite(g) || !(om < 0)) return false;
-    if (g == 0) {
-      set_crossing(r, c, p, sh, ch, x, 0.0);
-      return true;
-    }
-    if (g > 0) lo = x; else hi = x;
-    // Halley, x - 2 g g' / (2 g'^2 - g g''), where its denominator is within a factor 2 of 2 g'^2
-    // (else Newton, x - g / g'): one division
-    const double om2 = om * om, D = 2 * om2 - g * p.alpha;
-    const double step = (D > om2 && D < 4 * om2) ? 2 * g * om / D : g / om;
-    if (std::fabs(g) <= 1e-6 * std::fabs(x * om)) {
-      // x is within about |g / g'| <= 1e-6 x of the root: the Halley step's error is O((g/g')^3),
-      // below 1e-17 x (|theta'''/theta'| is about k^2); the jet from x to second order
-      if (!(x - step < t_max)) return false;
-      set_crossing(r, c, p, sh, ch, x - step, -step, true);
-      return true;
-    }
-    double xn = x - step;
-    if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
-    x = xn;
+  m.lo = 0;
+  m.hi = t_max;
+  m.x = x;
+  m.it = 0;
+  return true;
+}
+
+/// One iteration of monotone_crossing's search: 1 = the crossing is set in r, 0 = not yet,
+/// -1 = failed (the caller walks the cells; r is not to be used).
+template <class Grow>
+int monotone_iterate(const BasisFlow& f, double t_max, int max_it, Grow&& grow, MonotoneSearch& m, StepResult& r) {
+  if (m.it >= max_it) return -1;
+  ++m.it;
+  const IPConstants<double>& c = f.c;
+  const double th_r = c.theta_reset;
+  double sh = 0, ch = 0;
+  const double x = m.x;
+  grow(x);
+  const FlowPoint p = f.at(x, sh, ch);
+  ++r.evaluations;
+  const double g = p.theta - th_r, om = p.omega;
+  if (!std::isfinite(g) || !(om < 0)) return -1;
+  if (g == 0) {
+    set_crossing(r, c, p, sh, ch, x, 0.0);
+    return 1;
   }
-  return false;
+  if (g > 0) m.lo = x; else m.hi = x;
+  // Halley, x - 2 g g' / (2 g'^2 - g g''), where its denominator is within a factor 2 of 2 g'^2
+  // (else Newton, x - g / g'): one division
+  const double om2 = om * om, D = 2 * om2 - g * p.alpha;
+  const double step = (D > om2 && D < 4 * om2) ? 2 * g * om / D : g / om;
+  if (std::fabs(g) <= 1e-6 * std::fabs(x * om)) {
+    // x is within about |g / g'| <= 1e-6 x of the root: the Halley step's error is O((g/g')^3),
+    // below 1e-17 x (|theta'''/theta'| is about k^2); the jet from x to second order
+    if (!(x - step < t_max)) return -1;
+    set_crossing(r, c, p, sh, ch, x - step, -step, true);
+    return 1;
+  }
+  double xn = x - step;
+  if (!(xn > m.lo && xn < m.hi)) xn = 0.5 * (m.lo + m.hi);
+  m.x = xn;
+  return 0;
+}
+
+template <class Grow>
+bool monotone_crossing(const BasisFlow& f, double t_max, int max_it, Grow&& grow, StepResult& r) {
+  MonotoneSearch m;
+  if (!monotone_start(f, t_max, m)) return false;
+  for (;;) {
+    const int s = monotone_iterate(f, t_max, max_it, grow, m, r);
+    if (s != 0) return s > 0;
+  }
 }
 
 /// One step of the map from omega(0) = w (already in f, via f.set_velocity(w); w checked by the
