@@ -5,7 +5,9 @@
 // formulas (not the Welford / Chan combination of level_stats).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <utility>
@@ -93,6 +95,40 @@ TEST(Noise, NormalsAreStandardAndKeyedByEveryCounter) {
   EXPECT_NE(noise::normal(1, 2, 3, 0), noise::normal(1, 2, 3, 2));
   EXPECT_EQ(noise::normal(1, 2, 3, 1), noise::normal(1, 2, 3, 1));
   EXPECT_THROW(noise::normal(1, 2, 3, 3), ParamError);
+}
+
+// The normals against Box-Muller in long double from the same counters: splitmix64 re-implemented
+// here from its published constants, u1 = (h1 >> 11 + 1/2) 2^-53, u2 = (h2 >> 11) 2^-53 (the
+// double expressions of fog/noise.hpp), z = sqrt(-2 log u1) (cos, sin)(2 pi u2) by logl, cosl, sinl. Both
+// members of the pair, 2e5 pairs: |z - Z| <= 1e-15 r (r = sqrt(-2 log u1), |z| <= r).
+TEST(Noise, NormalsAgreeWithLongDoubleBoxMuller) {
+  auto sm = [](std::uint64_t x) {
+    x += 0x9e3779b97f4a7c15ULL;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+    return x ^ (x >> 31);
+  };
+  const long double two_pi = 6.283185307179586476925286766559005768L;
+  double worst = 0;
+  for (std::uint64_t i = 0; i < 200000; ++i) {
+    const std::uint64_t seed = 17, walker = i / 500, step = i % 500, pair = i % 2;
+    const std::uint64_t h1 = sm(sm(sm(seed) ^ walker) ^ (step * 2 + pair)), h2 = sm(h1);
+    // u1, u2 as the double expressions (h1 >> 11 has up to 53 bits: + 0.5 rounds in double)
+    const long double u1 = (static_cast<double>(h1 >> 11) + 0.5) * 0x1p-53, u2 = static_cast<double>(h2 >> 11) * 0x1p-53;
+    const long double r = std::sqrt(-2 * std::log(u1));
+    const long double Z0 = r * std::cos(two_pi * u2), Z1 = r * std::sin(two_pi * u2);
+    const double z0 = noise::normal(seed, walker, step, pair == 0 ? 0 : 2);
+    const double e0 = static_cast<double>(std::fabs(z0 - Z0) / r);
+    worst = std::max(worst, e0);
+    ASSERT_LE(e0, 1e-15) << "i = " << i << ": " << z0 << " vs " << static_cast<double>(Z0);
+    if (pair == 0) {
+      const double z1 = noise::normal(seed, walker, step, 1);
+      const double e1 = static_cast<double>(std::fabs(z1 - Z1) / r);
+      worst = std::max(worst, e1);
+      ASSERT_LE(e1, 1e-15) << "i = " << i << ": " << z1 << " vs " << static_cast<double>(Z1);
+    }
+  }
+  std::printf("normals against long double Box-Muller: largest |z - Z| / r = %.3g\n", worst);
 }
 
 // Two walkers stepped in lockstep (run_walker_pair, TabulatedStepper::step2) give each the row it

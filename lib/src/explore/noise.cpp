@@ -19,8 +19,30 @@ std::uint64_t splitmix64(std::uint64_t x) {
 
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;  // a sampling constant, not a model quantity
 constexpr double kTwo53 = 1.0 / 9007199254740992.0;
+
+/// sin(2 pi u), cos(2 pi u) for u in [0, 1), within 4 ulps (tests/test_noise.cpp, against long
+/// double): u = q/4 + r with q = round(4u) and r = u - q/4 exact (|r| <= 1/8), x = 2 pi r with 2 pi
+/// as a sum of two doubles, Taylor polynomials of sin x (to x^17) and cos x (to x^18) on
+/// |x| <= pi/4 (truncation below 1e-19) in Estrin's scheme, and the quadrant by an index, not a
+/// branch. Faster than libm's sin and cos of the rounded 2 pi u (whose argument reduction serves
+/// any x), and more accurate near the zeros, where 2 pi u rounded loses the small difference.
+inline void sincos_turn(double u, double& s, double& c) {
+  const int q = static_cast<int>(4 * u + 0.5);
+  const double r = u - 0.25 * q;
+  const double x = r * 6.283185307179586 + r * 2.4492935982947064e-16;
+  const double x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+  const double s0 = 1 - x2 * (1.0 / 6), s1 = 1.0 / 120 - x2 * (1.0 / 5040), s2 = 1.0 / 362880 - x2 * (1.0 / 39916800),
+               s3 = 1.0 / 6227020800 - x2 * (1.0 / 1307674368000), s4 = 1.0 / 355687428096000;
+  const double c0 = 1 - x2 * 0.5, c1 = 1.0 / 24 - x2 * (1.0 / 720), c2 = 1.0 / 40320 - x2 * (1.0 / 3628800),
+               c3 = 1.0 / 479001600 - x2 * (1.0 / 87178291200), c4 = 1.0 / 20922789888000 - x2 * (1.0 / 6402373705728000);
+  const double v[2] = {x * ((s0 + x4 * s1) + x8 * ((s2 + x4 * s3) + x8 * s4)),  // sin x
+                       (c0 + x4 * c1) + x8 * ((c2 + x4 * c3) + x8 * c4)};       // cos x
+  static constexpr double sign[2] = {1.0, -1.0};
+  const int swap = q & 1;
+  s = sign[(q >> 1) & 1] * v[swap];
+  c = sign[((q + 1) >> 1) & 1] * v[swap ^ 1];
+}
 
 /// The Box-Muller pair `pair` (0 or 1) of step `step` of the walker whose key is
 /// splitmix64(splitmix64(seed) ^ walker).
@@ -29,9 +51,10 @@ inline void normal_pair_keyed(std::uint64_t key, std::uint64_t step, int pair, d
   std::uint64_t h2 = splitmix64(h1);
   double u1 = (static_cast<double>(h1 >> 11) + 0.5) * kTwo53;  // (0, 1)
   double u2 = static_cast<double>(h2 >> 11) * kTwo53;          // [0, 1)
-  double r = std::sqrt(-2.0 * std::log(u1));
-  z0 = r * std::cos(kTwoPi * u2);
-  z1 = r * std::sin(kTwoPi * u2);
+  double r = std::sqrt(-2.0 * std::log(u1)), s, c;
+  sincos_turn(u2, s, c);
+  z0 = r * c;
+  z1 = r * s;
 }
 
 /// The Box-Muller pair `pair` (0 or 1) of step `step` of walker `walker`.
