@@ -176,6 +176,9 @@ void TabulatedStepper::phase_sincos(double phi, double& s, double& c) const {
 }
 
 void TabulatedStepper::check_forcing(double w, const StepForcing& q) {
+  // one test on the path every step takes; the calls below only throw (and name what is wrong)
+  if (std::isfinite(w) && w < 0 && std::isfinite(q.phi) && std::isfinite(q.A) && std::isfinite(q.B)) [[likely]]
+    return;
   check_initial_velocity(w);
   if (!std::isfinite(q.phi)) throw ParamError("phi", "finite", fmt_double(q.phi));
   if (!std::isfinite(q.A)) throw ParamError("tau_l", "finite", fmt_double(q.A));
