@@ -109,13 +109,23 @@ void BM_OrbitReference(benchmark::State& st) {
 }
 BENCHMARK(BM_OrbitReference);
 
-void BM_OrbitNoisy(benchmark::State& st) {
+// The noisy walkers' setting: kOrbit steps at 0.02 rad, 0.2 N m, 1 N.
+struct NoisyWalkers {
   fog::noise::Config cfg;
-  cfg.steps = kOrbit;
-  cfg.level = fog::noise::Level{0.02, 0.2, 1.0};
-  auto c = fog::ip_constants<double>(cfg.base);
-  auto fs = fog::dyn::forcing_scale(cfg.base);
-  fog::dyn::TabulatedStepper s(c, cfg.step);
+  fog::dyn::ForcingScale fs;
+  fog::dyn::TabulatedStepper s;
+  NoisyWalkers() : cfg(make()), fs(fog::dyn::forcing_scale(cfg.base)), s(fog::ip_constants<double>(cfg.base), cfg.step) {}
+  static fog::noise::Config make() {
+    fog::noise::Config c;
+    c.steps = kOrbit;
+    c.level = fog::noise::Level{0.02, 0.2, 1.0};
+    return c;
+  }
+};
+
+void BM_OrbitNoisy(benchmark::State& st) {
+  NoisyWalkers nw;
+  auto& [cfg, fs, s] = nw;
   long steps = 0, j = 0;
   for (auto _ : st) {
     auto r = fog::noise::run_walker(s, fs, cfg, cfg.level, j++);
@@ -129,12 +139,8 @@ BENCHMARK(BM_OrbitNoisy);
 // The same walkers two at a time (run_walker_pair: their steps interleaved, as `fog noise` runs
 // them; each walker's result is the same as alone).
 void BM_OrbitNoisyPairs(benchmark::State& st) {
-  fog::noise::Config cfg;
-  cfg.steps = kOrbit;
-  cfg.level = fog::noise::Level{0.02, 0.2, 1.0};
-  auto c = fog::ip_constants<double>(cfg.base);
-  auto fs = fog::dyn::forcing_scale(cfg.base);
-  fog::dyn::TabulatedStepper s(c, cfg.step);
+  NoisyWalkers nw;
+  auto& [cfg, fs, s] = nw;
   long steps = 0, j = 0;
   for (auto _ : st) {
     fog::noise::Walker r[2];

@@ -220,6 +220,19 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
     }
     return split;
   };
+  // P's two halves, prepared, onto `tiles` (false: a failure, why set)
+  auto halve = [&](const Pc& p, std::vector<Pc>& tiles) {
+    const double m = 0.5 * (p.a + p.b);
+    Pc l, r;
+    l.a = p.a;
+    l.b = m;
+    r.a = m;
+    r.b = p.b;
+    if (!prepare(l) || !prepare(r)) return false;
+    tiles.push_back(l);
+    tiles.push_back(r);
+    return true;
+  };
   for (int round = 0;; ++round) {
     bool changed = true;
     for (int pass = 0; changed; ++pass) {
@@ -298,15 +311,7 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
           tiles.push_back(c);
           continue;
         }
-        const double m = 0.5 * (p.a + p.b);
-        Pc l, r;
-        l.a = p.a;
-        l.b = m;
-        r.a = m;
-        r.b = p.b;
-        if (!prepare(l) || !prepare(r)) return fail(why);
-        tiles.push_back(l);
-        tiles.push_back(r);
+        if (!halve(p, tiles)) return fail(why);
         ++total;
       }
       if (debug_enabled())
@@ -365,14 +370,7 @@ bool window_fate(const Params& q, double wlo, double whi, const std::vector<Seg>
       if (!(p.b - p.a > min_w) || !(m > p.a && m < p.b) || ++total > 4000)
         return fail("no fate proven for w in [" + std::to_string(p.a) + ", " + std::to_string(p.b) + "] (" +
                     (p.img ? "image [" + std::to_string(p.flo) + ", " + std::to_string(p.fhi) + "] not covered" : std::string("step undecided")) + ")");
-      Pc l, r;
-      l.a = p.a;
-      l.b = m;
-      r.a = m;
-      r.b = p.b;
-      if (!prepare(l) || !prepare(r)) return fail(why);
-      tiles.push_back(l);
-      tiles.push_back(r);
+      if (!halve(p, tiles)) return fail(why);
     }
     open.swap(tiles);
   }
