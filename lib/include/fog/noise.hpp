@@ -19,7 +19,9 @@
 // before heel strike; freeze_step = k, k - 1 heel strikes done), no_event (neither event within
 // t_max; counted as not frozen) or survived (censored at `steps`). Step times T_n and speeds
 // v_n = 2 l sin|theta_reset| / T_n (m/s; the step length is the chord between the feet, fixed)
-// of the heel strikes after the first `transient` are accumulated (Welford) for the CVs.
+// of the heel strikes after the first `transient` are accumulated for the CVs (sums shifted by
+// the first kept value; a walker's row holds Welford's mean and M2). Walkers are stepped in pairs
+// (run_walker_pair), each to the same bits as alone.
 #pragma once
 
 #include <cstdint>
