@@ -68,7 +68,8 @@ class TabulatedStepper {
   /// Two independent steps, out[i] = step(w[i], q[i]) to the last bit: their closed-form
   /// searches run interleaved, so that one's latency hides the other's (the noisy walkers are
   /// stepped in pairs).
-  void step2(const double w[2], const StepForcing q[2], StepResult out[2]);
+  /// With derivs false, dT_dw and df_dw may be left 0 (a walker needs only T and w_next).
+  void step2(const double w[2], const StepForcing q[2], StepResult out[2], bool derivs = true);
   const IPConstants<double>& constants() const { return c_; }
 
  private:

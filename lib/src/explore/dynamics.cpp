@@ -226,7 +226,7 @@ StepResult TabulatedStepper::step(double w, const StepForcing& q) {
   return detail::first_crossing(f, cell, opt_, n_cells_, skip);
 }
 
-void TabulatedStepper::step2(const double w[2], const StepForcing q[2], StepResult out[2]) {
+void TabulatedStepper::step2(const double w[2], const StepForcing q[2], StepResult out[2], bool derivs) {
   check_forcing(w[0], q[0]);
   check_forcing(w[1], q[1]);
   grow_basis(0);
@@ -247,8 +247,8 @@ void TabulatedStepper::step2(const double w[2], const StepForcing q[2], StepResu
   int s1 = detail::monotone_start(f1, opt_.t_max, m1) ? 0 : -1;
   StepResult r0, r1;
   while (s0 == 0 || s1 == 0) {
-    if (s0 == 0) s0 = detail::monotone_iterate(f0, opt_.t_max, opt_.max_newton, grow0, m0, r0);
-    if (s1 == 0) s1 = detail::monotone_iterate(f1, opt_.t_max, opt_.max_newton, grow1, m1, r1);
+    if (s0 == 0) s0 = detail::monotone_iterate(f0, opt_.t_max, opt_.max_newton, grow0, m0, r0, derivs);
+    if (s1 == 0) s1 = detail::monotone_iterate(f1, opt_.t_max, opt_.max_newton, grow1, m1, r1, derivs);
   }
   out[0] = s0 > 0 ? r0 : step(w[0], q[0]);
   out[1] = s1 > 0 ? r1 : step(w[1], q[1]);

@@ -233,7 +233,7 @@ void run_walker_pair(dyn::TabulatedStepper& st, const dyn::ForcingScale& fs, con
     const double w[2] = {a.w, b.w};
     const dyn::StepForcing q[2] = {a.forcing(), b.forcing()};
     StepResult s[2];
-    st.step2(w, q, s);
+    st.step2(w, q, s, false);
     a.take(s[0]);
     b.take(s[1]);
   }

@@ -297,7 +297,7 @@ inline double fast_log(double x) {
 /// in dx (|dx| <= a few ulps), or with `second` second order in dx for omega, sinh, cosh and
 /// first order for alpha (|dx| up to about 1e-6 x; the neglected terms are O(dx^3), O(dx^2)).
 inline void set_crossing(StepResult& r, const IPConstants<double>& c, const FlowPoint& p, double sh, double ch, double T,
-                         double dx, bool second = false) {
+                         double dx, bool second = false, bool derivs = true) {
   const double k = c.k;
   double omT = p.omega + p.alpha * dx, shT = sh + k * ch * dx, chT = ch + k * sh * dx, alT = p.alpha;
   if (second) {
@@ -310,6 +310,7 @@ inline void set_crossing(StepResult& r, const IPConstants<double>& c, const Flow
   r.status = StepStatus::step;
   r.T = T;
   r.w_next = omT * c.cos_th;
+  if (!derivs) return;  // T and w_next only (dT_dw, df_dw left 0)
   r.dT_dw = -shT / (k * omT);
   r.df_dw = c.cos_th * (chT + alT * r.dT_dw);
 }
@@ -362,7 +363,8 @@ inline bool monotone_start(const BasisFlow& f, double t_max, MonotoneSearch& m) 
 /// One iteration of monotone_crossing's search: 1 = the crossing is set in r, 0 = not yet,
 /// -1 = failed (the caller walks the cells; r is not to be used).
 template <class Grow>
-int monotone_iterate(const BasisFlow& f, double t_max, int max_it, Grow&& grow, MonotoneSearch& m, StepResult& r) {
+int monotone_iterate(const BasisFlow& f, double t_max, int max_it, Grow&& grow, MonotoneSearch& m, StepResult& r,
+                     bool derivs = true) {
   if (m.it >= max_it) return -1;
   ++m.it;
   const IPConstants<double>& c = f.c;
@@ -375,7 +377,7 @@ int monotone_iterate(const BasisFlow& f, double t_max, int max_it, Grow&& grow, 
   const double g = p.theta - th_r, om = p.omega;
   if (!std::isfinite(g) || !(om < 0)) return -1;
   if (g == 0) {
-    set_crossing(r, c, p, sh, ch, x, 0.0);
+    set_crossing(r, c, p, sh, ch, x, 0.0, false, derivs);
     return 1;
   }
   if (g > 0) m.lo = x; else m.hi = x;
@@ -387,7 +389,7 @@ int monotone_iterate(const BasisFlow& f, double t_max, int max_it, Grow&& grow, 
     // x is within about |g / g'| <= 1e-6 x of the root: the Halley step's error is O((g/g')^3),
     // below 1e-17 x (|theta'''/theta'| is about k^2); the jet from x to second order
     if (!(x - step < t_max)) return -1;
-    set_crossing(r, c, p, sh, ch, x - step, -step, true);
+    set_crossing(r, c, p, sh, ch, x - step, -step, true, derivs);
     return 1;
   }
   double xn = x - step;
