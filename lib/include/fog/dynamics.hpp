@@ -78,6 +78,7 @@ class TabulatedStepper {
   };
   const Row& row(int i);
   void grow_basis(int i);
+  void grow_to(double t);  ///< the basis rows up to the grid time nearest t (and one more)
   void phase_sincos(double phi, double& s, double& c) const;
   static void check_forcing(double w, const StepForcing& q);
   IPConstants<double> c_;

@@ -160,6 +160,8 @@ void TabulatedStepper::grow_basis(int i) {
     basis_.push_back(detail::basis_row(c_, static_cast<double>(basis_.size()) * opt_.h));
 }
 
+void TabulatedStepper::grow_to(double t) { grow_basis(std::min(n_cells_, static_cast<int>(t * inverses_.h + 0.5) + 1)); }
+
 void TabulatedStepper::phase_sincos(double phi, double& s, double& c) const {
   // a phase jittered around the base phase (|d| <= 0.5): sin, cos by the addition theorems and
   // small_sincos(d) (to an ulp or two, no libm call), else by libm
@@ -201,7 +203,7 @@ StepResult TabulatedStepper::step(double w, const StepForcing& q) {
   // a speed whose omega provably stays < 0: one crossing, found without the walk
   {
     StepResult r;
-    auto grow = [&](double t) { grow_basis(std::min(n_cells_, static_cast<int>(t * f.inv_h + 0.5) + 1)); };
+    auto grow = [&](double t) { grow_to(t); };
     if (detail::monotone_crossing(f, opt_.t_max, opt_.max_newton, grow, r)) return r;
   }
   // Skip blocks of 16, then 4 cells that are provably quiet for the walk (same decisions, same
@@ -237,8 +239,7 @@ void TabulatedStepper::step2(const double w[2], const StepForcing q[2], StepResu
   detail::BasisFlow f1(c_, basis_, opt_.h, inverses_, sp[1], cp[1], q[1].A, q[1].B);
   f0.set_velocity(w[0]);
   f1.set_velocity(w[1]);
-  auto grow0 = [&](double t) { grow_basis(std::min(n_cells_, static_cast<int>(t * f0.inv_h + 0.5) + 1)); };
-  auto grow1 = [&](double t) { grow_basis(std::min(n_cells_, static_cast<int>(t * f1.inv_h + 0.5) + 1)); };
+  auto grow = [&](double t) { grow_to(t); };
   // the two searches, one iteration of each in turn (independent: their latencies overlap; a
   // generic n-lane loop measured slower than this unrolled pair, and 4 lanes slower than 2);
   // state 0 = searching, 1 = found, -1 = the walk of step(w, q) decides
@@ -247,8 +248,8 @@ void TabulatedStepper::step2(const double w[2], const StepForcing q[2], StepResu
   int s1 = detail::monotone_start(f1, opt_.t_max, m1) ? 0 : -1;
   StepResult r0, r1;
   while (s0 == 0 || s1 == 0) {
-    if (s0 == 0) s0 = detail::monotone_iterate(f0, opt_.t_max, opt_.max_newton, grow0, m0, r0, derivs);
-    if (s1 == 0) s1 = detail::monotone_iterate(f1, opt_.t_max, opt_.max_newton, grow1, m1, r1, derivs);
+    if (s0 == 0) s0 = detail::monotone_iterate(f0, opt_.t_max, opt_.max_newton, grow, m0, r0, derivs);
+    if (s1 == 0) s1 = detail::monotone_iterate(f1, opt_.t_max, opt_.max_newton, grow, m1, r1, derivs);
   }
   out[0] = s0 > 0 ? r0 : step(w[0], q[0]);
   out[1] = s1 > 0 ? r1 : step(w[1], q[1]);
