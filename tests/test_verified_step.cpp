@@ -65,11 +65,12 @@ struct RefStep {
 
 struct Ref {
   R k, k2, A, B, W1, W2, phi, tr, cth, a1, b2, pc;
-  // parameters: defaults of docs/MODEL.md (exact text), tau_l and phi given exactly
-  Ref(const R& tau_l, const R& phi_) {
+  // parameters: defaults of docs/MODEL.md (exact text), tau_l and phi given exactly; theta_reset
+  // too when given (theta_h tied to it as by the default twice_step rule)
+  Ref(const R& tau_l, const R& phi_, const R* theta_reset = nullptr) {
     fog::IPParams p;
     R g = exact(p.g), l = exact(p.l), m = exact(p.m), tau_r = exact(p.tau_r);
-    tr = exact(p.theta_reset);
+    tr = theta_reset ? *theta_reset : exact(p.theta_reset);
     R th = -2 * tr;  // theta_h = 2 |theta_reset|
     k2 = g / l;
     k = sqrt(k2);
@@ -259,6 +260,57 @@ TEST_F(VerifiedStepTest, SlowStepNearTheFreezingBoundaryIsTight) {
     gmin = std::min(gmin, st.f), gmax = std::max(gmax, st.f);
   }
   EXPECT_LT(VD::width(vs.f), 10 * static_cast<double>(gmax - gmin)) << VD::str(vs.f);
+}
+
+// The step-length intervention over a theta_reset box. theta_reset moves the initial angle, the
+// crossing level and (twice_step rule) theta_h = -2 theta_reset. (a) The seeded derivatives at a
+// point (param_seeded, Seed::theta_reset) against central differences of the 320-bit reference
+// step: dT/dtheta_reset must include the crossing level's own derivative (T_q = -(theta_q - 1) /
+// omega), and df/dtheta_reset the change of cos(theta_h). (b) BoxedStepMap over a box of 2e-5:
+// T and f contain the reference at 5 points of the box and f is at most 2x as wide as the
+// reference spread (measured: 3.5e-5 against 3.41e-5). Before the theta_reset mean-value form, f
+// there was 6.9e-4 wide (plain interval evaluation over the box); the basin boundary over a box of
+// 5e-5 was 4e-3 wide and the slow-side tiling ran out of pieces. Leaving out the crossing level's
+// derivative in T_q gives dT/dtheta_reset = -9.24 against the reference -12.66, and box enclosures
+// that miss the reference.
+TEST_F(VerifiedStepTest, StepLengthBoxHasTheMeanValueForm) {
+  namespace fc = fog::cascade;
+  const double w0 = -0.3;
+  const double tl = -0.05452, th = -0.0545;
+  {
+    fog::IPParams P;
+    P.theta_reset = fog::Value("-0.0545");
+    const fog::IPRaw<IntervalD> raw = fog::ip_raw<IntervalD>(P);
+    const auto jc = fc::param_seeded(raw, fc::Seed::theta_reset, -2);
+    auto vs = fr::verified_step<IntervalD>(jc.c, IntervalD(w0));
+    ASSERT_EQ(vs.status, VStatus::verified) << vs.reason;
+    const auto j = fc::step_jet_stable(jc, IntervalD(w0), vs.T);
+    const R trc = R(-545) / 10000, h("1e-30");
+    const R tp = trc + h, tm = trc - h;
+    const RefStep sp = Ref(R(5), -mp_pi() / 2, &tp).step(R(w0)), sm = Ref(R(5), -mp_pi() / 2, &tm).step(R(w0));
+    ASSERT_EQ(sp.kind, RefStep::step);
+    ASSERT_EQ(sm.kind, RefStep::step);
+    const R dT = (sp.T - sm.T) / (2 * h), df = (sp.f - sm.f) / (2 * h);
+    EXPECT_TRUE(in(dT, j.T_phi)) << "dT/dtheta_reset " << VD::str(j.T_phi) << " reference " << static_cast<double>(dT);
+    EXPECT_TRUE(in(df, j.fphi)) << "df/dtheta_reset " << VD::str(j.fphi) << " reference " << static_cast<double>(df);
+    EXPECT_LT(VD::width(j.fphi), 1e-9);
+  }
+  fr::ParamBox box;
+  box.theta_reset = fr::ParamBounds{tl, th};
+  const fr::BoxedStepMap map(fog::IPParams{}, box);
+  const auto vs = map.step(IntervalD(w0));
+  ASSERT_EQ(vs.status, VStatus::verified) << vs.reason;
+  R gmin(1), gmax(-1);
+  for (int k = 0; k <= 4; ++k) {
+    const R tr = R(tl) + (R(th) - R(tl)) * k / 4;
+    const RefStep st = Ref(R(5), -mp_pi() / 2, &tr).step(R(w0));
+    ASSERT_EQ(st.kind, RefStep::step);
+    EXPECT_TRUE(in(st.T, vs.T)) << "T " << VD::str(vs.T);
+    EXPECT_TRUE(in(st.f, vs.f)) << "f " << VD::str(vs.f);
+    gmin = std::min(gmin, st.f), gmax = std::max(gmax, st.f);
+  }
+  EXPECT_LT(VD::width(vs.f), 2 * static_cast<double>(gmax - gmin))
+      << VD::str(vs.f) << " against the reference spread " << static_cast<double>(gmax - gmin);
 }
 
 // LONG (CTest label "long", run by long_containment; DISABLED_ keeps it out of the unit run):

@@ -147,13 +147,21 @@ BoxedStepMap::BoxedStepMap(const IPParams& P, const ParamBox& box, const Verifie
   }
   if (box.tau_l) {
     rawc.tau_l = V::mid(raw.tau_l);
-    seeded_.push_back(cascade::amplitude_seeded(raw, 1));
+    seeded_.push_back(cascade::param_seeded(raw, cascade::Seed::tau_l));
     dpar_.push_back(raw.tau_l - rawc.tau_l);
   }
   if (box.tau_r) {
     rawc.tau_r = V::mid(raw.tau_r);
-    seeded_.push_back(cascade::amplitude_seeded(raw, 2));
+    seeded_.push_back(cascade::param_seeded(raw, cascade::Seed::tau_r));
     dpar_.push_back(raw.tau_r - rawc.tau_r);
+  }
+  if (box.theta_reset) {
+    // the step length: the initial angle, the crossing level and (twice_step) theta_h move together
+    const bool tied = P.hip_rule != HipAngleRule::fixed;
+    rawc.theta_reset = V::mid(raw.theta_reset);
+    if (tied) rawc.theta_h = IntervalD(-(rawc.theta_reset + rawc.theta_reset));
+    seeded_.push_back(cascade::param_seeded(raw, cascade::Seed::theta_reset, tied ? -2 : 0));
+    dpar_.push_back(raw.theta_reset - rawc.theta_reset);
   }
   cc_ = ip_constants(rawc);
 }

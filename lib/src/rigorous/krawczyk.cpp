@@ -155,7 +155,7 @@ template <class I>
 struct HullEntry {
   bool valid = false;
   I x, phi, T;
-  I tau_l, tau_r;  ///< the amplitude boxes the hull was proven for (a query must lie inside)
+  I tau_l, tau_r, theta_reset, theta_h;  ///< the parameter boxes the hull was proven for (a query must lie inside)
 };
 template <class I>
 struct ResetCache {
@@ -249,7 +249,8 @@ BoxJet<I> cached_jet(const IPRaw<I>& base, bool with_phi, const JetConstants<I>&
     if (cache->e.size() <= i) cache->e.resize(i + 1);
     HullEntry<I>& h = cache->e[i];
     bool inside = h.valid && V::subset(w, h.x) && V::subset(phibox, h.phi) && V::subset(base.tau_l, h.tau_l) &&
-                  V::subset(base.tau_r, h.tau_r);
+                  V::subset(base.tau_r, h.tau_r) && V::subset(base.theta_reset, h.theta_reset) &&
+                  V::subset(base.theta_h, h.theta_h);
     if (!inside) {
       HullEntry<I> nh;
       const I R = V::from_bounds(-cache->rho, cache->rho);
@@ -257,6 +258,8 @@ BoxJet<I> cached_jet(const IPRaw<I>& base, bool with_phi, const JetConstants<I>&
       nh.phi = with_phi ? phibox + R : phibox;
       nh.tau_l = base.tau_l;
       nh.tau_r = base.tau_r;
+      nh.theta_reset = base.theta_reset;
+      nh.theta_h = base.theta_h;
       IPRaw<I> raw = base;
       raw.phi = nh.phi;
       IPConstants<I> cH = ip_constants(raw);
@@ -285,9 +288,13 @@ BoxJet<I> cached_jet(const IPRaw<I>& base, bool with_phi, const JetConstants<I>&
 
 /// Evaluates G and the Jacobian over the box X (x boxes, and phi box if with_phi), for every
 /// parameter in the box pbox (if given; with_phi: X's phase replaces pbox->phi).
+/// d theta_h / d theta_reset of boxed_raw's theta_h: -2 where the hip rule ties theta_h to the
+/// step (theta_h = -2 theta_reset), 0 for a fixed theta_h.
+int theta_h_slope(const IPParams& P) { return P.hip_rule == HipAngleRule::fixed ? 0 : -2; }
+
 template <class I>
-Evaluation<I> evaluate(const IPRaw<I>& base, bool with_phi, const std::vector<I>& X, const VerifiedStepOptions& so,
-                       long& calls, ResetCache<I>* cache = nullptr) {
+Evaluation<I> evaluate(const IPRaw<I>& base, int th_slope, bool with_phi, const std::vector<I>& X,
+                       const VerifiedStepOptions& so, long& calls, ResetCache<I>* cache = nullptr) {
   Evaluation<I> ev;
   const std::size_t p = X.size() - (with_phi ? 1 : 0);
   if (so.model == StepModel::nonlinear) {
@@ -326,17 +333,25 @@ Evaluation<I> evaluate(const IPRaw<I>& base, bool with_phi, const std::vector<I>
       // Fixed-phase proofs over boxes: mean-value forms in x and in the phase box tighten
       // f and f' (the naive box evaluation loses the correlation between w and T(w)).
       //   f'(X, Phi) in f'(m, pc) + d f'/dphi(m, Phi) (Phi - pc) + f''(X, Phi) (X - m), same for f.
-      // Amplitude boxes (tau_l, tau_r) likewise: + sum_k d/dtau_k (m, box) (tau_k - tau_k centre), the
-      // derivatives from constants seeded in tau_k (amplitude_seeded), the centre jet at all
-      // boxed parameters' midpoints (multivariate mean value theorem).
+      // Amplitude boxes (tau_l, tau_r) and a step-length box (theta_reset) likewise: + sum_k
+      // d/dq_k (m, box) (q_k - q_k centre), the derivatives from constants seeded in q_k
+      // (param_seeded), the centre jet at all boxed parameters' midpoints (multivariate mean value
+      // theorem).
       using VV = IV<I>;
       const bool phibox = !VV::is_point(raw.phi);
       const bool tbox[2] = {!VV::is_point(raw.tau_l), !VV::is_point(raw.tau_r)};
-      const bool parbox = phibox || tbox[0] || tbox[1];
+      // a step-length box: theta_reset moves the initial angle, the crossing level and (tied
+      // hip rule) theta_h; a fixed theta_h is a point or its own (unsupported) box
+      const bool rbox = !VV::is_point(raw.theta_reset);
+      const bool parbox = phibox || tbox[0] || tbox[1] || rbox;
       IPRaw<I> rawc = raw;
       rawc.phi = VV::mid(raw.phi);
       rawc.tau_l = VV::mid(raw.tau_l);
       rawc.tau_r = VV::mid(raw.tau_r);
+      if (rbox) {
+        rawc.theta_reset = VV::mid(raw.theta_reset);
+        if (th_slope != 0) rawc.theta_h = I(-(rawc.theta_reset + rawc.theta_reset));
+      }
       JetConstants<I> jcc(rawc);
       JetConstants<Dual<I>> jcc2(cascade::lift_raw(rawc, false));
       std::vector<JetConstants<I>> jct;
@@ -344,10 +359,16 @@ Evaluation<I> evaluate(const IPRaw<I>& base, bool with_phi, const std::vector<I>
       std::vector<I> dtau;
       for (int k = 0; k < 2; ++k)
         if (tbox[k]) {
-          jct.push_back(cascade::amplitude_seeded(raw, k + 1));
-          jct2.push_back(cascade::amplitude_seeded(cascade::lift_raw(raw, false), k + 1));
+          const cascade::Seed sk = k == 0 ? cascade::Seed::tau_l : cascade::Seed::tau_r;
+          jct.push_back(cascade::param_seeded(raw, sk));
+          jct2.push_back(cascade::param_seeded(cascade::lift_raw(raw, false), sk));
           dtau.push_back(k == 0 ? raw.tau_l - rawc.tau_l : raw.tau_r - rawc.tau_r);
         }
+      if (rbox) {
+        jct.push_back(cascade::param_seeded(raw, cascade::Seed::theta_reset, th_slope));
+        jct2.push_back(cascade::param_seeded(cascade::lift_raw(raw, false), cascade::Seed::theta_reset, th_slope));
+        dtau.push_back(raw.theta_reset - rawc.theta_reset);
+      }
       for (std::size_t i = 0; i < p; ++i) {
         const bool xbox = !VV::is_point(x[i]);
         if (!xbox && !parbox) continue;
@@ -506,7 +527,7 @@ KrawczykOutcome krawczyk(const IPParams& P, bool with_phi, std::vector<I>& m, st
   // ---- centre refinement (non-rigorous: any centre is fine for the proof) ----
   double prev_rel = 1e300;
   for (int it = 0;; ++it) {
-    em = evaluate(base, with_phi, m, opt.step, calls, &cache);
+    em = evaluate(base, theta_h_slope(P), with_phi, m, opt.step, calls, &cache);
     if (!em.ok) {
       out.reason = "at the centre: " + em.reason;
       return out;
@@ -528,7 +549,7 @@ KrawczykOutcome krawczyk(const IPParams& P, bool with_phi, std::vector<I>& m, st
     bool stalled = it >= 2 && rel > 0.25 * prev_rel;
     prev_rel = rel;
     if (rel < 16 * ulp || stalled) {
-      em = evaluate(base, with_phi, m, opt.step, calls, &cache);
+      em = evaluate(base, theta_h_slope(P), with_phi, m, opt.step, calls, &cache);
       if (!em.ok || !preconditioner(em.J, C)) {
         out.reason = "at the refined centre: " + em.reason;
         return out;
@@ -551,7 +572,7 @@ KrawczykOutcome krawczyk(const IPParams& P, bool with_phi, std::vector<I>& m, st
       X[i] = m[i] + symmetric<I>(r[i]);
       D[i] = X[i] - m[i];  // encloses x - m for every x in X (X may be rounded outward)
     }
-    Evaluation<I> ex = evaluate(base, with_phi, X, opt.step, calls, &cache);
+    Evaluation<I> ex = evaluate(base, theta_h_slope(P), with_phi, X, opt.step, calls, &cache);
     if (!ex.ok) {
       out.reason = "over the box (radius " + std::to_string(*std::max_element(r.begin(), r.end())) + "): " + ex.reason;
       return out;
@@ -722,7 +743,7 @@ PeriodicOrbitProof<I> prove_periodic_orbit(const IPParams& P, const std::vector<
   pr.multiplier = B.multiplier;
   ParamBox pbox = opt.params;
   const IPRaw<I> base = pbox.any() ? boxed_raw<I>(P, pbox) : ip_raw<I>(P);
-  Evaluation<I> ee = evaluate(base, false, pr.x, opt.step, pr.step_calls, &cache);
+  Evaluation<I> ee = evaluate(base, theta_h_slope(P), false, pr.x, opt.step, pr.step_calls, &cache);
   I tight;
   if (ee.ok && V::intersect(ee.multiplier, B.multiplier, tight)) pr.multiplier = tight;
   pr.stability = classify_multiplier(pr.multiplier);
@@ -759,7 +780,7 @@ KrawczykCheck<I> krawczyk_check(const IPParams& P, bool with_phi, const std::vec
       D[i] = X[i] - m[i];
     }
     ResetCache<I> cache;
-    Evaluation<I> em = evaluate(base, with_phi, m, so, out.step_calls, &cache);
+    Evaluation<I> em = evaluate(base, theta_h_slope(P), with_phi, m, so, out.step_calls, &cache);
     if (!em.ok) {
       out.status = em.status;
       out.reason = "at the centre: " + em.reason;
@@ -770,7 +791,7 @@ KrawczykCheck<I> krawczyk_check(const IPParams& P, bool with_phi, const std::vec
       out.reason = "singular midpoint Jacobian";
       return out;
     }
-    Evaluation<I> ex = evaluate(base, with_phi, X, so, out.step_calls, &cache);
+    Evaluation<I> ex = evaluate(base, theta_h_slope(P), with_phi, X, so, out.step_calls, &cache);
     if (!ex.ok) {
       out.status = ex.status;
       out.reason = "over the box: " + ex.reason;

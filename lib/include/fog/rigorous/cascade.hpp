@@ -63,7 +63,8 @@ FreezeProof prove_freeze(const IPParams& P, const ParamBox& box, double w0, int 
 
 
 /// The step map over a parameter box: verified steps over (w box) x (box), with the image
-/// tightened by the mean-value form in the boxed phi, tau_l, tau_r around the box centre
+/// tightened by the mean-value form in the boxed phi, tau_l, tau_r, theta_reset (with theta_h as
+/// the hip rule ties it) around the box centre
 ///   f(w, p) in f(w, p_c) + sum_k df/dp_k(w, box, T(w, box)) (p_k - p_k,c),
 /// intersected with the plain enclosure.
 class BoxedStepMap {

@@ -43,14 +43,30 @@ struct JetConstants {
         cphi(ip_constants(lift_raw(raw, true))) {}
 };
 
-/// JetConstants whose "phi" dual slot (cphi) is seeded in tau_l (which == 1) or tau_r (which == 2)
-/// instead: step_jet's fphi / dphi / T_phi are then the total derivatives in that amplitude.
+/// The parameter a seeded JetConstants carries in its "phi" dual slot (cphi).
+enum class Seed { phi, tau_l, tau_r, theta_reset };
+
+/// JetConstants whose "phi" dual slot (cphi) is seeded in `which` instead of the phase: step_jet's
+/// fphi / dphi / T_phi are then the total derivatives in that parameter. A theta_reset seed moves
+/// the initial angle -theta_reset and the crossing level theta_reset, and theta_h with slope
+/// `theta_h_slope` = d theta_h / d theta_reset: -2 under the twice_step hip rule (theta_h =
+/// -2 theta_reset), 0 under the fixed rule. The slope must match how the raw theta_h was made,
+/// or the derivative is that of another model.
 template <class S>
-JetConstants<S> amplitude_seeded(const IPRaw<S>& raw, int which) {
+JetConstants<S> param_seeded(const IPRaw<S>& raw, Seed which, int theta_h_slope = 0) {
   JetConstants<S> jc(raw);
+  if (which == Seed::phi) return jc;
   IPRaw<Dual<S>> d = lift_raw(raw, false);
-  if (which == 1) d.tau_l = Dual<S>(raw.tau_l, Math<S>::from_int(1));
-  else d.tau_r = Dual<S>(raw.tau_r, Math<S>::from_int(1));
+  const S one = Math<S>::from_int(1);
+  switch (which) {
+    case Seed::tau_l: d.tau_l = Dual<S>(raw.tau_l, one); break;
+    case Seed::tau_r: d.tau_r = Dual<S>(raw.tau_r, one); break;
+    case Seed::theta_reset:
+      d.theta_reset = Dual<S>(raw.theta_reset, one);
+      d.theta_h = Dual<S>(raw.theta_h, Math<S>::from_int(theta_h_slope));
+      break;
+    case Seed::phi: break;
+  }
   jc.cphi = ip_constants(d);
   return jc;
 }
@@ -100,7 +116,7 @@ StepJet<S> step_jet(const JetConstants<S>& jc, const S& w, const S& T) {
   StepJet<S> j;
   j.T = T;
   j.T_x = -sw.theta.d / sw.omega.v;
-  j.T_phi = -sp.theta.d / sp.omega.v;
+  j.T_phi = -(sp.theta.d - jc.cphi.theta_reset.d) / sp.omega.v;  // g = theta(T) - theta_reset
   MapJet<D> jx = ip_map_jet(jc.cw, D(w, one), D(T, j.T_x));
   MapJet<D> jp = ip_map_jet(jc.cphi, D(w), D(T, j.T_phi));
   j.f = jx.f.v;
@@ -134,7 +150,7 @@ StepJet<S> step_jet_stable(const JetConstants<S>& jc, const S& w, const S& T, bo
     return j;
   }
   stable_map_jet(jc.cphi, D(w), D(T), f, dT, df, th, om);
-  j.T_phi = -th.d / om.v;
+  j.T_phi = -(th.d - jc.cphi.theta_reset.d) / om.v;  // g = theta(T) - theta_reset (seeded in theta_reset: d = 1)
   stable_map_jet(jc.cphi, D(w), D(T, j.T_phi), f, dT, df, th, om);
   j.fphi = f.d;
   j.dphi = df.d;
