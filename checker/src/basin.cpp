@@ -85,6 +85,7 @@ bool over_box(const Ctx& x, const std::function<bool(const Params&, std::string&
       }
     }
     if (all) return true;
+    if (debug_enabled()) std::fprintf(stderr, "  over_box: %d slice(s) failed: %s\n", n, why.c_str());
     // no parameter box, or a failure that slicing it cannot cure: no retry
     if (x.boxed.empty() || why.find("not resolvable by halving") != std::string::npos) return false;
   }

@@ -13,26 +13,19 @@
 namespace fogcheck {
 
 StepBox step_over_box(const Params& q, const Consts& cb, const Ball& W) {
-  const bool bp = q.phi.rad_d() > 0, bl = q.tau_l.rad_d() > 0, br = q.tau_r.rad_d() > 0;
-  if (!bp && !bl && !br) return step_box(cb, W, true, false, false);
+  if (!boxed_params(q)) return step_box(cb, W, true, false, false);
   StepProof sb = prove_step(cb, W, 30.0, false);
   StepBox out;
   out.status = sb.status;
   out.why = sb.why;
   if (sb.status != StepStatus::step) return out;
-  Params qc = q;
-  qc.phi = q.phi.mid();
-  qc.tau_l = q.tau_l.mid();
-  qc.tau_r = q.tau_r.mid();
+  const Params qc = box_centre(q);
   StepBox sc = step_box(make_consts(qc), W, true, false, false);
   if (sc.status != StepStatus::step) {  // cannot happen (the centre is in the box); the direct form
     out.f = cb.cos_th * sb.omT;
     return out;
   }
-  Ball f = sc.f;
-  if (bp) f += step_jet(cb, W, sb, 2, 1).f.coeff(1) * (q.phi - qc.phi);
-  if (bl) f += step_jet(cb, W, sb, 2, 2).f.coeff(1) * (q.tau_l - qc.tau_l);
-  if (br) f += step_jet(cb, W, sb, 2, 3).f.coeff(1) * (q.tau_r - qc.tau_r);
+  Ball f = sc.f + param_mv_terms(q, qc, cb, W, sb).f;
   Ball direct = cb.cos_th * sb.omT, t;
   out.f = intersect(f, direct, t) ? t : f;
   return out;

@@ -110,6 +110,9 @@ Consts make_consts(const Params& p) {
   c.b2 = c.B / c.D2;
   c.dA = Ball(1) / (p.m * p.l * p.l);
   c.dB = sth / (p.m * p.l);
+  const Ball slope(p.theta_h_from_reset ? -2 : 0);
+  c.dB_reset = slope * p.tau_r * cth / (p.m * p.l);
+  c.dcos_reset = Ball(-1) * slope * sth;
   c.c_over_k2 = (c.A - c.B) / c.k2;
   c.phi = p.phi;
   c.theta_reset = p.theta_reset;
@@ -185,6 +188,9 @@ FlowSer flow(const Consts& c, const Ser& w, const Ser& phi, const Ser& t, int pd
   } else if (pdir == 3) {
     b2.set_coeff(1, c.dB / c.D2);
     ck2.set_coeff(1, -c.dB / c.k2);
+  } else if (pdir == 4) {
+    b2.set_coeff(1, c.dB_reset / c.D2);
+    ck2.set_coeff(1, -c.dB_reset / c.k2);
   }
   const Ser minus_ck2 = Ball(-1) * ck2;
   // particular solution and its derivatives at t, and at 0
@@ -194,7 +200,9 @@ FlowSer flow(const Consts& c, const Ser& w, const Ser& phi, const Ser& t, int pd
   Ser ddp = (c.W1 * c.W1) * a1s1 - (c.W2 * c.W2) * b2s2;
   Ser p0 = minus_ck2 - a1 * s10;
   Ser dp0 = c.W2 * b2 - c.W1 * (a1 * c10);
-  Ser a = cst(c.theta0, n) - p0;
+  Ser th0 = cst(c.theta0, n);
+  if (pdir == 4) th0.set_coeff(1, Ball(-1));  // theta0 = -theta_reset
+  Ser a = th0 - p0;
   Ser b = (Ball(1) / c.k) * (w - dp0);
   Ser cp = half * (a + b), cm = half * (a - b);
   Ser up = cp * E, dn = cm * Ei;
@@ -524,6 +532,19 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max, bool freeze_w
           r.why = "the lower end of the w ball freezes (" + lo.why + "); every w above it freezes (monotone-freeze lemma)";
           return r;
         }
+        if (lo.status != StepStatus::step && lo.status != StepStatus::freeze) {
+          r.why = "the lower end of the w ball is undecided (" + lo.why + ")";
+          return r;
+        }
+      }
+      // A point w whose omega enclosure at the point time tm contains 0 before any crossing: at
+      // exact parameters that enclosure is a few ulps wide (w sits on the freezing boundary to
+      // the working precision); over a parameter box it is the box's spread (some parameters
+      // freeze there). Finer cells only creep towards tm, so the march stops: undecided, the
+      // caller splits W or the box.
+      if (W.rad_d() == 0 && W.neg() && fm.omega.has_zero() && (fm.theta - c.theta_reset).pos()) {
+        r.why = "omega takes both signs at t = " + std::to_string(tm) + " before any crossing (on the freezing boundary, or a parameter box straddling it)";
+        return r;
       }
     }
     if (h * 0.5 >= h_min) {
@@ -543,10 +564,16 @@ Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, int d
   if (dir == 1) ph.set_coeff(1, Ball(1));
   else if (dir == 0) w.set_coeff(1, Ball(1));
   const int pdir = dir >= 2 ? dir : 0;
+  // the crossing level and cos(theta_h) as series (they move along theta_reset)
+  Ser level(c.theta_reset, n), cth(c.cos_th, n);
+  if (dir == 4 && n > 1) {
+    level.set_coeff(1, Ball(1));
+    cth.set_coeff(1, c.dcos_reset);
+  }
   Ser T(sp.T, n);
   for (slong j = 1; j < n; ++j) {
     FlowSer F = flow(c, w, ph, T, pdir);
-    Ball R = F.theta.coeff(j);
+    Ball R = (F.theta - level).coeff(j);
     T.set_coeff(j, -R / sp.omT);
   }
   FlowSer F = flow(c, w, ph, T, pdir);
@@ -555,13 +582,41 @@ Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, int d
   if (intersect(o0, sp.omT, tmp)) F.omega.set_coeff(0, tmp);
   Jet J;
   J.T = T;
-  J.f = c.cos_th * F.omega;
+  J.f = cth * F.omega;
   // f' = cos_th [cosh(kT) + alpha T'], T' = -sinh(kT)/(k omega); with the exponential form the
   // numerator k omega cosh - alpha sinh is exactly k^2 b + k p'(T) cosh(kT) - p''(T) sinh(kT)
   // (the homogeneous parts cancel identically), which avoids the cancellation of two large terms.
   Ser num = c.k2 * F.b + c.k * (F.dp * F.ch) - F.ddp * F.sh;
-  J.fp = c.cos_th * (num / (c.k * F.omega));
+  J.fp = cth * (num / (c.k * F.omega));
   return J;
+}
+
+bool boxed_params(const Params& q) {
+  return q.phi.rad_d() > 0 || q.tau_l.rad_d() > 0 || q.tau_r.rad_d() > 0 || q.theta_reset.rad_d() > 0;
+}
+
+Params box_centre(const Params& q) {
+  Params c = q;
+  c.phi = q.phi.mid();
+  c.tau_l = q.tau_l.mid();
+  c.tau_r = q.tau_r.mid();
+  c.theta_reset = q.theta_reset.mid();
+  if (q.theta_h_from_reset) c.theta_h = Ball(-2) * c.theta_reset;
+  return c;
+}
+
+ParamTerms param_mv_terms(const Params& q, const Params& qc, const Consts& cb, const Ball& W, const StepProof& sb) {
+  ParamTerms s{Ball(0), Ball(0)};
+  const std::pair<Ball Params::*, int> dirs[] = {
+      {&Params::phi, 1}, {&Params::tau_l, 2}, {&Params::tau_r, 3}, {&Params::theta_reset, 4}};
+  for (const auto& [f, dir] : dirs)
+    if ((q.*f).rad_d() > 0) {
+      const Jet J = step_jet(cb, W, sb, 2, dir);
+      const Ball d = q.*f - qc.*f;
+      s.f += J.f.coeff(1) * d;
+      s.fp += J.fp.coeff(1) * d;
+    }
+  return s;
 }
 
 StepProof refine_point(const Consts& c, const Ball& m, const StepProof& sp) {

@@ -60,6 +60,10 @@ struct Consts {
   Ball k, k2, A, B, a1, b2, W1, W2, phi, theta_reset, theta0, cos_th, c_over_k2;
   Ball a_hom, dp0;  ///< a = theta0 - p(0) and p'(0) (depend on phi only)
   Ball D1, D2, dA, dB;  ///< k^2 + W_i^2; dA/dtau_l = 1/(m l^2), dB/dtau_r = sin(theta_h)/(m l)
+  /// along theta_reset (the step length): theta_h moves with slope s = -2 under the twice_step hip
+  /// rule and 0 when fixed, so dB/dtheta_reset = s tau_r cos(theta_h)/(m l) and
+  /// d cos(theta_h)/dtheta_reset = -s sin(theta_h)
+  Ball dB_reset, dcos_reset;
 };
 Consts make_consts(const Params& p);
 
@@ -135,7 +139,8 @@ StepProof prove_step(const Consts& c, const Ball& W, double t_max = 30.0, bool f
 struct Jet {
   Ser T, f, fp;
 };
-/// `dir`: 0 = along w, 1 = along phi, 2 = along tau_l, 3 = along tau_r.
+/// `dir`: 0 = along w, 1 = along phi, 2 = along tau_l, 3 = along tau_r, 4 = along theta_reset (the
+/// initial angle -theta_reset, the crossing level and theta_h move together; Consts::dB_reset).
 Jet step_jet(const Consts& c, const Ball& W, const StepProof& sp, slong n, int dir = 0);
 
 /// A step over a w ball with tight enclosures (mean-value forms around the centre).
@@ -210,6 +215,19 @@ struct CrossingImages {
   std::string why;
 };
 CrossingImages crossing_images(const Consts& c, const Ball& W, double f_tol = 2e-3, double t_max = 30.0);
+
+/// Parameter boxes in the step's mean-value form: phi, tau_l, tau_r and theta_reset (step_jet
+/// directions 1-4). `boxed_params`: does q box any of them; `box_centre`: q with those at their
+/// midpoints (theta_h re-derived under the twice_step rule); `param_mv_terms`: the sums over the
+/// boxed ones of df/dq_k and df'/dq_k over W x q (q_k - centre_k), from the step proof sb over
+/// W x q. Then f(W; q) lies in f(W; centre) + .f, and f'(W; q) in f'(W; centre) + .fp (mean
+/// value theorem in the parameters).
+bool boxed_params(const Params& q);
+Params box_centre(const Params& q);
+struct ParamTerms {
+  Ball f, fp;
+};
+ParamTerms param_mv_terms(const Params& q, const Params& qc, const Consts& cb, const Ball& W, const StepProof& sb);
 
 /// The step from a point m of a ball W whose step is proven (sp): T(m) by interval Newton inside
 /// sp.T with the derivative enclosure sp.omT (valid for m as it is for all of W).

@@ -118,11 +118,7 @@ bool f_param_mv(const Params& P, const Ball& x, Ball& out, Ball& fx_out, std::st
     fx_out = s.df;
     return true;
   }
-  const bool bp = P.phi.rad_d() > 0, bl = P.tau_l.rad_d() > 0, br = P.tau_r.rad_d() > 0;
-  Params Pc = P;
-  Pc.phi = P.phi.mid();
-  Pc.tau_l = P.tau_l.mid();
-  Pc.tau_r = P.tau_r.mid();
+  const Params Pc = box_centre(P);
   Consts cc = make_consts(Pc), cb = make_consts(P);
   StepProof sc = prove_step(cc, x), sb = prove_step(cb, x);
   if (sc.status != StepStatus::step || sb.status != StepStatus::step) {
@@ -131,10 +127,7 @@ bool f_param_mv(const Params& P, const Ball& x, Ball& out, Ball& fx_out, std::st
   }
   Ball naive = cb.cos_th * sb.omT;
   fx_out = step_jet(cb, x, sb, 2).fp.coeff(0);  // f'(x) over the parameter box
-  Ball r = cc.cos_th * sc.omT;
-  if (bp) r += step_jet(cb, x, sb, 2, 1).f.coeff(1) * (P.phi - Pc.phi);
-  if (bl) r += step_jet(cb, x, sb, 2, 2).f.coeff(1) * (P.tau_l - Pc.tau_l);
-  if (br) r += step_jet(cb, x, sb, 2, 3).f.coeff(1) * (P.tau_r - Pc.tau_r);
+  Ball r = cc.cos_th * sc.omT + param_mv_terms(P, Pc, cb, x, sb).f;
   Ball t;
   out = intersect(r, naive, t) ? t : r;
   return true;
@@ -157,7 +150,7 @@ KrawczykResult krawczyk(const Params& P, const std::vector<Ball>& X, bool extend
   // F(m) and the point Jacobian (for Y)
   // with a parameter box (plain system), F(m) comes from the parameter mean-value form and the
   // preconditioner from the midpoint of J(X): no separate step at m with the boxed parameters
-  const bool pbox = !extended && (P.phi.rad_d() > 0 || P.tau_l.rad_d() > 0 || P.tau_r.rad_d() > 0);
+  const bool pbox = !extended && boxed_params(P);
   std::vector<PointDerivs> dm(p), dX(p);
   for (size_t i = 0; i < p; ++i) {
     if (!pbox && !derivs(P, m[i], phase_m, extended, dm[i], r.why)) return r;
@@ -267,12 +260,27 @@ void tighten(const Params& P, std::vector<Ball>& Z, bool extended, int rounds) {
 
 bool multiplier(const Params& P, const std::vector<Ball>& Z, Ball& out, std::string& why) {
   Consts c = make_consts(P);
+  // over a parameter box also the centred form around (mid Z_i, box centre):
+  //   f'(Z_i; q) in f'(mid Z_i; centre) + f''(Z_i; box) (Z_i - mid Z_i) + sum_k df'/dq_k (q_k - centre_k)
+  const bool pbox = boxed_params(P) && c.model == Model::ip;
+  const Params Pc = pbox ? box_centre(P) : P;
+  const Consts cc = make_consts(Pc);
   out = Ball(1);
   for (size_t i = 0; i < Z.size(); ++i) {
     StepBox s = step_box(c, Z[i], true);
     if (s.status != StepStatus::step) {
       why = "step from orbit box " + std::to_string(i) + " not verified: " + s.why;
       return false;
+    }
+    if (pbox) {
+      const Ball zm = Z[i].mid();
+      StepBox sm = step_box(cc, zm, true);
+      StepProof sb = prove_step(c, Z[i]);
+      if (sm.status == StepStatus::step && sb.status == StepStatus::step) {
+        const Ball fxx = step_jet(c, Z[i], sb, 2).fp.coeff(1);
+        Ball mv = sm.df + fxx * (Z[i] - zm) + param_mv_terms(P, Pc, c, Z[i], sb).fp, t;
+        if (intersect(mv, s.df, t)) s.df = t;
+      }
     }
     out = out * s.df;
   }

@@ -5,6 +5,8 @@
 #     boundary, witness at -0.0552) are CONFIRMED;
 #   * push-off tau_r in [46.1, 46.105] (past the fold: no boundary, "every speed freezes or enters J",
 #     with the witness at tau_r = 46 and its own boundary) is CONFIRMED;
+#   * step-length theta_reset in [-0.0545, -0.05448] (2 boxes; the checker's mean-value form along
+#     theta_reset, step_jet direction 4, with theta_h = -2 theta_reset) is CONFIRMED;
 #   * tampered copies are rejected (exit 1 with a "not confirmed:" line).
 # Usage: bash basin.sh <bin-dir>. Exit 0 = pass.
 set -u
@@ -17,8 +19,9 @@ gen pushoff "$PI" --intervention push-off --box-lo 46.1 --box-hi 46.105 --pieces
 # through the critical-chain refinement of the count (fate.cpp), which the debug trace shows
 gen pushoff6 "$PI" --intervention push-off --box-lo 46.125 --box-hi 46.13 --pieces 1 --witness 46 --certificate "$T/pushoff6.json"
 gen steplen "$PI" --intervention step-length --box-lo -0.0545 --box-hi -0.0545 --witness -0.0552 --certificate "$T/steplen.json"
+gen steplenbox "$PI" --intervention step-length --box-lo -0.0545 --box-hi -0.05448 --pieces 2 --witness -0.0552 --certificate "$T/steplenbox.json"
 
-for f in basin steplen pushoff pushoff6; do
+for f in basin steplen steplenbox pushoff pushoff6; do
   "$CHECK" "$T/$f.json" > "$T/acc_$f.log" 2>&1 || { cat "$T/acc_$f.log"; fail "untampered $f.json not confirmed"; }
   grep -q "^CONFIRMED:" "$T/acc_$f.log" || fail "no CONFIRMED line for $f.json"
   if grep -q "^not confirmed" "$T/acc_$f.log"; then fail "not-confirmed line in an accepted run ($f.json)"; fi
@@ -29,6 +32,9 @@ for c in boundary fast_orbit expansion band w_hi_freezes fast_side slow_side ver
 done
 for c in boundary expansion band slow_side no_slow_walking witness verdict; do
   grep -q "^confirmed: $c: " "$T/acc_steplen.log" || fail "steplen.json: $c not confirmed"
+done
+for c in inputs.box boundary fast_orbit expansion band slow_side no_slow_walking witness verdict; do
+  grep -q "^confirmed: $c: " "$T/acc_steplenbox.log" || fail "steplenbox.json: $c not confirmed"
 done
 
 for c in inputs.box fast_orbit band w_hi_freezes no_slow_walking witness verdict; do
@@ -71,6 +77,11 @@ tamper witness_value           "$T/steplen.json" 1 'j["witness"]["value"] = "-0.
 tamper witness_period          "$T/steplen.json" 1 'j["witness"]["period"] = 2; j["witness"]["enclosure"] *= 2; j["witness"]["uniqueness"] *= 2'
 tamper exact_value_changed     "$T/steplen.json" 1 'j["inputs"]["params"]["theta_reset"] = "-0.0546"'
 tamper steplen_nsw_window      "$T/steplen.json" 1 "$B"'; w = r["no_slow_walking"]["window"]; w[0] = add(w[0], 0.01)   # a gap above U'
+# over a theta_reset box w* moves (about 3e-5 over the 1e-5 box): its enclosure shrunk to 1e-9 around
+# the stated midpoint cannot hold w* for every theta_reset of the box; likewise the fast orbit's
+# multiplier reduced to one end point
+tamper steplenbox_boundary_point "$T/steplenbox.json" 1 "$B"'; e = r["boundary"]["enclosure"][0]; m = 0.5 * (float.fromhex(e[0]) + float.fromhex(e[1])); r["boundary"]["enclosure"][0] = [float.hex(m - 1e-9), float.hex(m + 1e-9)]'
+tamper steplenbox_fast_multiplier "$T/steplenbox.json" 1 "$B"'; m = r["fast_orbit"]["multiplier"]; r["fast_orbit"]["multiplier"] = [m[0], m[0]]'
 tamper missing_field           "$T/basin.json" 2 "$B"'; del r["boundary"]["uniqueness"]' "boundary.uniqueness"
 echo "basin: $n_rej tampered or malformed copies rejected"
 [ "$n_rej" -ge 8 ] || fail "too few tamperings"
