@@ -338,9 +338,10 @@ run exp noise_sigma_phi "$BIN/fog" noise "${NOISE[@]}" --seed 1 --checkpoint non
 # fog interventions: the proven safe band, basin boundary and no-slow-walking per value; the basin
 # theorem at the defaults and the smallest changes that provably remove every low-speed orbit
 # (prove-interventions: push-off past the fold near tau_r = 46.03 over a box, with the slow-walking
-# witness at 46; step length theta_reset = -0.0545 with the witness at -0.0552).
-if [ $QUICK -eq 1 ]; then IV_N=6; IV_SW=21; IV_CENSUS=50; IV_PO=(--box-hi 46.105 --pieces 1); else
-  IV_N=21; IV_SW=101; IV_CENSUS=200; IV_PO=(--box-hi 46.2 --pieces 20); fi
+# witness at 46; step length over a theta_reset box from -0.0545 up (450 boxes of 1e-5 to -0.05 in
+# full mode, about 1 min; 2 boxes in quick mode) with the witness at -0.0552).
+if [ $QUICK -eq 1 ]; then IV_N=6; IV_SW=21; IV_CENSUS=50; IV_PO=(--box-hi 46.105 --pieces 1); IV_SL=(--box-hi -0.05448 --pieces 2); else
+  IV_N=21; IV_SW=101; IV_CENSUS=200; IV_PO=(--box-hi 46.2 --pieces 20); IV_SL=(--box-hi -0.05 --pieces 450); fi
 for iv in cadence step-length push-off; do
   run exp "interventions_$iv" "$BIN/fog" interventions --intervention "$iv" --steps $IV_N --census $IV_CENSUS --checkpoint none -q \
     -o "$OUT/interventions_$iv.csv"
@@ -349,7 +350,7 @@ run exp interventions_sway "$BIN/fog" interventions --intervention sway --steps 
 proof prove_basin_boundary prove-interventions --certificate "$C/basin_boundary.json"
 proof prove_no_slow_walking_push_off prove-interventions --intervention push-off --box-lo 46.1 "${IV_PO[@]}" --witness 46 \
   --certificate "$C/no_slow_walking_push_off.json"
-proof prove_no_slow_walking_step_length prove-interventions --intervention step-length --box-lo -0.0545 --box-hi -0.0545 \
+proof prove_no_slow_walking_step_length prove-interventions --intervention step-length --box-lo -0.0545 "${IV_SL[@]}" \
   --witness -0.0552 --certificate "$C/no_slow_walking_step_length.json"
 
 # ------------------------------------------------------------------ linear against nonlinear

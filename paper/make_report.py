@@ -538,7 +538,7 @@ def interventions_section(D, N, w, fig):
         lo, hi = (hexf(x) for x in b["enclosure"])
         wit = j.get("witness", {})
         ok = j.get("verdict") == "proven"
-        where = ("at %s = %s exactly (one value: a box in theta_reset is evaluated without a mean-value form and is too wide to prove)"
+        where = ("at %s = %s exactly (one value)"
                  % (j["inputs"]["parameter"], b["text"][0]) if b.get("exact_value") else
                  "for every %s in [%s, %s] (%s sub-boxes, each proven)" % (j["inputs"]["parameter"], "%.10g" % lo, "%.10g" % hi, b["pieces"]))
         N("iv.min.%s.lo" % name, lo)
