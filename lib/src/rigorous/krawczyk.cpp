@@ -341,8 +341,10 @@ Evaluation<I> evaluate(const IPRaw<I>& base, int th_slope, bool with_phi, const 
       const bool phibox = !VV::is_point(raw.phi);
       const bool tbox[2] = {!VV::is_point(raw.tau_l), !VV::is_point(raw.tau_r)};
       // a step-length box: theta_reset moves the initial angle, the crossing level and (tied
-      // hip rule) theta_h; a fixed theta_h is a point or its own (unsupported) box
-      const bool rbox = !VV::is_point(raw.theta_reset);
+      // hip rule) theta_h. An exact decimal such as -0.1 is enclosed by an interval of one ulp:
+      // that is no box (its plain evaluation costs nothing in width; the seeded jet would cost
+      // half the proof)
+      const bool rbox = VV::width(raw.theta_reset) > std::ldexp(std::max(1.0, mag_d(raw.theta_reset)), -40);
       const bool parbox = phibox || tbox[0] || tbox[1] || rbox;
       IPRaw<I> rawc = raw;
       rawc.phi = VV::mid(raw.phi);
