@@ -17,6 +17,7 @@
 
 #include "common/mp_math.hpp"
 #include "fog/io.hpp"
+#include "fog/rigorous/krawczyk.hpp"
 #include "fog/rigorous/nonlinear_step.hpp"
 #include "fog/rigorous/taylor_ode.hpp"
 #include "fog/rigorous/verified_step.hpp"
@@ -263,6 +264,50 @@ TEST(NonlinearStep, EnclosuresContainAnIndependentHighPrecisionIntegration) {
     }
     EXPECT_LT(VD::width(r.f), 1.5 * d * std::fabs(VD::mid(r.df_dw).lower()) + 1e-13);
   }
+}
+
+// The box step also proves f at the box's midpoint (VerifiedStep::f_mid: the centre of the
+// integrator's set is the midpoint's trajectory), and the nonlinear period-3 proof at the defaults
+// builds its Krawczyk operator from those alone: one validated integration per orbit point (3 step
+// calls; before, 12 jets of the phase-augmented field, 81 ms). Both against the RK4 reference.
+TEST(NonlinearStep, MidpointEnclosureAndThePeriod3ProofFromOneIntegrationPerPoint) {
+  const auto c = fog::ip_constants<IntervalD>(fog::IPParams{});
+  const RefField ref;
+  const mp cos_th = boost::multiprecision::cos(mp("0.2"));
+  const IntervalD W = VD::from_bounds(-0.42, -0.42 + 1e-9);
+  const auto r = fr::nonlinear_step<IntervalD>(c, W);
+  ASSERT_EQ(r.status, VStatus::verified) << r.reason;
+  ASSERT_TRUE(r.has_f_mid);
+  const double wm = VD::mid(W).lower();
+  const auto o = ref.step(mp(wm));
+  EXPECT_LE(dist(r.f_mid, static_cast<double>(o.omegaT * cos_th)), 1e-16) << VD::str(r.f_mid);
+  EXPECT_LT(VD::width(r.f_mid), 1e-13);
+  EXPECT_LT(VD::width(r.f_mid), 0.01 * VD::width(r.f));  // the box's image is ~1e-9 wide
+
+  fr::OrbitOptions ko;
+  ko.step.model = fog::StepModel::nonlinear;
+  const std::vector<IntervalD> guess = {IntervalD(-0.4266452), IntervalD(-0.4056109), IntervalD(-0.3842557)};
+  const auto pr = fr::prove_periodic_orbit<IntervalD>(fog::IPParams{}, guess, ko);
+  ASSERT_EQ(pr.status, fr::ProofStatus::verified) << pr.reason;
+  EXPECT_TRUE(pr.minimal_period_proven());
+  EXPECT_EQ(pr.step_calls, 3);
+  // the reference map sends each enclosure's midpoint into the next enclosure (up to the
+  // enclosure's own width times |f'| and the reference's error)
+  mp mult(1);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double xi = VD::mid(pr.x[i]).lower();
+    const auto oi = ref.step(mp(xi));
+    ASSERT_FALSE(oi.frozen);
+    const double fi = static_cast<double>(oi.omegaT * cos_th);
+    EXPECT_LE(dist(pr.x[(i + 1) % 3], fi), 2 * VD::width(pr.x[i]) + 1e-15) << i;
+    const mp dw("1e-7");
+    const auto op = ref.step(mp(xi) + dw), om = ref.step(mp(xi) - dw);
+    mult *= (op.omegaT - om.omegaT) * cos_th / (2 * dw);
+  }
+  // the multiplier: the reference's product of central differences (error ~1e-11 each)
+  EXPECT_LE(dist(pr.multiplier, static_cast<double>(mult)), 1e-10) << VD::str(pr.multiplier) << " vs " << static_cast<double>(mult);
+  EXPECT_LT(VD::width(pr.multiplier), 1e-7);
+  EXPECT_EQ(pr.stability, fr::Stability::attracting);
 }
 
 TEST(NonlinearStep, FreezesWhereTheReferenceFreezesAndRejectsBadBoxes) {

@@ -1,6 +1,7 @@
 // krawczyk.cpp -- the one orbit engine: Krawczyk proofs of periodic orbits and period-doubling
 // points of the IP step map (see fog/rigorous/krawczyk.hpp for the mathematics).
 #include "fog/rigorous/krawczyk.hpp"
+#include "fog/rigorous/guess_step.hpp"
 #include "fog/rigorous/nonlinear_step.hpp"
 
 #include <Eigen/Dense>
@@ -144,6 +145,9 @@ struct Evaluation {
   std::vector<I> G;
   Border<I> J;
   I multiplier;
+  /// G at the midpoint of X, G_i = f(mid X_i) - mid X_{i+1}, where every step proved f(mid X_i)
+  /// alongside (the nonlinear steps at a fixed phase); empty otherwise
+  std::vector<I> Gmid;
 };
 
 /// Reset-time hulls: for orbit point i, verified_step over a hull box (x_i +- rho, phi +- rho)
@@ -283,7 +287,7 @@ BoxJet<I> cached_jet(const IPRaw<I>& base, bool with_phi, const JetConstants<I>&
     }
   }
   ++calls;
-  return box_jet(jc, w, so);
+  return box_jet(jc, w, so, need_phi);
 }
 
 /// Evaluates G and the Jacobian over the box X (x boxes, and phi box if with_phi), for every
@@ -319,7 +323,11 @@ Evaluation<I> evaluate(const IPRaw<I>& base, int th_slope, bool with_phi, const 
     std::vector<StepJet<I>> jets(p);
     // the phase derivatives are needed for the extended system (phi unknown) and for the
     // mean-value form over a phase box; a fixed exact phase needs none
-    const bool need_phi_x = with_phi || !IV<I>::is_point(raw.phi);
+    // (the nonlinear step takes a phase box of a few ulps, as -pi/2 is, by plain evaluation of its
+    // field: its width costs nothing there, and without phase derivatives the step is the plain
+    // 2-D integration, several times cheaper than the phase-augmented one)
+    const bool thin_phase = IV<I>::width(raw.phi) <= std::ldexp(std::max(1.0, mag_d(raw.phi)), -40);
+    const bool need_phi_x = with_phi || !(IV<I>::is_point(raw.phi) || (so.model == StepModel::nonlinear && thin_phase));
     for (std::size_t i = 0; i < p; ++i) {
       BoxJet<I> bj = cached_jet(raw, with_phi, jc, jc2, x[i], raw.phi, i, cache, so, calls, need_phi_x);
       if (bj.status != ProofStatus::verified) {
@@ -328,7 +336,12 @@ Evaluation<I> evaluate(const IPRaw<I>& base, int th_slope, bool with_phi, const 
         return ev;
       }
       jets[i] = bj.jet;
+      if (!with_phi && bj.has_f_mid) ev.Gmid.push_back(bj.f_mid);
     }
+    if (ev.Gmid.size() == p)
+      for (std::size_t i = 0; i < p; ++i) ev.Gmid[i] -= IV<I>::mid(x[(i + 1) % p]);
+    else
+      ev.Gmid.clear();
     if (!with_phi) {
       // Fixed-phase proofs over boxes: mean-value forms in x and in the phase box tighten
       // f and f' (the naive box evaluation loses the correlation between w and T(w)).
@@ -506,6 +519,39 @@ struct KrawczykOutcome {
   int refinements = 0, iterations = 0;
 };
 
+/// NON-RIGOROUS centre refinement of a fixed-phase orbit guess by Newton on the double step map
+/// (guess_step.hpp: the double integrator for the nonlinear model), for the cyclic shooting
+/// system f(m_i) - m_{i+1} = 0. Only a starting centre: the Krawczyk test below proves or rejects
+/// whatever it returns. Returns false (m unchanged) when a double step fails or Newton does not
+/// settle. For the nonlinear model one validated integration costs as much as hundreds of double
+/// ones, and each interval refinement of the centre is one validated integration per orbit point.
+template <class I>
+bool refine_centre_double(const IPRaw<I>& base, std::vector<I>& m, StepModel model, Eigen::MatrixXd& Jout) {
+  const IPConstants<double> cd = ip_constants<double>(map_raw(base, [](const I& x) { return mid_d(x); }));
+  const std::size_t p = m.size();
+  Eigen::VectorXd x(static_cast<long>(p));
+  for (std::size_t i = 0; i < p; ++i) x[static_cast<long>(i)] = mid_d(m[i]);
+  for (int it = 0; it < 8; ++it) {
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(static_cast<long>(p), static_cast<long>(p));
+    Eigen::VectorXd G(static_cast<long>(p));
+    for (std::size_t i = 0; i < p; ++i) {
+      const long li = static_cast<long>(i), lj = static_cast<long>((i + 1) % p);
+      const DStep d = dstep(cd, x[li], 30.0, 0.02, model);  // untrusted
+      if (!d.ok) return false;
+      G[li] = d.f - x[lj];
+      J(li, li) += d.df;
+      J(li, lj) -= 1.0;
+    }
+    const Eigen::VectorXd dx = J.partialPivLu().solve(G);
+    if (!dx.allFinite()) return false;
+    x -= dx;
+    Jout = J;
+    if (dx.cwiseAbs().maxCoeff() <= 1e-15 * std::max(1.0, x.cwiseAbs().maxCoeff())) break;
+  }
+  for (std::size_t i = 0; i < p; ++i) m[i] = I(x[static_cast<long>(i)]);
+  return true;
+}
+
 /// Generic Krawczyk driver: refines the centre m, then inflates a box around it until
 /// K(X) lies in the interior of X. On success X holds K(X) intersected with X and B the
 /// interval Jacobian over the last (larger) box.
@@ -527,6 +573,55 @@ KrawczykOutcome krawczyk(const IPParams& P, bool with_phi, std::vector<I>& m, st
   const IPRaw<I> base = pbox.any() ? boxed_raw<I>(P, pbox) : ip_raw<I>(P);
   Evaluation<I> em;
   // ---- centre refinement (non-rigorous: any centre is fine for the proof) ----
+  // the nonlinear model at a fixed phase: first in double, so that the first interval evaluation
+  // is usually the last (its correction already at the rounding level: m is then kept as it is)
+  bool refined_double = false;
+  Eigen::MatrixXd Jd;
+  if constexpr (std::is_same_v<I, IntervalD>)
+    if (opt.step.model == StepModel::nonlinear && !with_phi)
+      refined_double = refine_centre_double(base, m, opt.step.model, Jd);
+  if (refined_double) {
+    // Krawczyk from the box evaluations alone: each validated integration over X_i also proves
+    // f(mid X_i) (Evaluation::Gmid), so K(X) = c - C G(c) + (Id - C J(X))(X - c) with c = mid X
+    // (a point of X) needs one integration per orbit point and inflation step, and no separate
+    // evaluation at a centre. C: the inverse of the double Jacobian (any C is valid). The first
+    // radius 2^-41 max(1, |m_i|) is a few times the usual enclosure of C G(c). Where this does
+    // not succeed the general driver below runs from the refined centre.
+    const Eigen::MatrixXd Cd = Jd.inverse();
+    if (Cd.allFinite()) {
+      std::vector<double> rr(n);
+      for (std::size_t i = 0; i < n; ++i) rr[i] = std::ldexp(std::max(1.0, mag_d(m[i])), -41);
+      for (int it = 0; it < 4; ++it) {
+        std::vector<I> Xt(n), c(n), D(n);
+        for (std::size_t i = 0; i < n; ++i) {
+          Xt[i] = m[i] + symmetric<I>(rr[i]);
+          c[i] = V::mid(Xt[i]);
+          D[i] = Xt[i] - c[i];
+        }
+        Evaluation<I> ex = evaluate(base, theta_h_slope(P), false, Xt, opt.step, calls, &cache);
+        if (!ex.ok || ex.Gmid.size() != n) break;
+        const std::vector<I> CG = mul_C(Cd, ex.Gmid), MD = apply_M(Cd, ex.J, D);
+        bool inside = true;
+        std::vector<I> K(n);
+        for (std::size_t i = 0; i < n; ++i) {
+          K[i] = c[i] - CG[i] + MD[i];
+          if (!V::interior(K[i], Xt[i])) inside = false;
+        }
+        out.iterations = it + 1;
+        if (inside) {
+          m = c;
+          C = Cd;
+          Xv = Xt;
+          X.resize(n);
+          for (std::size_t i = 0; i < n; ++i) V::intersect(K[i], Xt[i], X[i]);
+          Bx = ex.J;
+          out.ok = true;
+          return out;
+        }
+        for (std::size_t i = 0; i < n; ++i) rr[i] = std::max(opt.inflation * mag_d(K[i] - c[i]), 2 * rr[i]);
+      }
+    }
+  }
   double prev_rel = 1e300;
   for (int it = 0;; ++it) {
     em = evaluate(base, theta_h_slope(P), with_phi, m, opt.step, calls, &cache);
@@ -541,10 +636,9 @@ KrawczykOutcome krawczyk(const IPParams& P, bool with_phi, std::vector<I>& m, st
     if (it >= opt.max_refine) break;
     std::vector<I> d = mul_C(C, em.G);
     double rel = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      rel = std::max(rel, std::fabs(mid_d(d[i])) / std::max(1.0, mag_d(m[i])));
-      m[i] = V::mid(m[i] - d[i]);
-    }
+    for (std::size_t i = 0; i < n; ++i) rel = std::max(rel, std::fabs(mid_d(d[i])) / std::max(1.0, mag_d(m[i])));
+    if (refined_double && it == 0 && rel < 16 * ulp) break;  // em is the evaluation at this m
+    for (std::size_t i = 0; i < n; ++i) m[i] = V::mid(m[i] - d[i]);
     out.refinements = it + 1;
     // stop at the rounding level, or when the Newton correction stops shrinking (it is then
     // dominated by the width of G(m), e.g. over a parameter box)
@@ -614,9 +708,29 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 template <class I>
-BoxJet<I> box_jet(const JetConstants<I>& jc, const I& w, const VerifiedStepOptions& opt) {
+BoxJet<I> box_jet(const JetConstants<I>& jc, const I& w, const VerifiedStepOptions& opt, bool need_phi) {
   BoxJet<I> out;
   if constexpr (std::is_same_v<I, IntervalD>) {
+    if (opt.model == StepModel::nonlinear && !need_phi) {
+      // a fixed phase: the 2-D integration with its w column gives T, f, T', f' (the mean value
+      // form in w from the centre's trajectory inside the step); no phase-augmented field
+      const VerifiedStep<I> vs = nonlinear_step(jc.c, w, nonlinear_options(opt));
+      if (vs.status != VStatus::verified) {
+        out.status = (vs.status == VStatus::domain_error) ? ProofStatus::domain_error : ProofStatus::not_verified;
+        out.reason = "nonlinear step " + to_string(vs.status) + ": " + vs.reason;
+        return out;
+      }
+      const I zero(0);
+      out.jet.T = vs.T;
+      out.jet.T_x = vs.dT_dw;
+      out.jet.f = vs.f;
+      out.jet.fx = out.jet.d = vs.df_dw;
+      out.jet.dx = out.jet.fphi = out.jet.dphi = out.jet.T_phi = zero;  // not computed
+      out.f_mid = vs.f_mid;
+      out.has_f_mid = vs.has_f_mid;
+      out.status = ProofStatus::verified;
+      return out;
+    }
     if (opt.model == StepModel::nonlinear) {
       // the whole jet from the validated integrator on the phase-augmented field (first crossing
       // proven for every w and phase of the boxes)
@@ -741,13 +855,18 @@ PeriodicOrbitProof<I> prove_periodic_orbit(const IPParams& P, const std::vector<
   pr.x = X;
   pr.minimal_period = proven_minimal_period(pr.x, pr.period_reason);
   // multiplier over the tight enclosure E (inside the verification box, so the reset-time hulls
-  // of the cache still apply); the verification box's multiplier is the fallback
+  // of the cache still apply); the verification box's multiplier is the fallback. The nonlinear
+  // model keeps the verification box's: there X is about twice as wide as E (its radius is twice
+  // the enclosure of C G(m)), so the multiplier over E would be about half as wide, for one more
+  // validated integration per orbit point (a third of the proof's cost)
   pr.multiplier = B.multiplier;
-  ParamBox pbox = opt.params;
-  const IPRaw<I> base = pbox.any() ? boxed_raw<I>(P, pbox) : ip_raw<I>(P);
-  Evaluation<I> ee = evaluate(base, theta_h_slope(P), false, pr.x, opt.step, pr.step_calls, &cache);
-  I tight;
-  if (ee.ok && V::intersect(ee.multiplier, B.multiplier, tight)) pr.multiplier = tight;
+  if (opt.step.model != StepModel::nonlinear) {
+    ParamBox pbox = opt.params;
+    const IPRaw<I> base = pbox.any() ? boxed_raw<I>(P, pbox) : ip_raw<I>(P);
+    Evaluation<I> ee = evaluate(base, theta_h_slope(P), false, pr.x, opt.step, pr.step_calls, &cache);
+    I tight;
+    if (ee.ok && V::intersect(ee.multiplier, B.multiplier, tight)) pr.multiplier = tight;
+  }
   pr.stability = classify_multiplier(pr.multiplier);
   pr.status = ProofStatus::verified;
   pr.reason = "Krawczyk K(X) in int(X): exactly one zero of the period-" + std::to_string(p) +
@@ -817,7 +936,7 @@ KrawczykCheck<I> krawczyk_check(const IPParams& P, bool with_phi, const std::vec
 }
 
 #define FOG_KRAWCZYK_INSTANTIATE(I)                                                                          \
-  template BoxJet<I> box_jet<I>(const JetConstants<I>&, const I&, const VerifiedStepOptions&);               \
+  template BoxJet<I> box_jet<I>(const JetConstants<I>&, const I&, const VerifiedStepOptions&, bool);         \
   template struct PeriodicOrbitProof<I>;                                                                     \
   template PeriodicOrbitProof<I> prove_periodic_orbit<I>(const IPParams&, const std::vector<I>&,             \
                                                          const OrbitOptions&);                               \

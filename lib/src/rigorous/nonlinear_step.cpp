@@ -187,6 +187,8 @@ VerifiedStep<I> core(const IPConstants<I>& c, const I& w, const NonlinearStepOpt
     r.f = xT[1] * c.cos_th;
     r.dT_dw = -JT[0] / xT[1];
     r.df_dw = c.cos_th * (JT[1] + dx[1] * r.dT_dw);
+    r.f_mid = r.f;  // a thin set: the box is its midpoint
+    r.has_f_mid = true;
     if (Sc) {
       // (e) mean value forms T(wm) + T'(W)(W - wm), f(wm) + f'(W)(W - wm): the centre of the set
       // is the trajectory of the midpoint wm, which crosses in this step too (it is a point of
@@ -195,6 +197,7 @@ VerifiedStep<I> core(const IPConstants<I>& c, const I& w, const NonlinearStepOpt
       I tmp;
       if (V::intersect(r.T, Tm + r.dT_dw * dw, tmp)) r.T = tmp;
       if (V::intersect(r.f, fm + r.df_dw * dw, tmp)) r.f = tmp;
+      r.f_mid = fm;
     }
     return "";
   };

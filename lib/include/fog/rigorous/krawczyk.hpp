@@ -98,9 +98,14 @@ struct BoxJet {
   ProofStatus status = ProofStatus::not_verified;
   std::string reason;
   cascade::StepJet<I> jet;
+  I f_mid;                 ///< f at mid(w), where the step proves it alongside (VerifiedStep::f_mid)
+  bool has_f_mid = false;
 };
+/// need_phi false: the phase derivatives (fphi, dphi, T_phi) are left 0, and for the nonlinear
+/// model also f'' (dx): its step is then the plain (theta, omega) integration with the
+/// variational equation in w only (T, f, dT/dw, f'), not the phase-augmented field.
 template <class I>
-BoxJet<I> box_jet(const cascade::JetConstants<I>& jc, const I& w, const VerifiedStepOptions& opt);
+BoxJet<I> box_jet(const cascade::JetConstants<I>& jc, const I& w, const VerifiedStepOptions& opt, bool need_phi = true);
 
 /// A proven period-p orbit at fixed parameters (or for every parameter of a box).
 template <class I>
@@ -183,7 +188,7 @@ template <class I>
 Stability classify_multiplier(const I& mult);
 
 #define FOG_KRAWCZYK_EXTERN(I)                                                                                    \
-  extern template BoxJet<I> box_jet<I>(const cascade::JetConstants<I>&, const I&, const VerifiedStepOptions&);   \
+  extern template BoxJet<I> box_jet<I>(const cascade::JetConstants<I>&, const I&, const VerifiedStepOptions&, bool); \
   extern template struct PeriodicOrbitProof<I>;                                                                  \
   extern template PeriodicOrbitProof<I> prove_periodic_orbit<I>(const IPParams&, const std::vector<I>&,          \
                                                                 const OrbitOptions&);                            \

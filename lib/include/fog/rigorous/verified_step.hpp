@@ -56,6 +56,11 @@ struct VerifiedStep {
                        ///< theta > theta_reset on [t_a, t*], omega(t*) > 0
   int cells = 0;              ///< time cells evaluated
   int newton_iterations = 0;  ///< interval Newton iterations used for T
+  /// The nonlinear step (status verified): an enclosure of f at the box's midpoint mid(w) (the
+  /// trajectory of mid(w) is the centre of the validated integrator's set, so the box's one
+  /// integration proves it too); has_f_mid false where not computed.
+  I f_mid;
+  bool has_f_mid = false;
 };
 
 /// Proves one step of the map for every w in the box `w` (which must satisfy w < 0 with
