@@ -51,6 +51,7 @@ KINDS=(
   "basin boundary at the defaults|$W/basin.json|$BIN/prove-interventions --certificate $W/basin.json"
   "no slow walking: push-off tau_r in [46.1, 46.105]|$W/po.json|$BIN/prove-interventions --intervention push-off --box-lo 46.1 --box-hi 46.105 --pieces 1 --witness 46 --certificate $W/po.json"
   "no slow walking: step length -0.0545|$W/sl.json|$BIN/prove-interventions --intervention step-length --box-lo -0.0545 --box-hi -0.0545 --witness -0.0552 --certificate $W/sl.json"
+  "no slow walking: step length theta_reset in [-0.0545, -0.05448], 2 boxes|$W/slb.json|$BIN/prove-interventions --intervention step-length --box-lo -0.0545 --box-hi -0.05448 --pieces 2 --witness -0.0552 --certificate $W/slb.json"
   "nonlinear: periodic orbit p = 3|$W/nlp3.json|$BIN/prove-periodic-orbit --period 3 --model ip-nonlinear --certificate $W/nlp3.json"
   "nonlinear: freezing boundary|$W/nlfb.json|$BIN/prove-step --model ip-nonlinear --freezing-boundary --w -0.42 --w-hi -0.36 --boundary-tol 1e-10 --certificate $W/nlfb.json"
   "nonlinear: cascade, 2 levels|$W/nlc.json|$BIN/prove-cascade --model ip-nonlinear --guess $GUESS --levels 2 --no-windows --no-chaos --out $W/nlc.json --quiet"
