@@ -67,6 +67,14 @@ struct Dual {
   Dual& operator/=(const Dual& o) { return *this = *this / o; }
 };
 
+/// Is x exactly zero (every value it stands for is 0)? Only a scalar that specialises this says
+/// yes (rigorous/interval.hpp does for IntervalD: [0, 0]); the default never does, which is always
+/// safe: it only turns off a shortcut (taylor.hpp, MulConst).
+template <class S>
+struct ExactZero {
+  static bool test(const S&) { return false; }
+};
+
 /// Customization point for the convolutions of the Taylor tape (taylor.hpp): dot = (sum_{j<n}
 /// a(j) b(j)) / k and dot2 = (sum_{j<n} a1(j) b1(j) + a2(j) b2(j)) / k, the a, b callables returning
 /// const S&, k >= 1 an exact integer divisor. The default is the plain loop; a rigorous scalar may

@@ -254,6 +254,23 @@ struct IntScale<Dual<S>> {
   static Dual<S> div(const Dual<S>& x, int k) { return Dual<S>(IntScale<S>::div(x.v, k), IntScale<S>::div(x.d, k)); }
 };
 
+/// a * c for a tape constant c (mulc). A Dual constant whose derivative part is exactly 0 (a
+/// lifted interval constant of the field: k^2, A, B) needs two products, not the three of a
+/// Dual product: (a.v c.v, a.d c.v); a.v * 0 + a.d c.v is a.d c.v exactly (the exact zero is
+/// recognised by ExactZero<S>, scalar.hpp: never for a scalar that does not say so).
+template <class U>
+struct MulConst {
+  static bool simple(const U&) { return false; }
+  static U mul(const U& a, const U& c, bool) { return a * c; }
+};
+template <class S>
+struct MulConst<Dual<S>> {
+  static bool simple(const Dual<S>& c) { return ExactZero<S>::test(c.d); }
+  static Dual<S> mul(const Dual<S>& a, const Dual<S>& c, bool simple) {
+    return simple ? Dual<S>(a.v * c.v, a.d * c.v) : a * c;
+  }
+};
+
 template <class U>
 struct Tape {
   struct Node {
@@ -261,6 +278,7 @@ struct Tape {
     int a, b;  ///< operands (b: the partner node of a sin/cos or sinh/cosh pair)
     U c;       ///< constant operand (addc: a + c, csub: c - a, mulc: a c)
     int deg;   ///< the node is a polynomial of this degree in eps (coefficients above are exactly 0)
+    bool simple_c = false;  ///< mulc: MulConst<U>::simple(c)
   };
   static constexpr int kInf = 1 << 20;
   int N1;  ///< coefficients per node (order + 1)
@@ -287,7 +305,7 @@ struct Tape {
       case Op::mul: deg = std::min(kInf, dg(a) + dg(b)); break;
       default: deg = kInf;
     }
-    nodes.push_back({op, a, b, c, deg});
+    nodes.push_back({op, a, b, c, deg, op == Op::mulc && MulConst<U>::simple(c)});
     co.resize(co.size() + static_cast<std::size_t>(N1), U(0));
     dco.resize(co.size(), U(0));
     return static_cast<int>(nodes.size()) - 1;
@@ -305,7 +323,7 @@ struct Tape {
       case Op::neg: at(i, k) = -A(k); return;
       case Op::addc: at(i, k) = A(k); return;
       case Op::csub: at(i, k) = -A(k); return;
-      case Op::mulc: at(i, k) = A(k) * nd.c; return;
+      case Op::mulc: at(i, k) = MulConst<U>::mul(A(k), nd.c, nd.simple_c); return;
       case Op::mul: {
         if (k > nd.deg) return;  // exactly 0 (initialised)
         const int da = nodes[static_cast<std::size_t>(nd.a)].deg, db = nodes[static_cast<std::size_t>(nd.b)].deg;

@@ -256,16 +256,23 @@ namespace fog {
 template <>
 struct TapeDot<rigorous::IntervalD> {
   using IntervalD = rigorous::IntervalD;
+  /// The midpoint-radius form (mx, rx) of one factor, as the analysis above takes it.
+  struct MR {
+    double m, r;
+    explicit MR(const IntervalD& x) {
+      const double xl = x.lower(), xu = x.upper();
+      m = 0.5 * xl + 0.5 * xu;
+      r = std::max(xu - m, m - xl);
+    }
+  };
   struct Acc {
     double mid = 0, absum = 0, rad = 0;
-    void add(const IntervalD& x, const IntervalD& y) {
-      const double xl = x.lower(), xu = x.upper(), yl = y.lower(), yu = y.upper();
-      const double mx = 0.5 * xl + 0.5 * xu, my = 0.5 * yl + 0.5 * yu;
-      const double rx = std::max(xu - mx, mx - xl), ry = std::max(yu - my, my - yl);
-      const double p = mx * my;
+    void add(const IntervalD& x, const IntervalD& y) { add(MR(x), MR(y)); }
+    void add(const MR& x, const MR& y) {
+      const double p = x.m * y.m;
       mid += p;
       absum += std::fabs(p);
-      rad += std::fabs(mx) * ry + rx * (std::fabs(my) + ry);
+      rad += std::fabs(x.m) * y.r + x.r * (std::fabs(y.m) + y.r);
     }
     /// The enclosure of (exact sum) / k from the n accumulated terms; false if not finite.
     bool finish(int n, int k, IntervalD& out) const {
@@ -310,6 +317,43 @@ struct TapeDot<rigorous::IntervalD> {
     IntervalD s = a1(0) * b1(0) + a2(0) * b2(0);
     for (int j = 1; j < n; ++j) s = s + (a1(j) * b1(j) + a2(j) * b2(j));
     return k == 1 ? s : IntervalD(s / IntervalD(static_cast<double>(k)));
+  }
+};
+template <>
+struct ExactZero<rigorous::IntervalD> {
+  static bool test(const rigorous::IntervalD& x) { return x.lower() == 0 && x.upper() == 0; }
+};
+
+/// Dual<IntervalD> convolutions: the value part (sum a.v b.v) and the derivative part (sum a.d b.v
+/// + a.v b.d) in one loop, each factor's midpoint-radius form computed once for both (the generic
+/// TapeDot<Dual<S>> makes a dot and a dot2 pass, which form a.v's and b.v's twice). The same
+/// accumulations in the same order as those two passes, so the same results to the last bit; the
+/// fallbacks are those passes themselves. (Declared here, beside TapeDot<IntervalD>: every
+/// translation unit that can name Dual<IntervalD> sees it.)
+template <>
+struct TapeDot<Dual<rigorous::IntervalD>> {
+  using IntervalD = rigorous::IntervalD;
+  using D = Dual<IntervalD>;
+  using T1 = TapeDot<IntervalD>;
+  template <class A, class B>
+  static D dot(int n, const A& a, const B& b, int k = 1) {
+    T1::Acc v, d;
+    for (int j = 0; j < n; ++j) {
+      const D& x = a(j);
+      const D& y = b(j);
+      const T1::MR xv(x.v), yv(y.v);
+      v.add(xv, yv);
+      d.add(T1::MR(x.d), yv);
+      d.add(xv, T1::MR(y.d));
+    }
+    IntervalD rv, rd;
+    auto av = [&](int j) -> const IntervalD& { return a(j).v; };
+    auto ad = [&](int j) -> const IntervalD& { return a(j).d; };
+    auto bv = [&](int j) -> const IntervalD& { return b(j).v; };
+    auto bd = [&](int j) -> const IntervalD& { return b(j).d; };
+    if (!(n <= 100000 && v.finish(n, k, rv))) rv = T1::dot(n, av, bv, k);
+    if (!(n <= 50000 && d.finish(2 * n, k, rd))) rd = T1::dot2(n, ad, bv, av, bd, k);
+    return D(rv, rd);
   }
 };
 }  // namespace fog

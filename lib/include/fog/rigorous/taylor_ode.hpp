@@ -93,6 +93,7 @@ struct OdeStep {
   Vec<I, n> apriori;                  ///< a-priori enclosure of x on the step
   std::array<Vec<I, n>, m> apriori_j;
   Vec<I, m> r;
+  bool thin = false;  ///< a thin set (r exact 0): px is pc, the direct image is the centre's
 
   /// Horner evaluation of a polynomial (with remainder coefficient) at s, s inside [0, h].
   static I horner(const std::array<I, N + 1>& p, const I& s) {
@@ -120,14 +121,17 @@ struct OdeStep {
   }
   /// Enclosure of x(t0 + s) for every initial point: (c(s) + J(s) r) intersected with the direct
   /// image and the a-priori enclosure.
-  Vec<I, n> state(const I& s) const {
-    Vec<I, n> x = centre(s);
-    const auto J = jacobian(s);
+  Vec<I, n> state(const I& s) const { return state(s, centre(s), jacobian(s)); }
+  /// The same from c(s) and J(s) already evaluated at s. A thin set: c + J 0 = c, and the direct
+  /// image is the centre's polynomial again (px = pc), so neither is formed.
+  Vec<I, n> state(const I& s, Vec<I, n> x, const std::array<Vec<I, n>, m>& J) const {
     for (int i = 0; i < n; ++i) {
-      I mv = x[static_cast<std::size_t>(i)];
-      for (int j = 0; j < m; ++j) mv = mv + J[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] * r[static_cast<std::size_t>(j)];
-      I d = horner(px[static_cast<std::size_t>(i)], s), out;
-      if (IV<I>::intersect(mv, d, out)) mv = out;
+      I mv = x[static_cast<std::size_t>(i)], out;
+      if (!thin) {
+        for (int j = 0; j < m; ++j) mv = mv + J[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] * r[static_cast<std::size_t>(j)];
+        I d = horner(px[static_cast<std::size_t>(i)], s);
+        if (IV<I>::intersect(mv, d, out)) mv = out;
+      }
       if (IV<I>::intersect(mv, apriori[static_cast<std::size_t>(i)], out)) mv = out;
       x[static_cast<std::size_t>(i)] = mv;
     }
@@ -300,10 +304,12 @@ OdeStatus taylor_step(const F& field, OdeSet<I, n, m>& set, double h_request, co
     }
     step.apriori = Bx;
     step.r = set.r;
+    step.thin = thin;
+    for (int j = 0; j < m; ++j) step.thin = step.thin && V::lo_d(set.r[ix(j)]) == 0 && V::hi_d(set.r[ix(j)]) == 0;
     const I Hp = V::make_point(h);
     set.c = step.centre(Hp);
     if constexpr (m > 0) set.J = step.jacobian(Hp);
-    set.x = step.state(Hp);
+    set.x = step.state(Hp, set.c, set.J);
     set.t = t0 + h;
     return OdeStatus::ok;
   }
