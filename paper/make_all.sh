@@ -339,7 +339,7 @@ run exp noise_sigma_phi "$BIN/fog" noise "${NOISE[@]}" --seed 1 --checkpoint non
 # theorem at the defaults and the smallest changes that provably remove every low-speed orbit
 # (prove-interventions: push-off past the fold near tau_r = 46.03 over a box, with the slow-walking
 # witness at 46; step length over a theta_reset box from -0.0545 up (450 boxes of 1e-5 to -0.05 in
-# full mode, about 1 min; 2 boxes in quick mode) with the witness at -0.0552).
+# full mode, about 30 s on 2 cores; 2 boxes in quick mode) with the witness at -0.0552).
 if [ $QUICK -eq 1 ]; then IV_N=6; IV_SW=21; IV_CENSUS=50; IV_PO=(--box-hi 46.105 --pieces 1); IV_SL=(--box-hi -0.05448 --pieces 2); else
   IV_N=21; IV_SW=101; IV_CENSUS=200; IV_PO=(--box-hi 46.2 --pieces 20); IV_SL=(--box-hi -0.05 --pieces 450); fi
 for iv in cadence step-length push-off; do

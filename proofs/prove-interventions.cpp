@@ -12,10 +12,20 @@
 //                            every speed slower than it freezes (no low-speed orbit survives).
 //   --witness V              minimality: at the intervention value V (below the box) an attracting
 //                            low-speed periodic orbit is proven (slow walking still exists there).
+//   --threads N              the sub-boxes on N threads (0 = all cores); results and output are
+//                            the same for any N (collected in box order); progress with ETA on
+//                            stderr.
 // Writes a certificate (kind "basin_boundary") with --certificate. Exit 0 only if every claim
 // asked for is proven, 1 if not, 2 bad input.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 #include "common/ip_flags.hpp"
 #include "common/proof_runs.hpp"
@@ -48,6 +58,8 @@ int main(int argc, char** argv) {
   app.add_flag("--no-fast-side", no_fast_side, "basin proof: skip the fast-side fate proof (B3)");
   app.add_flag("--fast-side", with_fast_side, "with --intervention: also prove the fast side (B3) per box");
   app.add_option("--certificate", certificate, "write the certificate JSON here (atomic)");
+  int threads = 0;
+  app.add_option("--threads", threads, "threads for the sub-boxes (0 = all cores), in [0, 1024]")->capture_default_str();
   return proofs::run(app, argc, argv, [&]() -> int {
     proofs::check_map_params(p);
     bo.w_lo = w_lo.approx();
@@ -55,6 +67,7 @@ int main(int argc, char** argv) {
     if (!(bo.w_lo < bo.w_hi)) throw ParamError("w-lo", "< w-hi", w_lo.text());
     if (!(bo.w_hi < 0)) throw ParamError("w-hi", "in (w-lo, 0)", w_hi.text());
     if (pieces < 1 || pieces > 4096) throw ParamError("pieces", "[1, 4096]", std::to_string(pieces));
+    if (threads < 0 || threads > 1024) throw ParamError("threads", "[0, 1024] (0 = all cores)", std::to_string(threads));
     // the fast side (B3) belongs to the basin theorem; for a no-slow-walking claim it is optional
     bo.fast_side = intervention.empty() ? !no_fast_side : with_fast_side;
     const bool boxed = !intervention.empty();
@@ -104,23 +117,60 @@ int main(int argc, char** argv) {
       cert["inputs"]["box"] = {{"text", {box_lo->text(), box_hi->text()}}, {"enclosure", box_to_json(lo, hi)},
                                {"pieces", pieces}, {"exact_value", point}};
       if (point) cert["inputs"]["params"] = params_to_json(apply_intervention(p, iv, *box_lo));
-      double a = lo;
-      for (int k = 1; k <= pieces; ++k) {
-        const double b = k == pieces ? hi : lo + (hi - lo) * k / pieces;
-        const ParamBox box = point ? ParamBox{} : intervention_box(iv, a, b);
-        BasinBoundary r = prove_basin_boundary(point ? apply_intervention(p, iv, *box_lo) : p, box, bo);
+      // the sub-boxes: ends a pure function of the index, each proven on its own (any thread),
+      // collected and reported in box order
+      std::vector<std::pair<double, double>> ends(static_cast<std::size_t>(pieces));
+      for (int k = 1; k <= pieces; ++k)
+        ends[static_cast<std::size_t>(k - 1)] = {k == 1 ? lo : ends[static_cast<std::size_t>(k - 2)].second,
+                                                 k == pieces ? hi : lo + (hi - lo) * k / pieces};
+      std::vector<BasinBoundary> rs(static_cast<std::size_t>(pieces));
+      auto box_of = [&](std::size_t k) { return point ? ParamBox{} : intervention_box(iv, ends[k].first, ends[k].second); };
+      {
+        const int nt = std::max(1, std::min(pieces, threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
+        std::atomic<int> next{0}, done{0};
+        std::mutex mu;
+        std::exception_ptr err;
+        const auto t0 = std::chrono::steady_clock::now();
+        auto work = [&]() {
+          for (int k; (k = next.fetch_add(1)) < pieces;) {
+            try {
+              const std::size_t i = static_cast<std::size_t>(k);
+              rs[i] = prove_basin_boundary(point ? apply_intervention(p, iv, *box_lo) : p, box_of(i), bo);
+            } catch (...) {
+              std::lock_guard<std::mutex> g(mu);
+              if (!err) err = std::current_exception();
+              next = pieces;
+            }
+            const int d = ++done;
+            if (pieces > 1) {
+              std::lock_guard<std::mutex> g(mu);
+              const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+              std::fprintf(stderr, "\rprove-interventions: %d/%d boxes, %.0f s, ETA %.0f s   ", d, pieces, el,
+                           el / d * (pieces - d));
+              if (d == pieces) std::fprintf(stderr, "\n");
+            }
+          }
+        };
+        std::vector<std::thread> pool;
+        for (int t = 1; t < nt; ++t) pool.emplace_back(work);
+        work();
+        for (auto& t : pool) t.join();
+        if (err) std::rethrow_exception(err);
+      }
+      for (std::size_t k = 0; k < rs.size(); ++k) {
+        const BasinBoundary& r = rs[k];
         // with a boundary: (B1)-(B4) and every slower speed freezes; past the fold (no boundary):
         // every speed freezes or enters the band
         // (the band and the fast side are reported, not required: over a box where f' is close to 1
         // at the fast orbit its Krawczyk proof may fail without touching the claim)
         const bool ok = r.no_slow_walking && (!r.boundary_proven || r.slow_side);
-        const std::string where = point ? " = " + box_lo->text() + " (exact)" : " in [" + hex(a) + ", " + hex(b) + "]";
+        const std::string where =
+            point ? " = " + box_lo->text() + " (exact)" : " in [" + hex(ends[k].first) + ", " + hex(ends[k].second) + "]";
         std::printf("%s %s%s: %s (%.2f s)\n", proofs::mark(ok), intervention_param(iv).c_str(), where.c_str(),
                     ok ? "no slow walking" : (r.reason + (r.slow_freeze_reason.empty() ? "" : "; " + r.slow_freeze_reason)).c_str(),
                     r.seconds);
         all = all && ok;
-        results.push_back(basin_boundary_json(r, box));
-        a = b;
+        results.push_back(basin_boundary_json(r, box_of(k)));
       }
       if (witness) {
         const IPParams q = apply_intervention(p, iv, *witness);

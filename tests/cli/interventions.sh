@@ -49,6 +49,21 @@ expect_error "$PROVE" intervention --intervention sway --box-lo -1 --box-hi -0.5
 expect_error "$PROVE" intervention --witness 46
 expect_error "$PROVE" "w-hi" --w-hi 0.5
 expect_error "$PROVE" "tau-r" --intervention push-off --box-lo -2 --box-hi 1
+expect_error "$PROVE" threads --intervention push-off --box-lo 46.1 --box-hi 46.105 --threads -1
+
+# prove-interventions: the sub-boxes on 1 or 2 threads give the same results (timings aside)
+PB=(--intervention step-length --box-lo -0.0545 --box-hi -0.05448 --pieces 2)
+"$PROVE" "${PB[@]}" --threads 1 --certificate "$T/p1.json" >"$T/p1.txt" 2>/dev/null || bad "prove-interventions step-length box (1 thread): $(cat "$T/p1.txt")"
+"$PROVE" "${PB[@]}" --threads 2 --certificate "$T/p2.json" >"$T/p2.txt" 2>/dev/null || bad "prove-interventions step-length box (2 threads): $(cat "$T/p2.txt")"
+python3 - "$T/p1.json" "$T/p2.json" <<'PY' || bad "prove-interventions results depend on --threads"
+import json, sys
+def strip(j):
+    if isinstance(j, dict): return {k: strip(v) for k, v in j.items() if k not in ("seconds", "created_utc")}
+    if isinstance(j, list): return [strip(v) for v in j]
+    return j
+a, b = (strip(json.load(open(f))) for f in sys.argv[1:3])
+sys.exit(0 if a == b else 1)
+PY
 
 # a push-off sweep: header, rows, no NaN; threads and shards do not change the bytes
 A=(interventions --intervention push-off --from 30 --to 51 --steps 4 --w-lo -2 --census 20 --fate-pieces 2000 -q)
