@@ -522,16 +522,18 @@ struct KrawczykOutcome {
 /// NON-RIGOROUS centre refinement of a fixed-phase orbit guess by Newton on the double step map
 /// (guess_step.hpp: the double integrator for the nonlinear model), for the cyclic shooting
 /// system f(m_i) - m_{i+1} = 0. Only a starting centre: the Krawczyk test below proves or rejects
-/// whatever it returns. Returns false (m unchanged) when a double step fails or Newton does not
-/// settle. For the nonlinear model one validated integration costs as much as hundreds of double
-/// ones, and each interval refinement of the centre is one validated integration per orbit point.
+/// whatever it returns. Returns false (m unchanged) when a double step fails, a Newton step is not
+/// finite or Newton has not settled (correction <= 1e-15 relative) within 8 steps. For the
+/// nonlinear model one validated integration costs as much as hundreds of double ones, and each
+/// interval refinement of the centre is one validated integration per orbit point.
 template <class I>
 bool refine_centre_double(const IPRaw<I>& base, std::vector<I>& m, StepModel model, Eigen::MatrixXd& Jout) {
   const IPConstants<double> cd = ip_constants<double>(map_raw(base, [](const I& x) { return mid_d(x); }));
   const std::size_t p = m.size();
   Eigen::VectorXd x(static_cast<long>(p));
   for (std::size_t i = 0; i < p; ++i) x[static_cast<long>(i)] = mid_d(m[i]);
-  for (int it = 0; it < 8; ++it) {
+  bool settled = false;
+  for (int it = 0; it < 8 && !settled; ++it) {
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(static_cast<long>(p), static_cast<long>(p));
     Eigen::VectorXd G(static_cast<long>(p));
     for (std::size_t i = 0; i < p; ++i) {
@@ -546,8 +548,9 @@ bool refine_centre_double(const IPRaw<I>& base, std::vector<I>& m, StepModel mod
     if (!dx.allFinite()) return false;
     x -= dx;
     Jout = J;
-    if (dx.cwiseAbs().maxCoeff() <= 1e-15 * std::max(1.0, x.cwiseAbs().maxCoeff())) break;
+    settled = dx.cwiseAbs().maxCoeff() <= 1e-15 * std::max(1.0, x.cwiseAbs().maxCoeff());
   }
+  if (!settled) return false;
   for (std::size_t i = 0; i < p; ++i) m[i] = I(x[static_cast<long>(i)]);
   return true;
 }
