@@ -66,12 +66,12 @@ struct RefStep {
 struct Ref {
   R k, k2, A, B, W1, W2, phi, tr, cth, a1, b2, pc;
   // parameters: defaults of docs/MODEL.md (exact text), tau_l and phi given exactly; theta_reset
-  // too when given (theta_h tied to it as by the default twice_step rule)
-  Ref(const R& tau_l, const R& phi_, const R* theta_reset = nullptr) {
+  // too when given (theta_h tied to it as by the default twice_step rule, or fixed when given)
+  Ref(const R& tau_l, const R& phi_, const R* theta_reset = nullptr, const R* theta_h = nullptr) {
     fog::IPParams p;
     R g = exact(p.g), l = exact(p.l), m = exact(p.m), tau_r = exact(p.tau_r);
     tr = theta_reset ? *theta_reset : exact(p.theta_reset);
-    R th = -2 * tr;  // theta_h = 2 |theta_reset|
+    R th = theta_h ? *theta_h : R(-2 * tr);  // theta_h = 2 |theta_reset| (twice_step)
     k2 = g / l;
     k = sqrt(k2);
     A = tau_l / (m * l * l);
@@ -311,6 +311,26 @@ TEST_F(VerifiedStepTest, StepLengthBoxHasTheMeanValueForm) {
   }
   EXPECT_LT(VD::width(vs.f), 2 * static_cast<double>(gmax - gmin))
       << VD::str(vs.f) << " against the reference spread " << static_cast<double>(gmax - gmin);
+
+  // the fixed hip rule (theta_h = 0.3 whatever the step): the theta_reset seed must leave theta_h
+  // alone (slope 0); with the twice_step slope -2 the enclosures would be of another model
+  fog::IPParams Pf;
+  Pf.hip_rule = fog::HipAngleRule::fixed;
+  Pf.theta_h = fog::Value("0.3");
+  const fr::BoxedStepMap mapf(Pf, box);
+  const auto vf = mapf.step(IntervalD(w0));
+  ASSERT_EQ(vf.status, VStatus::verified) << vf.reason;
+  const R thf = R(3) / 10;
+  R hmin(1), hmax(-1);
+  for (int k = 0; k <= 4; ++k) {
+    const R tr = R(tl) + (R(th) - R(tl)) * k / 4;
+    const RefStep st = Ref(R(5), -mp_pi() / 2, &tr, &thf).step(R(w0));
+    ASSERT_EQ(st.kind, RefStep::step);
+    EXPECT_TRUE(in(st.T, vf.T)) << "fixed rule: T " << VD::str(vf.T);
+    EXPECT_TRUE(in(st.f, vf.f)) << "fixed rule: f " << VD::str(vf.f);
+    hmin = std::min(hmin, st.f), hmax = std::max(hmax, st.f);
+  }
+  EXPECT_LT(VD::width(vf.f), 2 * static_cast<double>(hmax - hmin)) << "fixed rule: " << VD::str(vf.f);
 }
 
 // LONG (CTest label "long", run by long_containment; DISABLED_ keeps it out of the unit run):
